@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(idapbc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(IDAPBC_WERROR "Treat warnings as errors" OFF)
+option(IDAPBC_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(IDAPBC_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# One place for the project's warning policy; every target links this.
+add_library(idapbc_warnings INTERFACE)
+target_compile_options(idapbc_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${IDAPBC_WERROR}>:-Werror>)
+
+add_subdirectory(generator)
+add_subdirectory(runtime)
+add_subdirectory(generated)
+add_subdirectory(generator/cli)
+
+if(IDAPBC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(IDAPBC_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

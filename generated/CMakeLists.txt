@@ -1,0 +1,1 @@
+# Generated systems compiled into the runtime (see generated/<system>/).

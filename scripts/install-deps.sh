@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian package that idapbc's build, tests, benchmarks and
+# plots need. Idempotent; run as root (CI does). Debian 12 (bookworm) names.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libginac-dev libcln-dev          # symbolic core
+  libeigen3-dev                    # generated code, runtime linear algebra
+  libfmt-dev                       # formatting, shortest round-trip doubles
+  libtomlplusplus-dev              # spec parsing with source regions
+  libcli11-dev                     # command line
+  libkainjow-mustache-dev          # templates/ rendering
+  libboost-dev                     # Boost.Odeint (header-only)
+  catch2                           # tests (v2)
+  libbenchmark-dev                 # bench/
+  libdtl-dev                       # unified diffs for `idapbc diff`
+  nlohmann-json3-dev               # --json reports, run summaries
+  gnuplot-nox                      # PNG figures
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing ${missing[*]}; run as root" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
