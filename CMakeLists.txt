@@ -26,6 +26,8 @@ add_library(idapbc_warnings INTERFACE)
 target_compile_options(idapbc_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${IDAPBC_WERROR}>:-Werror>)
 
+include(cmake/IdapbcGenerate.cmake)
+
 add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(generated)

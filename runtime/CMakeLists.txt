@@ -1,1 +1,21 @@
-add_custom_target(idapbc_runtime_placeholder)
+# The runtime: closed-loop simulation, metrics, CSV, summaries and plots on any
+# system exposed through the `idapbc_system` table of system_abi.h. It knows
+# nothing of GiNaC or the generator.
+file(GLOB runtime_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(idapbc_runtime STATIC ${runtime_sources})
+target_include_directories(idapbc_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(idapbc_runtime
+  PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS}
+  PRIVATE idapbc_warnings)
+set_target_properties(idapbc_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# How to compile a user's generated system into a shared object at run time:
+# the compiler and flags this project is built with (shared_object.cpp).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+get_target_property(eigen_include_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET eigen_include_dirs 0 IDAPBC_EIGEN_INCLUDE_DIR)
+set(IDAPBC_CXX_COMPILER "${CMAKE_CXX_COMPILER}")
+set(IDAPBC_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${CMAKE_CXX17_STANDARD_COMPILE_OPTION}")
+set(IDAPBC_RUNTIME_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+configure_file(build_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/runtime_build_config.hpp @ONLY)

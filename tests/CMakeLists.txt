@@ -30,3 +30,32 @@ idapbc_test(test_printer LIBS idapbc_emit)
 idapbc_test(test_cse LIBS idapbc_emit)
 idapbc_test(test_model LIBS idapbc_model)
 idapbc_test(test_check LIBS idapbc_model)
+
+# The runtime, developed against a hand-written ball and beam table.
+add_library(idapbc_hand_ball_and_beam STATIC fixtures/hand_ball_and_beam.cpp)
+target_link_libraries(idapbc_hand_ball_and_beam PUBLIC idapbc_runtime PRIVATE idapbc_warnings)
+foreach(unit fixture closed_loop integrate metrics csv overrides summary plots shared_object
+             simulate_command)
+  idapbc_test(test_runtime_${unit} LIBS idapbc_runtime idapbc_hand_ball_and_beam)
+endforeach()
+
+# Generated code of every shipped system, compiled with -Werror in C++ and C99,
+# against GiNaC and against the physics (tests/test_generated_<system>.cpp).
+file(GLOB generated_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_generated_*.cpp)
+foreach(test_source IN LISTS generated_tests)
+  get_filename_component(test_name ${test_source} NAME_WE)
+  string(REGEX REPLACE "^test_generated_" "" system ${test_name})
+  set(dir ${PROJECT_SOURCE_DIR}/generated/${system})
+  set(c_source ${dir}/c/${system}_controller.c)
+  if(NOT EXISTS ${c_source})  # not generated yet: the golden test reports it
+    continue()
+  endif()
+  add_executable(${test_name} ${test_source} ${c_source})
+  set_source_files_properties(${c_source} PROPERTIES LANGUAGE C
+                              COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-Werror;-pedantic")
+  target_compile_options(${test_name} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+  target_include_directories(${test_name} PRIVATE ${dir} ${dir}/c ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${test_name} PRIVATE idapbc_catch_main idapbc_warnings idapbc_core m)
+  target_compile_definitions(${test_name} PRIVATE ${IDAPBC_TEST_DEFS})
+  add_test(NAME ${test_name} COMMAND ${test_name})
+endforeach()

@@ -1,1 +1,63 @@
-int main() { return 0; }
+// The idapbc command line: parses options and hands them to cli/commands.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "spec/diagnostics.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"idapbc: verified, generated, adaptive IDA-PBC controllers from a system spec"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", IDAPBC_VERSION);
+
+  idapbc::cli::CheckArgs check;
+  CLI::App* check_cmd = app.add_subcommand(
+      "check", "Verify a spec: matching PDEs, equilibrium, stability, adaptive audit");
+  check_cmd->add_option("SPEC", check.spec, "System spec (TOML)")->required();
+  check_cmd->add_flag("--json", check.json, "Machine-readable report");
+  check_cmd->add_flag("--show", check.show, "Also print J2, u_es, u_di, u_di*, the law, the remainder");
+  check_cmd->add_flag("--latex", check.latex, "Like --show, in LaTeX");
+
+  idapbc::cli::GenerateArgs gen;
+  CLI::App* gen_cmd = app.add_subcommand(
+      "generate", "Verify a spec and emit its controller, plant and runtime table");
+  gen_cmd->add_option("SPEC", gen.spec, "System spec (TOML)")->required();
+  gen_cmd->add_option("-o,--out", gen.out_dir,
+                      "Output directory (default generated/<system>, C: generated/<system>/c)");
+  gen_cmd->add_option("--target", gen.target, "cpp (C++17, Eigen) or c (C99, no heap)")
+      ->check(CLI::IsMember({"cpp", "c"}));
+  gen_cmd->add_flag("--no-cse", gen.no_cse, "Turn off common-subexpression elimination");
+
+  idapbc::cli::GenerateArgs diff;
+  CLI::App* diff_cmd = app.add_subcommand(
+      "diff", "Regenerate in memory and show a unified diff against DIR (exit 1 if different)");
+  diff_cmd->add_option("SPEC", diff.spec, "System spec (TOML)")->required();
+  diff_cmd->add_option("DIR", diff.out_dir, "Directory holding the committed output")->required();
+  diff_cmd->add_option("--target", diff.target, "cpp or c")->check(CLI::IsMember({"cpp", "c"}));
+  diff_cmd->add_flag("--no-cse", diff.no_cse, "Compare against output made with --no-cse");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+
+  try {
+    if (check_cmd->parsed()) return idapbc::cli::check(check);
+    if (gen_cmd->parsed()) return idapbc::cli::generate(gen);
+    if (diff_cmd->parsed()) return idapbc::cli::diff(diff);
+  } catch (const idapbc::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "idapbc: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

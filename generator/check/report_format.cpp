@@ -1,0 +1,80 @@
+#include "check/report_format.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace idapbc {
+
+namespace {
+
+const char* status_word(CheckStatus s) {
+  switch (s) {
+    case CheckStatus::Pass: return "PASS";
+    case CheckStatus::Fail: return "FAIL";
+    case CheckStatus::Info: return "INFO";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string format_report_text(const CheckReport& report, bool with_timing) {
+  std::string out = fmt::format("{} ({})\n", report.title, report.spec_path);
+  std::size_t width = 0;
+  for (const CheckResult& r : report.results) width = std::max(width, r.title.size());
+  int pass = 0, fail = 0, info = 0;
+  for (const CheckResult& r : report.results) {
+    (r.status == CheckStatus::Pass ? pass : r.status == CheckStatus::Fail ? fail : info)++;
+    out += fmt::format("{}  {:<{}}  {}", status_word(r.status), r.title, width, r.figure);
+    if (!r.method.empty()) out += fmt::format("  [{}]", r.method);
+    out += "\n";
+    for (const std::string& d : r.details) out += fmt::format("      {}\n", d);
+  }
+  out += fmt::format("{} checks: {} passed, {} failed, {} info", report.results.size(), pass,
+                     fail, info);
+  out += with_timing ? fmt::format(" ({:.3f} s)\n", report.seconds) : std::string("\n");
+  return out;
+}
+
+std::string format_report_json(const CheckReport& report) {
+  nlohmann::ordered_json j;
+  j["system"] = report.system;
+  j["title"] = report.title;
+  j["spec"] = report.spec_path;
+  j["passed"] = report.passed();
+  j["seconds"] = report.seconds;
+  j["checks"] = nlohmann::ordered_json::array();
+  for (const CheckResult& r : report.results) {
+    nlohmann::ordered_json c;
+    c["id"] = r.id;
+    c["title"] = r.title;
+    c["status"] = status_word(r.status);
+    c["figure"] = r.figure;
+    c["method"] = r.method;
+    c["details"] = r.details;
+    j["checks"].push_back(c);
+  }
+  nlohmann::ordered_json shown = nlohmann::ordered_json::object();
+  for (const ShownExpression& s : report.shown) {
+    std::ostringstream text;
+    text << s.value;
+    shown[s.name] = text.str();
+  }
+  j["derived"] = shown;
+  return j.dump(2) + "\n";
+}
+
+std::string format_shown(const CheckReport& report, bool latex) {
+  std::ostringstream out;
+  for (const ShownExpression& s : report.shown) {
+    if (latex)
+      out << s.name << ": $" << GiNaC::latex << s.value << GiNaC::dflt << "$\n";
+    else
+      out << s.name << " = " << s.value << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace idapbc

@@ -1,0 +1,399 @@
+#include "check/verification.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <complex>
+#include <random>
+#include <sstream>
+
+namespace idapbc {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+std::string str(const ex& e) {
+  std::ostringstream s;
+  s << e;
+  return s.str();
+}
+
+std::string str(const matrix& a) {
+  std::ostringstream s;
+  s << "[";
+  for (unsigned i = 0; i < a.rows(); ++i) {
+    if (i) s << "; ";
+    for (unsigned j = 0; j < a.cols(); ++j) s << (j ? ", " : "") << a(i, j);
+  }
+  s << "]";
+  return s.str();
+}
+
+std::string fmt_eigenvalues(const Eigen::VectorXcd& ev) {
+  std::string out;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    if (i) out += ", ";
+    const std::complex<double> z = ev[i];
+    if (std::abs(z.imag()) < 1e-12 * std::max(1.0, std::abs(z.real())))
+      out += fmt::format("{:.6g}", z.real());
+    else
+      out += fmt::format("{:.6g}{:+.6g}i", z.real(), z.imag());
+  }
+  return out;
+}
+
+std::string fmt_eigenvalues(const Eigen::VectorXd& ev) {
+  return fmt_eigenvalues(Eigen::VectorXcd(ev.cast<std::complex<double>>()));
+}
+
+std::string fmt_point(const ZeroVerdict& v) {
+  std::string out;
+  for (const auto& [sym, value] : v.counterexample)
+    out += fmt::format("{}{} = {:.6g}", out.empty() ? "" : ", ", str(sym), value);
+  return out;
+}
+
+/// One line for a zero-test verdict.
+void describe_zero(CheckResult& r, const ZeroVerdict& v, const std::string& what) {
+  r.method = describe(v);
+  if (v.is_zero) {
+    r.figure = v.method == ZeroMethod::Symbolic
+                   ? what + " = 0"
+                   : fmt::format("{}: max relative residual {:.2g}", what, v.max_relative_residual);
+  } else {
+    r.figure = fmt::format("{} != 0", what);
+    r.details.push_back("simplified residual: " + str(v.simplified));
+    r.details.push_back(fmt::format("not zero at {}: residual = {:.6g}", fmt_point(v),
+                                    v.counterexample_value));
+  }
+}
+
+class Checker {
+ public:
+  Checker(const Spec& spec, const CheckOptions& options)
+      : spec_(spec), options_(options), model_(build_model(spec)),
+        tester_(model_.sample_boxes({true, true, true, true}), options.zero) {}
+
+  Verification run() {
+    const auto start = std::chrono::steady_clock::now();
+    Verification out;
+    check_inertia();
+    check_input_matrix();
+    check_desired_inertia();
+    find_J2();
+    check_pde("pde.kinetic", "kinetic matching PDE", kinetic_residual(model_, model_.J2));
+    check_pde("pde.potential", "potential matching PDE", potential_residual(model_));
+    check_equilibrium();
+    // The laws are only meaningful for a design that matches.
+    if (report_.passed()) {
+      out.design = derive_control(model_);
+      out.design_derived = true;
+      check_linearization(out.design);
+      audit_adaptive(out.design);
+      show(out.design);
+    }
+    report_.system = spec_.name;
+    report_.title = spec_.title;
+    report_.spec_path = spec_.path;
+    report_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.model = model_;
+    out.report = report_;
+    return out;
+  }
+
+ private:
+  CheckResult& add(std::string id, std::string title) {
+    report_.results.push_back({std::move(id), std::move(title), CheckStatus::Pass, "", "", {}});
+    return report_.results.back();
+  }
+
+  GiNaC::exmap equilibrium() const { return model_.at_equilibrium(); }
+
+  /// Smallest eigenvalue of a symmetric matrix at a point.
+  static double min_eigenvalue(const matrix& a, const GiNaC::exmap& point) {
+    const Eigen::MatrixXd x = to_eigen(a, point);
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(x).eigenvalues().minCoeff();
+  }
+
+  /// Seeded points of the q domain at nominal parameters.
+  std::vector<GiNaC::exmap> domain_points(int count) const {
+    std::mt19937_64 rng(options_.zero.seed ^ 0x5eed);
+    std::vector<GiNaC::exmap> points;
+    for (int i = 0; i < count; ++i) {
+      GiNaC::exmap pt = model_.nominal();
+      for (std::size_t j = 0; j < model_.n; ++j) {
+        const auto& c = spec_.coordinates[j];
+        std::uniform_real_distribution<double> u(c.lo, c.hi);
+        pt[model_.q[j]] = u(rng);
+      }
+      points.push_back(pt);
+    }
+    return points;
+  }
+
+  void check_inertia() {
+    CheckResult& r = add("model.M", "M symmetric, M(q*) > 0");
+    const double e = min_eigenvalue(model_.M, equilibrium());
+    r.figure = fmt::format("min eigenvalue of M(q*) {:.6g}", e);
+    r.method = "symmetry on load; eigenvalues at nominal parameters";
+    if (!(e > 0)) r.status = CheckStatus::Fail;
+  }
+
+  void check_input_matrix() {
+    CheckResult& r = add("model.G", "G full column rank, G_perp G = 0");
+    double worst = std::numeric_limits<double>::infinity();
+    for (const auto& pt : domain_points(options_.positivity_samples)) {
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(to_eigen(model_.G, pt));
+      worst = std::min(worst, svd.singularValues().minCoeff());
+    }
+    if (model_.m == model_.n) {
+      r.figure = fmt::format("fully actuated (m = n = {}): no matching PDEs; min singular value {:.6g}",
+                             model_.n, worst);
+      r.method = "sampled singular values";
+      if (!(worst > 0)) r.status = CheckStatus::Fail;
+      return;
+    }
+    const matrix product = model_.G_perp.mul(model_.G);
+    bool zero = true;
+    for (unsigned i = 0; i < product.rows(); ++i)
+      for (unsigned j = 0; j < product.cols(); ++j)
+        zero = zero && tester_.test(product(i, j)).is_zero;
+    r.figure = fmt::format("G_perp = {}; min singular value of G {:.6g}", str(model_.G_perp), worst);
+    r.method = "symbolic annihilator; sampled singular values";
+    if (!zero || !(worst > 1e-12)) r.status = CheckStatus::Fail;
+  }
+
+  void check_desired_inertia() {
+    CheckResult& r = add("design.M_d", "M_d symmetric, M_d > 0 at q* and on the domain");
+    const double at_star = min_eigenvalue(model_.M_d, equilibrium());
+    double worst = at_star;
+    GiNaC::exmap worst_point = equilibrium();
+    for (const auto& pt : domain_points(options_.positivity_samples)) {
+      const double e = min_eigenvalue(model_.M_d, pt);
+      if (e < worst) { worst = e; worst_point = pt; }
+    }
+    r.figure = fmt::format("min eigenvalue {:.6g} at q*, {:.6g} over {} sampled points", at_star,
+                           worst, options_.positivity_samples);
+    r.method = "symmetry on load; eigenvalues at nominal parameters";
+    if (!(worst > 0)) {
+      r.status = CheckStatus::Fail;
+      std::string where;
+      for (const ex& q : model_.q)
+        where += fmt::format("{}{} = {:.6g}", where.empty() ? "" : ", ", str(q),
+                             to_double(q, worst_point));
+      r.details.push_back("M_d is not positive definite at " + where);
+    }
+  }
+
+  bool find_J2() {
+    if (!spec_.solve_J2) {
+      CheckResult& r = add("design.J2", "J2 skew (given)");
+      r.figure = "J2 = " + str(model_.J2);
+      r.method = "skew symmetry on load";
+      return true;
+    }
+    CheckResult& r = add("design.J2", "J2 solved from the kinetic PDE");
+    if (model_.m == model_.n) {
+      r.figure = "J2 = 0 (fully actuated: nothing to match)";
+      r.method = "no PDE";
+      return true;
+    }
+    const J2Solution sol = solve_J2(model_, tester_);
+    r.method = fmt::format("linear system, {} equations in {} unknowns, rank {}", sol.equations,
+                           sol.unknowns, sol.rank);
+    if (!sol.consistent) {
+      r.status = CheckStatus::Fail;
+      r.figure = "inconsistent: the chosen M_d cannot satisfy the kinetic PDE";
+      r.details.push_back("failing equation: " + sol.failing_equation);
+      r.details.push_back("residual: " + str(sol.failing_residual));
+      if (!sol.failing_verdict.counterexample.empty())
+        r.details.push_back(fmt::format("not zero at {}: {:.6g}", fmt_point(sol.failing_verdict),
+                                        sol.failing_verdict.counterexample_value));
+      model_.J2 = sol.J2;  // the best candidate: the kinetic check shows where it fails
+      return false;
+    }
+    model_.J2 = sol.J2;
+    std::string entries;
+    for (std::size_t i = 0; i < model_.n; ++i)
+      for (std::size_t j = i + 1; j < model_.n; ++j)
+        entries += fmt::format("{}J2({},{}) = {}", entries.empty() ? "" : "; ", i + 1, j + 1,
+                               str(sol.J2(i, j)));
+    r.figure = entries;
+    for (const std::string& f : sol.free_unknowns)
+      r.details.push_back("free unknown set to zero (pin it in the spec to choose another): " + f);
+    return true;
+  }
+
+  void check_pde(const std::string& id, const std::string& title, const matrix& residual) {
+    CheckResult& r = add(id, title);
+    if (model_.m == model_.n) {
+      r.figure = "fully actuated: no PDE";
+      r.method = "none needed";
+      return;
+    }
+    for (unsigned row = 0; row < residual.rows(); ++row) {
+      const ZeroVerdict v = tester_.test(residual(row, 0));
+      CheckResult line;
+      describe_zero(line, v, residual.rows() > 1 ? fmt::format("row {}", row + 1) : "residual");
+      if (row == 0 || !v.is_zero) {
+        r.figure = line.figure;
+        r.method = line.method;
+      }
+      r.details.insert(r.details.end(), line.details.begin(), line.details.end());
+      if (!v.is_zero) {
+        r.status = CheckStatus::Fail;
+        return;
+      }
+    }
+  }
+
+  void check_equilibrium() {
+    CheckResult& g = add("equilibrium.gradient", "grad V_d(q*) = 0");
+    GiNaC::exmap at_star;
+    for (std::size_t i = 0; i < model_.n; ++i) at_star[model_.q[i]] = model_.q_star(i, 0);
+    const matrix grad = subs(gradient(model_.V_d, model_.q), at_star);
+    g.figure = "grad V_d(q*) = 0";
+    for (unsigned i = 0; i < grad.rows(); ++i) {
+      const ZeroVerdict v = tester_.test(grad(i, 0));
+      g.method = describe(v);
+      if (!v.is_zero) {
+        g.status = CheckStatus::Fail;
+        describe_zero(g, v, fmt::format("dV_d/d{} at q*", str(model_.q[i])));
+        return;
+      }
+    }
+    CheckResult& h = add("equilibrium.hessian", "Hess V_d(q*) > 0");
+    const matrix hess = jacobian(gradient(model_.V_d, model_.q), model_.q);
+    const Eigen::MatrixXd hn = to_eigen(hess, equilibrium());
+    const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(hn).eigenvalues();
+    h.figure = "eigenvalues " + fmt_eigenvalues(ev);
+    h.method = "at nominal parameters and default gains";
+    if (!(ev.minCoeff() > 0)) {
+      h.status = CheckStatus::Fail;
+      h.details.push_back("q* is not a strict minimum of V_d: Hess V_d(q*) = " +
+                          str(subs(hess, at_star)));
+    }
+  }
+
+  void check_linearization(const ControlDesign& d) {
+    CheckResult& r = add("stability.linearization", "standard closed loop linearized at (q*, 0)");
+    const matrix p = column(model_.p);
+    const matrix u = d.u_es.add(d.u_di);
+    const matrix q_dot = model_.M_inv.mul(p);
+    const matrix p_dot = d.grad_q_H.mul_scalar(-1).add(model_.G.mul(u));
+    Symbols state = model_.q;
+    state.insert(state.end(), model_.p.begin(), model_.p.end());
+    matrix f(2 * model_.n, 1);
+    for (std::size_t i = 0; i < model_.n; ++i) {
+      f(i, 0) = q_dot(i, 0);
+      f(model_.n + i, 0) = p_dot(i, 0);
+    }
+    const Eigen::MatrixXd A = to_eigen(jacobian(f, state), equilibrium());
+    const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+    r.figure = "eigenvalues " + fmt_eigenvalues(ev);
+    r.method = "Jacobian of the nominal closed loop, nominal parameters, default gains";
+    double max_real = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < ev.size(); ++i) max_real = std::max(max_real, ev[i].real());
+    if (!(max_real < 0)) {
+      r.status = CheckStatus::Fail;
+      r.details.push_back(fmt::format("largest real part {:.6g} >= 0: not exponentially stable "
+                                      "(LaSalle may still give asymptotic stability)", max_real));
+    } else {
+      r.details.push_back(fmt::format("slowest mode: real part {:.6g}", max_real));
+    }
+  }
+
+  void audit_adaptive(const ControlDesign& d) {
+    if (model_.k == 0) {
+      CheckResult& r = add("adaptive.none", "no uncertainty declared");
+      r.status = CheckStatus::Info;
+      r.figure = "standard IDA-PBC only";
+      return;
+    }
+    CheckResult& split = add("adaptive.split", "matched / unmatched parts of Phi^T beta");
+    split.status = CheckStatus::Info;
+    split.figure = "unmatched (I - Pi_G) Phi^T beta = " + str(d.unmatched_part);
+    split.method = "Pi_G = G (G^T G)^-1 G^T";
+    split.details.push_back("matched Pi_G Phi^T beta = " + str(d.matched_part));
+
+    CheckResult& acc = add("adaptive.acceleration", "controller needs accelerations");
+    acc.status = CheckStatus::Info;
+    if (d.needs_acceleration) {
+      acc.figure = "yes: u* and/or beta_hat_dot depend on q_ddot (algebraic loop; on hardware "
+                   "q_ddot is an estimate)";
+      const matrix loop = d.plant_mass.sub(model_.G.mul(d.U1));
+      acc.details.push_back("loop matrix M + A(beta) - G U1 = " +
+                            str(map_entries(loop, [](const ex& e) { return simplify_radicals(e); })));
+    } else {
+      acc.figure = "no";
+    }
+
+    for (AdaptiveLaw law : {AdaptiveLaw::Paper, AdaptiveLaw::Matched}) {
+      const bool chosen = law == spec_.law;
+      const std::string name = law == AdaptiveLaw::Paper ? "paper" : "matched";
+      CheckResult& r = add("adaptive.remainder." + name,
+                           fmt::format("d/dt H_d* for law \"{}\"{}", name, chosen ? " (chosen)" : ""));
+      const ex predicted = subs(column({d.law(law).remainder}), model_.q_dot_from_p)(0, 0);
+      const ex derived = derived_remainder(model_, d, law);
+      const ZeroVerdict agree = tester_.test(derived - predicted);
+      const ZeroVerdict vanishes = tester_.test(predicted);
+      r.method = "chain rule on H_d* vs DESIGN.md formula, " + describe(agree);
+      if (!agree.is_zero) {
+        r.status = CheckStatus::Fail;
+        r.figure = "derivation disagrees with the DESIGN.md remainder";
+        r.details.push_back("derived - predicted = " + str(agree.simplified));
+        continue;
+      }
+      r.status = chosen ? CheckStatus::Pass : CheckStatus::Info;
+      r.figure = vanishes.is_zero
+                     ? "= -y_d^T Kv y_d exactly (remainder vanishes)"
+                     : "= -y_d^T Kv y_d + " + str(d.law(law).remainder) + "  (not sign-definite)";
+    }
+  }
+
+  void show(const ControlDesign& d) {
+    auto put = [&](const std::string& name, const matrix& a) {
+      for (unsigned i = 0; i < a.rows(); ++i)
+        for (unsigned j = 0; j < a.cols(); ++j)
+          report_.shown.push_back({a.rows() * a.cols() == 1 ? name
+                                   : a.cols() == 1 ? fmt::format("{}[{}]", name, i + 1)
+                                                   : fmt::format("{}[{},{}]", name, i + 1, j + 1),
+                                   a(i, j)});
+    };
+    for (std::size_t i = 0; i < model_.n; ++i)
+      for (std::size_t j = i + 1; j < model_.n; ++j)
+        report_.shown.push_back({fmt::format("J2[{},{}]", i + 1, j + 1), model_.J2(i, j)});
+    put("u_es", d.u_es);
+    put("u_di", d.u_di);
+    if (model_.k > 0) {
+      put("u_di_star", d.u_di_star);
+      const auto& law = d.law(spec_.law);
+      put("beta_hat_dot", law.beta_hat_dot);
+      report_.shown.push_back({"dHd_star_dt + y_d^T Kv y_d", law.remainder});
+    }
+  }
+
+  const Spec& spec_;
+  CheckOptions options_;
+  SymbolicModel model_;
+  ZeroTester tester_;
+  CheckReport report_;
+};
+
+}  // namespace
+
+bool CheckReport::passed() const {
+  for (const CheckResult& r : results)
+    if (r.status == CheckStatus::Fail) return false;
+  return true;
+}
+
+Verification verify(const Spec& spec, const CheckOptions& options) {
+  return Checker(spec, options).run();
+}
+
+}  // namespace idapbc

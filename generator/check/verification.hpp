@@ -1,0 +1,56 @@
+// `idapbc check`: every verification of DESIGN.md section 1 run on one spec,
+// collected as one line per check (PASS / FAIL / INFO, the figure, the method).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/control_laws.hpp"
+#include "model/matching.hpp"
+
+namespace idapbc {
+
+enum class CheckStatus { Pass, Fail, Info };
+
+struct CheckResult {
+  std::string id;      ///< stable machine name, e.g. "pde.kinetic"
+  std::string title;   ///< e.g. "kinetic matching PDE"
+  CheckStatus status = CheckStatus::Info;
+  std::string figure;  ///< the number or object that decided, e.g. "min eigenvalue 0.25"
+  std::string method;  ///< how it was decided, e.g. "symbolic"
+  std::vector<std::string> details;  ///< further lines (residuals, counterexamples, eigenvalues)
+};
+
+/// A derived expression for --show / --latex.
+struct ShownExpression {
+  std::string name;
+  GiNaC::ex value;
+};
+
+struct CheckReport {
+  std::string system, title, spec_path;
+  std::vector<CheckResult> results;
+  std::vector<ShownExpression> shown;
+  double seconds = 0;
+  bool passed() const;
+};
+
+struct CheckOptions {
+  ZeroOptions zero;        ///< numeric certificate settings
+  int positivity_samples = 200;  ///< points of the domain where M_d > 0 is checked
+};
+
+/// The model, the derived design and the report. `design` is only meaningful
+/// when `report.passed()` (or at least J2 was found).
+struct Verification {
+  SymbolicModel model;
+  ControlDesign design;
+  CheckReport report;
+  bool design_derived = false;
+};
+
+/// Runs every check on the spec (DESIGN.md section 1 and issue #2's list).
+Verification verify(const Spec& spec, const CheckOptions& options = {});
+
+}  // namespace idapbc

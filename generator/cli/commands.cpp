@@ -1,0 +1,97 @@
+#include "cli/commands.hpp"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "check/report_format.hpp"
+#include "codegen/generate.hpp"
+#include "emit/atomic_files.hpp"
+#include "emit/unified_diff.hpp"
+#include "spec/spec_loader.hpp"
+
+namespace idapbc::cli {
+
+namespace {
+
+Target parse_target(const std::string& t) {
+  if (t == "cpp") return Target::Cpp;
+  if (t == "c") return Target::C;
+  throw InputError({}, "--target must be 'cpp' or 'c', got '" + t + "'");
+}
+
+std::string default_dir(const Spec& spec, Target target) {
+  const std::string base = "generated/" + spec.name;
+  return target == Target::C ? base + "/c" : base;
+}
+
+struct Generation {
+  std::string dir;
+  std::vector<GeneratedFile> files;
+};
+
+/// Loads, verifies and renders; the check report goes to stderr on failure.
+Generation render_all(const GenerateArgs& args) {
+  const Spec spec = load_spec(args.spec);
+  const Verification v = verify(spec);
+  if (!v.report.passed()) std::cerr << format_report_text(v.report);
+  const Target target = parse_target(args.target);
+  Generation g;
+  g.files = generate_files(spec, v, {target, !args.no_cse});
+  g.dir = args.out_dir.empty() ? default_dir(spec, target) : args.out_dir;
+  return g;
+}
+
+std::string read_file_or_empty(const std::filesystem::path& path, bool& exists) {
+  std::ifstream in(path, std::ios::binary);
+  exists = static_cast<bool>(in);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+int check(const CheckArgs& args) {
+  const Spec spec = load_spec(args.spec);
+  const Verification v = verify(spec);
+  if (args.json) {
+    std::cout << format_report_json(v.report);
+  } else {
+    std::cout << format_report_text(v.report);
+    if (args.show || args.latex) std::cout << "\n" << format_shown(v.report, args.latex);
+  }
+  return v.report.passed() ? 0 : 1;
+}
+
+int generate(const GenerateArgs& args) {
+  const Generation g = render_all(args);
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const GeneratedFile& f : g.files) files.emplace_back(f.name, f.text);
+  write_files_atomically(g.dir, files);
+  for (const GeneratedFile& f : g.files)
+    std::cout << (std::filesystem::path(g.dir) / f.name).string() << "\n";
+  return 0;
+}
+
+int diff(const GenerateArgs& args) {
+  const Generation g = render_all(args);
+  bool same = true;
+  for (const GeneratedFile& f : g.files) {
+    const std::filesystem::path path = std::filesystem::path(g.dir) / f.name;
+    bool exists = false;
+    const std::string old_text = read_file_or_empty(path, exists);
+    const std::string d = unified_diff(exists ? path.string() : "/dev/null", old_text,
+                                       path.string() + " (generated)", f.text);
+    if (!d.empty()) {
+      same = false;
+      std::cout << d;
+    }
+  }
+  return same ? 0 : 1;
+}
+
+}  // namespace idapbc::cli

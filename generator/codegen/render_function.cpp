@@ -1,0 +1,170 @@
+#include "codegen/render_function.hpp"
+
+#include <fmt/format.h>
+
+namespace idapbc {
+
+using GiNaC::ex;
+
+namespace {
+
+struct ArgInfo {
+  const char* name;
+  bool is_beta;  ///< size k rather than n
+};
+
+ArgInfo info(Arg a) {
+  switch (a) {
+    case Arg::Q: return {"q", false};
+    case Arg::QDot: return {"q_dot", false};
+    case Arg::QDdot: return {"q_ddot", false};
+    case Arg::P: return {"p", false};
+    case Arg::BetaHat: return {"beta_hat", true};
+    case Arg::Beta: return {"beta", true};
+  }
+  return {"?", false};
+}
+
+const Symbols& symbols_of(Arg a, const SymbolicModel& s) {
+  switch (a) {
+    case Arg::Q: return s.q;
+    case Arg::QDot: return s.q_dot;
+    case Arg::QDdot: return s.q_ddot;
+    case Arg::P: return s.p;
+    case Arg::BetaHat: return s.beta_hat;
+    case Arg::Beta: return s.beta;
+  }
+  return s.q;
+}
+
+std::string cpp_type(const std::string& shape) {
+  if (shape == "scalar") return "double";
+  if (shape == "n") return "VecN";
+  if (shape == "m") return "VecM";
+  if (shape == "k") return "VecK";
+  if (shape == "nn") return "MatNN";
+  if (shape == "nm") return "MatNM";
+  if (shape == "mn") return "MatMN";
+  if (shape == "kn") return "MatKN";
+  throw std::logic_error("unknown output shape " + shape);
+}
+
+bool is_vector_shape(const std::string& shape) {
+  return shape == "n" || shape == "m" || shape == "k";
+}
+
+bool uses(const FunctionSpec& f, const Symbols& syms) {
+  for (const FunctionOutput& o : f.outputs)
+    if (depends_on(o.value, syms)) return true;
+  return false;
+}
+
+/// The lvalue of entry (i, j) of output `o`, named `base`.
+std::string entry(const FunctionOutput& o, const std::string& base, unsigned i, unsigned j,
+                  Target target) {
+  if (o.shape == "scalar") return target == Target::C ? "*" + base : base;
+  if (is_vector_shape(o.shape)) return fmt::format("{}[{}]", base, i);
+  if (target == Target::C) return fmt::format("{}[{}]", base, i + j * o.value.rows());
+  return fmt::format("{}({}, {})", base, i, j);
+}
+
+}  // namespace
+
+NameTable name_table(const SymbolicModel& s, Target target) {
+  NameTable names;
+  auto vec = [&](const Symbols& syms, const char* base) {
+    for (std::size_t i = 0; i < syms.size(); ++i) names[syms[i]] = fmt::format("{}[{}]", base, i);
+  };
+  vec(s.q, "q");
+  vec(s.q_dot, "q_dot");
+  vec(s.q_ddot, "q_ddot");
+  vec(s.p, "p");
+  vec(s.beta_hat, "beta_hat");
+  vec(s.beta, "beta");
+  const char* member = target == Target::C ? "prm->" : "prm.";
+  for (const Constant& c : s.spec->parameters) names[c.symbol] = member + c.name;
+  for (const Constant& c : s.spec->gains) names[c.symbol] = member + c.name;
+  for (std::size_t i = 0; i < s.gamma.size(); ++i)
+    names[s.gamma[i]] = fmt::format("{}gamma[{}]", member, i);
+  return names;
+}
+
+RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
+                                 const std::string& system, Target target, bool cse) {
+  RenderedFunction r;
+  r.name = f.name;
+  r.cname = system + "_" + (f.plant && f.name == "dynamics" ? "plant_dynamics" : f.name);
+  r.brief = f.brief;
+  r.equation = f.equation;
+
+  // Signature: the declared inputs, then the parameters (and, in C, the outputs).
+  std::vector<std::string> params, unused;
+  for (Arg a : f.args) {
+    const ArgInfo ai = info(a);
+    const bool used = uses(f, symbols_of(a, s));
+    if (!used) unused.push_back(ai.name);
+    if (target == Target::Cpp)
+      params.push_back(fmt::format("{}const {}& {}", used ? "" : "[[maybe_unused]] ",
+                                   ai.is_beta ? "VecK" : "VecN", ai.name));
+    else
+      params.push_back(fmt::format("const double* {}", ai.name));
+  }
+  Symbols constants = s.parameters;
+  constants.insert(constants.end(), s.gains.begin(), s.gains.end());
+  constants.insert(constants.end(), s.gamma.begin(), s.gamma.end());
+  const bool prm_used = uses(f, constants);
+  if (target == Target::Cpp) {
+    params.push_back(fmt::format("{}const Params& prm", prm_used ? "" : "[[maybe_unused]] "));
+  } else {
+    params.push_back(fmt::format("const {}_params* prm", system));
+    if (!prm_used) unused.push_back("prm");
+  }
+  const bool single = f.outputs.size() == 1;
+  const bool returns_scalar = single && f.outputs[0].shape == "scalar";
+  if (target == Target::C && !returns_scalar)
+    for (const FunctionOutput& o : f.outputs) params.push_back("double* " + o.name);
+  r.signature = fmt::format("{}", fmt::join(params, ", "));
+
+  if (target == Target::Cpp)
+    r.return_type = single ? cpp_type(f.outputs[0].shape) : f.result_type;
+  else
+    r.return_type = returns_scalar ? "double" : "void";
+
+  // Body: temps shared by all outputs, then every entry of every output.
+  std::vector<ex> values;
+  for (const FunctionOutput& o : f.outputs)
+    for (unsigned i = 0; i < o.value.rows(); ++i)
+      for (unsigned j = 0; j < o.value.cols(); ++j) values.push_back(o.value(i, j));
+  const StraightLine code =
+      straight_line(values, target == Target::Cpp ? Language::Cpp : Language::C,
+                    name_table(s, target), CseOptions{cse, "t"});
+
+  if (target == Target::C)
+    for (const std::string& u : unused) r.statements.push_back(fmt::format("(void){};", u));
+  for (const auto& [name, value] : code.temps)
+    r.statements.push_back(fmt::format("const double {} = {};", name, value));
+  if (returns_scalar) {
+    r.statements.push_back(fmt::format("return {};", code.outputs[0]));
+    return r;
+  }
+  if (target == Target::Cpp) r.statements.push_back(fmt::format("{} out;", r.return_type));
+  std::size_t next = 0;
+  for (const FunctionOutput& o : f.outputs) {
+    const std::string base =
+        target == Target::C ? o.name : (single ? std::string("out") : "out." + o.name);
+    for (unsigned i = 0; i < o.value.rows(); ++i)
+      for (unsigned j = 0; j < o.value.cols(); ++j)
+        r.statements.push_back(
+            fmt::format("{} = {};", entry(o, base, i, j, target), code.outputs[next++]));
+  }
+  if (target == Target::Cpp) r.statements.push_back("return out;");
+  return r;
+}
+
+RenderedStruct render_struct(const FunctionSpec& f) {
+  RenderedStruct st{f.result_type, f.name, {}};
+  for (const FunctionOutput& o : f.outputs) st.fields.push_back({cpp_type(o.shape), o.name});
+  return st;
+}
+
+}  // namespace idapbc

@@ -1,0 +1,36 @@
+// A FunctionSpec as the pieces a template needs in one target language:
+// signature, return type and the straight-line statements of the body.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "codegen/function_table.hpp"
+#include "codegen/generate.hpp"
+#include "emit/straight_line.hpp"
+
+namespace idapbc {
+
+struct RenderedFunction {
+  std::string name;         ///< C++ name, e.g. "u_es"
+  std::string cname;        ///< C name, e.g. "ball_and_beam_u_es"
+  std::string brief, equation;
+  std::string return_type;
+  std::string signature;    ///< parameter list without parentheses
+  std::vector<std::string> statements;
+};
+
+/// A result struct (C++ only) for a function with several outputs.
+struct RenderedStruct {
+  std::string type, function;
+  std::vector<std::pair<std::string, std::string>> fields;  ///< (type, name)
+};
+
+/// Symbol -> code text for one target (q1 -> "q[0]", L -> "prm.L" / "prm->L").
+NameTable name_table(const SymbolicModel& model, Target target);
+
+RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& model,
+                                 const std::string& system, Target target, bool cse);
+RenderedStruct render_struct(const FunctionSpec& f);
+
+}  // namespace idapbc

@@ -1,0 +1,372 @@
+#include "emit/code_printer.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <sstream>
+
+#include "emit/codegen_error.hpp"
+#include "emit/exact_constant.hpp"
+#include "emit/number_literal.hpp"
+
+namespace idapbc::detail {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::is_exactly_a;
+using GiNaC::numeric;
+
+// printed_power(b, n) is b^n for a sum b and an integer n >= 1 exactly as
+// written: GiNaC would turn pow(b - a, 3) back into -(a - b)^3 if it prefers
+// a - b, so the canonical sign of b (CodePrinter::canonical_sum) cannot be
+// kept in a power node. Only split_product() creates it.
+DECLARE_FUNCTION_2P(idapbc_printed_power)
+REGISTER_FUNCTION(idapbc_printed_power, dummy())
+
+bool is_printed_power(const ex& e) {
+  return is_a<GiNaC::function>(e) &&
+         ex_to<GiNaC::function>(e).get_serial() == idapbc_printed_power_SERIAL::serial;
+}
+
+std::string describe(const ex& e) {
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+
+const char* language_name(Language language) { return language == Language::Cpp ? "C++" : "C"; }
+
+/// The GiNaC functions that have a counterpart in <cmath> / <math.h>.
+struct MathFunction {
+  const char* ginac;
+  const char* cpp;  ///< without the std:: prefix
+  const char* c;
+};
+constexpr MathFunction kMathFunctions[] = {
+    {"sin", "sin", "sin"},       {"cos", "cos", "cos"},       {"tan", "tan", "tan"},
+    {"exp", "exp", "exp"},       {"log", "log", "log"},       {"asin", "asin", "asin"},
+    {"acos", "acos", "acos"},    {"atan", "atan", "atan"},    {"atan2", "atan2", "atan2"},
+    {"sinh", "sinh", "sinh"},    {"cosh", "cosh", "cosh"},    {"tanh", "tanh", "tanh"},
+    {"asinh", "asinh", "asinh"}, {"acosh", "acosh", "acosh"}, {"atanh", "atanh", "atanh"},
+    {"abs", "abs", "fabs"},
+};
+
+const MathFunction* find_math_function(const std::string& ginac_name) {
+  for (const MathFunction& f : kMathFunctions)
+    if (ginac_name == f.ginac) return &f;
+  return nullptr;
+}
+
+/// How the printer writes a numeric exponent.
+struct Exponent {
+  enum class Kind { Integer, HalfInteger, CubeRoot, Other };
+  Kind kind = Kind::Other;
+  long value = 0;  ///< Integer: the exponent; HalfInteger: twice the exponent (odd)
+};
+
+Exponent classify_exponent(const numeric& x) {
+  constexpr long kLimit = 1L << 30;  // larger exponents print as pow(x, literal)
+  using Kind = Exponent::Kind;
+  if (!x.is_real()) return {};
+  if (x.is_rational()) {
+    if (x == numeric(1, 3)) return {Kind::CubeRoot, 0};
+    const numeric twice = 2 * x;
+    if (!twice.is_integer() || abs(twice) > kLimit) return {};
+    const long t = twice.to_long();
+    if (t % 2 == 0) return {Kind::Integer, t / 2};
+    return {Kind::HalfInteger, t};
+  }
+  // A float exponent such as 2.0 written in a spec is still an integer power.
+  const double twice = 2 * x.to_double();
+  if (twice != std::floor(twice) || std::fabs(twice) > kLimit) return {};
+  const long t = static_cast<long>(twice);
+  if (t % 2 == 0) return {Kind::Integer, t / 2};
+  return {Kind::HalfInteger, t};
+}
+
+bool is_identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+/// True for `name`, `a.b`, `a->b`, `a[0]`, `a(0)` and chains of those: text
+/// that cannot change how the code around it parses.
+bool is_primary_expression(const std::string& s) {
+  size_t i = 0;
+  const auto identifier = [&] {
+    if (i >= s.size() || !is_identifier_start(s[i])) return false;
+    while (i < s.size() && is_identifier_char(s[i])) ++i;
+    return true;
+  };
+  const auto index = [&](char close) {
+    const size_t first = ++i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    if (i == first || i >= s.size() || s[i] != close) return false;
+    ++i;
+    return true;
+  };
+  if (!identifier()) return false;
+  while (i < s.size()) {
+    bool ok = false;
+    if (s[i] == '.') {
+      ++i;
+      ok = identifier();
+    } else if (s.compare(i, 2, "->") == 0) {
+      i += 2;
+      ok = identifier();
+    } else if (s[i] == '[') {
+      ok = index(']');
+    } else if (s[i] == '(') {
+      ok = index(')');
+    }
+    if (!ok) return false;
+  }
+  return true;
+}
+
+/// `code`, parenthesized when it binds more loosely than `required`.
+std::string wrap(const Code& code, Binding required) {
+  return code.binding < required ? "(" + code.text + ")" : code.text;
+}
+
+Code literal(double value) {
+  return {format_double(value), std::signbit(value) ? Binding::Negation : Binding::Atom};
+}
+
+ex product_of(const GiNaC::exvector& factors) {
+  if (factors.size() == 1) return factors.front();
+  return GiNaC::mul(factors);
+}
+
+}  // namespace
+
+CodePrinter::CodePrinter(Language language, const NameTable& names)
+    : language_(language), names_(names) {}
+
+ProductParts CodePrinter::split_product(const ex& e) {
+  ProductParts parts;
+  const GiNaC::exvector factors =
+      is_exactly_a<GiNaC::mul>(e) ? GiNaC::exvector(e.begin(), e.end()) : GiNaC::exvector{e};
+  for (const ex& factor : factors) {
+    if (is_exact_constant(factor)) {
+      parts.constant *= factor;
+      continue;
+    }
+    const bool is_power = is_exactly_a<GiNaC::power>(factor) && is_exactly_a<numeric>(factor.op(1));
+    const ex& base = is_power ? factor.op(0) : factor;
+    const numeric exponent = is_power ? ex_to<numeric>(factor.op(1)) : numeric(1);
+    const Exponent kind = classify_exponent(exponent);
+    if (is_exactly_a<GiNaC::add>(base) && kind.kind == Exponent::Kind::Integer && kind.value != 0) {
+      bool flipped = false;
+      const ex canonical = canonical_sum(base, flipped);
+      if (flipped && kind.value % 2 != 0) parts.constant *= -1;
+      const long n = std::abs(kind.value);
+      const ex printed = n == 1 ? canonical : ex(idapbc_printed_power(canonical, n));
+      (kind.value < 0 ? parts.denominator : parts.numerator).push_back(printed);
+    } else if (exponent.is_real() && exponent.is_negative()) {
+      parts.denominator.push_back(GiNaC::pow(base, -exponent));
+    } else {
+      parts.numerator.push_back(factor);
+    }
+  }
+  return parts;
+}
+
+bool CodePrinter::is_negative_term(const ex& e) {
+  if (is_exactly_a<numeric>(e)) return ex_to<numeric>(e).is_negative();
+  if (!is_exactly_a<GiNaC::mul>(e) && !is_exactly_a<GiNaC::power>(e)) return false;
+  return std::signbit(fold_constant(split_product(e).constant));
+}
+
+ex CodePrinter::canonical_sum(const ex& sum, bool& flipped) {
+  const std::string* least_key = nullptr;
+  flipped = false;
+  for (const ex& term : sum) {
+    if (is_exact_constant(term)) continue;
+    const bool negative = is_negative_term(term);
+    const std::string& key = order_key(negative ? -term : term);
+    if (least_key == nullptr || key < *least_key) {
+      least_key = &key;
+      flipped = negative;
+    }
+  }
+  return flipped ? -sum : sum;
+}
+
+Code CodePrinter::render(const ex& e) {
+  if (is_a<GiNaC::symbol>(e)) return render_symbol(e);
+  if (is_exact_constant(e)) return literal(fold_constant(e));
+  if (is_exactly_a<GiNaC::add>(e)) return render_sum(e);
+  if (is_exactly_a<GiNaC::mul>(e)) return render_product(e);
+  if (is_exactly_a<GiNaC::power>(e)) {
+    // 1/x^n prints as a fraction, and (b - a)^n as (a - b)^n with a sign.
+    const ProductParts parts = split_product(e);
+    const bool as_is = parts.numerator.size() == 1 && parts.numerator.front().is_equal(e);
+    return as_is ? render_power(e) : render_product(e);
+  }
+  if (is_printed_power(e)) return integer_power(e.op(0), ex_to<numeric>(e.op(1)).to_long());
+  if (is_a<GiNaC::fderivative>(e))
+    throw CodegenError("cannot print " + describe(e) +
+                       ": derivatives of functions have no code; compute them before code generation");
+  if (is_a<GiNaC::function>(e)) return render_call(e);
+  throw CodegenError("cannot print " + describe(e) + ": a " + GiNaC::ex_to<GiNaC::basic>(e).class_name() +
+                     " is not an expression the code printer supports");
+}
+
+Code CodePrinter::render_symbol(const ex& e) const {
+  const auto found = names_.find(e);
+  if (found == names_.end())
+    throw CodegenError("cannot print symbol '" + describe(e) + "': it has no entry in the name table");
+  if (!is_primary_expression(found->second))
+    throw CodegenError("cannot print symbol '" + describe(e) + "': its name table entry \"" +
+                       found->second + "\" is not a variable, member or indexed element");
+  return {found->second, Binding::Atom};
+}
+
+Code CodePrinter::render_sum(const ex& e) {
+  struct Term {
+    ex magnitude;
+    bool negative;
+    const std::string* key;
+  };
+  std::vector<Term> terms;
+  ex constant = 0;
+  for (const ex& term : e) {
+    if (is_exact_constant(term)) {
+      constant += term;
+      continue;
+    }
+    const bool negative = is_negative_term(term);
+    const ex magnitude = negative ? -term : term;
+    terms.push_back({magnitude, negative, &order_key(magnitude)});
+  }
+  // Positive terms first: a sum starts with a minus sign only when it has no
+  // positive term. The exact constant comes last, as one literal.
+  std::stable_sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
+    if (a.negative != b.negative) return b.negative;
+    return *a.key < *b.key;
+  });
+  Code sum{"", Binding::Sum};
+  for (const Term& term : terms) {
+    const Code code = operand(term.magnitude);
+    if (!sum.text.empty()) {
+      sum.text += (term.negative ? " - " : " + ") + wrap(code, Binding::Product);
+    } else if (term.negative) {
+      sum.text = "-" + wrap(code, Binding::Product);
+    } else {
+      sum.text = wrap(code, Binding::Negation);
+    }
+  }
+  const double value = constant.is_zero() ? 0.0 : fold_constant(constant);
+  if (value != 0) {
+    sum.text += (std::signbit(value) ? " - " : " + ") + format_double(std::fabs(value));
+  } else if (terms.size() == 1) {
+    // The constant was mathematically zero (GiNaC did not see it): one term remains.
+    sum.binding = terms.front().negative ? Binding::Negation : Binding::Product;
+  }
+  return sum;
+}
+
+Code CodePrinter::render_product(const ex& e) {
+  const ProductParts parts = split_product(e);
+  const double constant = fold_constant(parts.constant);
+  if (std::signbit(constant)) {
+    // -x prints as the negation of x, so that x and -x share code.
+    return {"-" + wrap(operand(-e), Binding::Product), Binding::Negation};
+  }
+  if (constant == 1 && parts.denominator.empty()) {
+    if (parts.numerator.size() == 1 && parts.numerator.front().is_equal(e))
+      throw CodegenError("internal error: the product " + describe(e) + " does not split");
+    return join_factors(parts.numerator);
+  }
+
+  std::string text;
+  if (parts.numerator.empty()) {
+    text = format_double(constant);
+  } else {
+    if (constant != 1) text = format_double(constant) + "*";
+    text += wrap(operand(product_of(parts.numerator)), Binding::Product);
+  }
+  if (!parts.denominator.empty())
+    text += "/" + wrap(operand(product_of(parts.denominator)), Binding::Atom);
+  return {text, Binding::Product};
+}
+
+Code CodePrinter::join_factors(const GiNaC::exvector& factors) {
+  const GiNaC::exvector ordered = in_canonical_order(factors);
+  if (ordered.size() == 1) return operand(ordered.front());
+  std::string text;
+  for (const ex& factor : ordered) {
+    if (!text.empty()) text += "*";
+    text += wrap(operand(factor), Binding::Product);
+  }
+  return {text, Binding::Product};
+}
+
+Code CodePrinter::render_power(const ex& e) {
+  const ex& base = e.op(0);
+  const ex& exponent = e.op(1);
+  if (!is_exactly_a<numeric>(exponent)) return call("pow", {operand(base), operand(exponent)});
+
+  using Kind = Exponent::Kind;
+  const Exponent kind = classify_exponent(ex_to<numeric>(exponent));
+  if (kind.kind == Kind::Integer && kind.value >= 1) return integer_power(base, kind.value);
+  if (kind.kind == Kind::HalfInteger && kind.value == 1) return call("sqrt", {operand(base)});
+  if (kind.kind == Kind::HalfInteger && kind.value > 1) {
+    // x^(k+1/2) = x^k*sqrt(x): shares sqrt(x) with the other powers of x.
+    const Code whole = operand(GiNaC::pow(base, (kind.value - 1) / 2));
+    const Code root = operand(GiNaC::pow(base, numeric(1, 2)));
+    return {wrap(whole, Binding::Product) + "*" + wrap(root, Binding::Product), Binding::Product};
+  }
+  if (kind.kind == Kind::CubeRoot) return call("cbrt", {operand(base)});
+  return call("pow", {operand(base), operand(exponent)});
+}
+
+Code CodePrinter::integer_power(const ex& base, long n) {
+  if (n == 1) return operand(base);
+  if (n <= 4) {
+    // Small powers as repeated multiplication: as accurate as pow(), and faster.
+    const std::string factor = wrap(operand(base), Binding::Atom);
+    std::string text = factor;
+    for (long i = 1; i < n; ++i) text += "*" + factor;
+    return {text, Binding::Product};
+  }
+  return call("pow", {operand(base), Code{std::to_string(n), Binding::Atom}});
+}
+
+Code CodePrinter::render_call(const ex& e) {
+  const std::string name = ex_to<GiNaC::function>(e).get_name();
+  const MathFunction* f = find_math_function(name);
+  if (f == nullptr)
+    throw CodegenError("cannot print " + describe(e) + ": the function '" + name + "' has no " +
+                       language_name(language_) + " counterpart");
+  std::vector<Code> arguments;
+  for (const ex& argument : e) arguments.push_back(operand(argument));
+  return call(language_ == Language::Cpp ? f->cpp : f->c, arguments);
+}
+
+Code CodePrinter::call(const std::string& math_function, const std::vector<Code>& arguments) const {
+  std::string text = (language_ == Language::Cpp ? "std::" : "") + math_function + "(";
+  for (size_t i = 0; i < arguments.size(); ++i) text += (i ? ", " : "") + arguments[i].text;
+  return {text + ")", Binding::Atom};
+}
+
+GiNaC::exvector CodePrinter::in_canonical_order(const GiNaC::exvector& operands) {
+  std::vector<std::pair<const std::string*, ex>> keyed;
+  for (const ex& operand : operands) keyed.emplace_back(&order_key(operand), operand);
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return *a.first < *b.first; });
+  GiNaC::exvector ordered;
+  for (const auto& entry : keyed) ordered.push_back(entry.second);
+  return ordered;
+}
+
+const Code& PlainPrinter::code(const ex& e) {
+  const auto found = memo_.find(e);
+  if (found != memo_.end()) return found->second;
+  Code printed = render(e);
+  return memo_.emplace(e, std::move(printed)).first->second;
+}
+
+}  // namespace idapbc::detail

@@ -1,0 +1,113 @@
+// The recursive printer behind print_expression() and straight_line().
+//
+// Internal to the emit stage. A node is printed from the code of its
+// operands; every operand goes through the virtual operand() hook, which is
+// how the CSE counts uses of sub-expressions (UseCounter) and later replaces
+// shared ones by temporaries (TempPrinter) without a second copy of the
+// printing rules. The operands the hook sees are exactly the pieces that
+// appear in the printed code:
+//   sum        terms, each by magnitude (a - b prints b, not -b)
+//   negation   the negated node (-a*b prints a*b)
+//   product    c*N/D: numerator product N and denominator product D as whole
+//              nodes, D with positive exponents (a/(x*x) shares x^2)
+//   N or D     their factors
+//   x^(k+1/2)  x^k and x^(1/2) (x*std::sqrt(x) shares sqrt(x))
+//   x^n        x; function call: its arguments
+// Operands of sums and products are ordered by their plain text, never by
+// GiNaC's internal order (which depends on hash values that change from one
+// run to the next), so the same expression prints the same text every time.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "emit/language.hpp"
+
+namespace idapbc::detail {
+
+/// How tightly a piece of code binds, loosest first. An operand is
+/// parenthesized when it binds more loosely than its place requires.
+enum class Binding { Sum, Negation, Product, Atom };
+
+/// A printed (sub-)expression.
+struct Code {
+  std::string text;
+  Binding binding = Binding::Atom;
+};
+
+/// A product split as printed: `constant * numerator / denominator`.
+struct ProductParts {
+  GiNaC::ex constant = 1;          ///< exact constant factors, times -1 per flipped sum
+  GiNaC::exvector numerator;       ///< non-constant factors with non-negative exponent
+  GiNaC::exvector denominator;     ///< factors x^-e as x^e
+};
+
+class CodePrinter {
+ public:
+  CodePrinter(Language language, const NameTable& names);
+  virtual ~CodePrinter() = default;
+  CodePrinter(const CodePrinter&) = delete;
+  CodePrinter& operator=(const CodePrinter&) = delete;
+
+  /// Code for the node `e` itself; its operands go through operand().
+  Code render(const GiNaC::ex& e);
+
+ protected:
+  /// Splits a product (or a single power) as printed. A sum factor, alone or
+  /// under an integer power, is given its canonical sign (see canonical_sum)
+  /// and the constant absorbs the -1s: GiNaC keeps either (a - b)*c or
+  /// -(b - a)*c depending on hash values that change from run to run.
+  ProductParts split_product(const GiNaC::ex& e);
+  /// True when `e` prints as a negation: a negative number, or a product
+  /// whose constant (after split_product) is negative.
+  bool is_negative_term(const GiNaC::ex& e);
+  /// `sum` or `-sum`, whichever has a positive term of least order key among
+  /// its non-constant terms; `flipped` tells which.
+  GiNaC::ex canonical_sum(const GiNaC::ex& sum, bool& flipped);
+
+  /// Code for an operand of the node being rendered.
+  virtual Code operand(const GiNaC::ex& e) = 0;
+  /// The text that orders `e` among the operands of a sum or product: its
+  /// plain code, without temporaries.
+  virtual const std::string& order_key(const GiNaC::ex& e) = 0;
+
+  Language language() const { return language_; }
+
+ private:
+  Code render_symbol(const GiNaC::ex& e) const;
+  Code render_sum(const GiNaC::ex& e);
+  Code render_product(const GiNaC::ex& e);
+  Code render_power(const GiNaC::ex& e);
+  /// base^n for an integer n >= 1.
+  Code integer_power(const GiNaC::ex& base, long n);
+  Code render_call(const GiNaC::ex& e);
+  /// `name(arguments...)`, with std:: in C++ for the math library.
+  Code call(const std::string& math_function, const std::vector<Code>& arguments) const;
+  /// Operands joined by '*' (each printed via operand(), in canonical order).
+  Code join_factors(const GiNaC::exvector& factors);
+  GiNaC::exvector in_canonical_order(const GiNaC::exvector& operands);
+
+  Language language_;
+  const NameTable& names_;
+};
+
+/// Prints without temporaries; remembers the code of every node it printed,
+/// so a DAG costs time proportional to the size of its text.
+class PlainPrinter final : public CodePrinter {
+ public:
+  using CodePrinter::CodePrinter;
+  /// The plain code of `e` (memoized).
+  const Code& code(const GiNaC::ex& e);
+  const std::string& order_key(const GiNaC::ex& e) override { return code(e).text; }
+
+ protected:
+  Code operand(const GiNaC::ex& e) override { return code(e); }
+
+ private:
+  std::map<GiNaC::ex, Code, GiNaC::ex_is_less> memo_;
+};
+
+}  // namespace idapbc::detail

@@ -1,0 +1,22 @@
+// What the expression printer targets and how it names the symbols it reads.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+
+namespace idapbc {
+
+/// Target language of printed code: C++17 (std::sin, ...) or C99 (sin, ...).
+enum class Language { Cpp, C };
+
+/// Maps each GiNaC symbol that may appear to the code text that reads it,
+/// e.g. q1 -> "q[0]", L -> "prm.L" (C++) or "prm[0]" (C). Built by the caller.
+/// Each text must be a primary expression: an identifier followed by any
+/// number of `.member`, `->member`, `[index]` or `(index)` accessors, with
+/// integer indices (the printer checks this, so a text can never change how
+/// the surrounding code parses).
+using NameTable = std::map<GiNaC::ex, std::string, GiNaC::ex_is_less>;
+
+}  // namespace idapbc

@@ -1,0 +1,56 @@
+// Straight-line code with common-subexpression elimination (CSE).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "emit/language.hpp"
+
+namespace idapbc {
+
+/// The body of one function: temporaries, then one expression per output.
+struct StraightLine {
+  /// (name, expression) in evaluation order, e.g. ("t0", "q[0]*q[0]"); the
+  /// caller declares them as `const double t0 = q[0]*q[0];`.
+  std::vector<std::pair<std::string, std::string>> temps;
+  /// One expression per input expression, reading the temps.
+  std::vector<std::string> outputs;
+};
+
+/// Options of straight_line().
+struct CseOptions {
+  bool enabled = true;        ///< false: no temps, outputs as print_expression()
+  std::string prefix = "t";   ///< temps are named prefix0, prefix1, ...
+};
+
+/// Straight-line code for several outputs of one function, with common
+/// subexpressions computed once into temps.
+///
+/// What is shared: every sub-expression that appears in the printed code (see
+/// emit/code_printer.hpp for the exact list) and is used more than once,
+/// anywhere in any output, compared structurally. This includes
+///  - any repeated sum, function call or power: (L^2 + q1^2) under several
+///    powers, sin(q2) in several outputs;
+///  - square roots across half-integer powers: x^(1/2), x^(3/2), x^(-1/2)
+///    and x^(-3/2) all use one std::sqrt(x);
+///  - x^-n and x^n, since x^-n prints as 1.0/x^n;
+///  - whole numerators and denominators: a*b in 2*a*b and a*b/c, c*d in
+///    x/(c*d) and y/(c*d);
+///  - x and -x, and x and 2*x (a sign or constant factor is applied to the
+///    shared code, it never makes a temp of its own).
+/// What is not: a common factor of two different products (a*b in a*b*c and
+/// a*b*d) or a common part of two different sums, because GiNaC's products
+/// and sums are n-ary; x^2 inside x^3; symbols and numbers (nothing to save).
+///
+/// Temps are numbered in order of first evaluation and every temp is defined
+/// before its first use (by outputs or other temps). Deterministic: the same
+/// expressions give the same text. Throws CodegenError as print_expression(),
+/// when `options.prefix` is not a valid identifier, or when a temp name would
+/// shadow a name used in `names`.
+StraightLine straight_line(const std::vector<GiNaC::ex>& outputs, Language lang,
+                           const NameTable& names, const CseOptions& options = {});
+
+}  // namespace idapbc

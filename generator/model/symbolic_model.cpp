@@ -1,0 +1,128 @@
+#include "model/symbolic_model.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace idapbc {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+namespace {
+
+double lower_of(const Constant& c) { return c.value > 0 ? 0.5 * c.value : c.value - 1; }
+double upper_of(const Constant& c) { return c.value > 0 ? 2.0 * c.value : c.value + 1; }
+
+}  // namespace
+
+matrix left_annihilator(const matrix& G, const GiNaC::exmap& sample_point) {
+  const unsigned n = G.rows(), m = G.cols();
+  if (m == n) return matrix(0, n);
+  const Eigen::MatrixXd Gn = to_eigen(G, sample_point);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(Gn);
+  if (lu.rank() < static_cast<Eigen::Index>(m))
+    throw std::runtime_error("G is rank-deficient at the nominal point");
+  // Rows permutationP().indices()[0..m) form an invertible m x m block B of G.
+  std::vector<unsigned> pivot, rest;
+  std::vector<bool> is_pivot(n, false);
+  for (unsigned i = 0; i < m; ++i) is_pivot[lu.permutationP().indices()[i]] = true;
+  for (unsigned i = 0; i < n; ++i) (is_pivot[i] ? pivot : rest).push_back(i);
+  matrix B(m, m), C(n - m, m);
+  for (unsigned i = 0; i < m; ++i)
+    for (unsigned j = 0; j < m; ++j) B(i, j) = G(pivot[i], j);
+  for (unsigned i = 0; i < n - m; ++i)
+    for (unsigned j = 0; j < m; ++j) C(i, j) = G(rest[i], j);
+  // G_perp = [-C B^-1 | I] (columns in the original row order of G).
+  const matrix CBinv = C.mul(symbolic_inverse(B));
+  matrix G_perp(n - m, n);
+  for (unsigned i = 0; i < n - m; ++i) {
+    for (unsigned j = 0; j < m; ++j) G_perp(i, pivot[j]) = GiNaC::normal(-CBinv(i, j));
+    G_perp(i, rest[i]) = 1;
+  }
+  return G_perp;
+}
+
+SymbolicModel build_model(const Spec& spec) {
+  SymbolicModel s;
+  s.spec = &spec;
+  s.n = spec.n();
+  s.m = spec.m();
+  s.k = spec.k();
+  for (const Coordinate& c : spec.coordinates) {
+    s.q.push_back(c.q);
+    s.q_dot.push_back(c.q_dot);
+    s.q_ddot.push_back(c.q_ddot);
+  }
+  for (const auto& p : spec.momenta) s.p.push_back(p);
+  for (std::size_t i = 0; i < s.k; ++i) {
+    s.beta.push_back(spec.uncertain[i].beta);
+    s.beta_hat.push_back(spec.uncertain[i].beta_hat);
+    s.gamma.push_back(GiNaC::possymbol("gamma" + std::to_string(i + 1)));
+  }
+  for (const Constant& c : spec.parameters) s.parameters.push_back(c.symbol);
+  for (const Constant& c : spec.gains) s.gains.push_back(c.symbol);
+
+  s.M = spec.M.value;
+  s.M_inv = symbolic_inverse(s.M);
+  s.V = spec.V.value;
+  s.G = spec.G.value;
+  s.M_d = spec.M_d.value;
+  s.M_d_inv = symbolic_inverse(s.M_d);
+  s.V_d = spec.V_d.value;
+  s.Kv = spec.Kv.value;
+  s.J2 = spec.solve_J2 ? matrix(s.n, s.n) : spec.J2.value;
+  s.Phi = s.k > 0 ? spec.Phi.value : matrix(0, s.n);
+  s.Gamma = diagonal(s.gamma);
+  s.q_star = column(spec.q_star);
+  const matrix qdot = s.M_inv.mul(column(s.p));
+  for (std::size_t i = 0; i < s.n; ++i) s.q_dot_from_p[s.q_dot[i]] = qdot(i, 0);
+
+  GiNaC::exmap point = s.nominal();
+  for (std::size_t i = 0; i < s.n; ++i)
+    point[s.q[i]] = 0.5 * (spec.coordinates[i].lo + spec.coordinates[i].hi) +
+                    0.1234 * (spec.coordinates[i].hi - spec.coordinates[i].lo);
+  s.G_perp = left_annihilator(s.G, point);
+  return s;
+}
+
+GiNaC::exmap SymbolicModel::nominal() const {
+  GiNaC::exmap v;
+  for (const Constant& c : spec->parameters) v[c.symbol] = c.value;
+  for (const Constant& c : spec->gains) v[c.symbol] = c.value;
+  for (std::size_t i = 0; i < k; ++i)
+    v[gamma[i]] = i < spec->gamma.size() ? spec->gamma[i] : 1.0;
+  return v;
+}
+
+GiNaC::exmap SymbolicModel::at_equilibrium() const {
+  GiNaC::exmap v = nominal();
+  for (std::size_t i = 0; i < n; ++i) {
+    v[q[i]] = GiNaC::evalf(q_star(i, 0).subs(nominal()));
+    v[p[i]] = 0;
+    v[q_dot[i]] = 0;
+    v[q_ddot[i]] = 0;
+  }
+  return v;
+}
+
+std::vector<SampleBox> SymbolicModel::sample_boxes(Boxes which) const {
+  std::vector<SampleBox> boxes;
+  for (std::size_t i = 0; i < n; ++i)
+    boxes.push_back({q[i], spec->coordinates[i].lo, spec->coordinates[i].hi});
+  for (const Constant& c : spec->parameters) boxes.push_back({c.symbol, lower_of(c), upper_of(c)});
+  for (const Constant& c : spec->gains) boxes.push_back({c.symbol, lower_of(c), upper_of(c)});
+  for (std::size_t i = 0; i < k; ++i) boxes.push_back({gamma[i], 0.1, 2.0});
+  auto add_all = [&](const Symbols& syms, double lo, double hi) {
+    for (const ex& s : syms) boxes.push_back({s, lo, hi});
+  };
+  if (which.momenta) add_all(p, spec->p_lo, spec->p_hi);
+  if (which.velocities) add_all(q_dot, -2, 2);
+  if (which.accelerations) add_all(q_ddot, -2, 2);
+  if (which.betas) {
+    add_all(beta, -1, 1);
+    add_all(beta_hat, -1, 1);
+  }
+  return boxes;
+}
+
+}  // namespace idapbc

@@ -1,0 +1,377 @@
+#include "spec/expression_parser.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "spec/exact_number.hpp"
+#include "spec/suggestion.hpp"
+
+namespace idapbc {
+namespace {
+
+std::string plural(SymbolKind kind) {
+  switch (kind) {
+    case SymbolKind::Coordinate: return "coordinates";
+    case SymbolKind::Velocity: return "velocities";
+    case SymbolKind::Acceleration: return "accelerations";
+    case SymbolKind::Momentum: return "momenta";
+    case SymbolKind::Parameter: return "parameters";
+    case SymbolKind::Gain: return "gains";
+    case SymbolKind::Uncertain: return "uncertain parameters";
+    case SymbolKind::Estimate: return "estimates";
+    case SymbolKind::Input: return "inputs";
+  }
+  return {};
+}
+
+/// "M may depend on coordinates and parameters only" or, for constants,
+/// "q0 must be a constant expression".
+std::string allowed_clause(const ExpressionField& field) {
+  if (field.allowed.empty()) return field.name + " must be a constant expression";
+  std::string list;
+  for (std::size_t i = 0; i < field.allowed.size(); ++i) {
+    if (i > 0) list += i + 1 == field.allowed.size() ? " and " : ", ";
+    list += plural(field.allowed[i]);
+  }
+  return field.name + " may depend on " + list + " only";
+}
+
+// ---------------------------------------------------------------- tokens
+
+enum class Tok { Number, Identifier, Operator, LParen, RParen, Comma };
+
+struct Token {
+  Tok kind;
+  std::string_view text;
+  std::size_t offset;
+};
+
+bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+std::size_t number_end(std::string_view s, std::size_t i) {
+  while (i < s.size() && is_digit(s[i])) ++i;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && is_digit(s[i])) ++i;
+  }
+  // An exponent only when digits follow: "2e" is 2 then the name e.
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    std::size_t j = i + 1;
+    if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+    if (j < s.size() && is_digit(s[j])) {
+      while (j < s.size() && is_digit(s[j])) ++j;
+      i = j;
+    }
+  }
+  return i;
+}
+
+std::vector<Token> tokenize(std::string_view s) {
+  std::vector<Token> tokens;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const char c = s[i];
+    if (c == ' ' || c == '\t') {
+      ++i;
+    } else if (is_letter(c)) {
+      std::size_t j = i;
+      while (j < s.size() && (is_letter(s[j]) || is_digit(s[j]))) ++j;
+      tokens.push_back({Tok::Identifier, s.substr(i, j - i), i});
+      i = j;
+    } else if (is_digit(c) || (c == '.' && i + 1 < s.size() && is_digit(s[i + 1]))) {
+      const std::size_t j = number_end(s, i);
+      tokens.push_back({Tok::Number, s.substr(i, j - i), i});
+      i = j;
+    } else if (c == '*' && i + 1 < s.size() && s[i + 1] == '*') {
+      throw ExpressionError(i, "'**' is not an operator; write '^' for powers");
+    } else if (c == '+' || c == '-' || c == '*' || c == '/' || c == '^') {
+      tokens.push_back({Tok::Operator, s.substr(i, 1), i++});
+    } else if (c == '(' || c == ')' || c == ',') {
+      tokens.push_back({c == '(' ? Tok::LParen : c == ')' ? Tok::RParen : Tok::Comma,
+                        s.substr(i, 1), i++});
+    } else {
+      const auto byte = static_cast<unsigned char>(c);
+      throw ExpressionError(i, byte >= 0x20 && byte < 0x7f
+                                   ? fmt::format("unexpected character '{}'", c)
+                                   : fmt::format("unexpected byte 0x{:02x}", byte));
+    }
+  }
+  return tokens;
+}
+
+// ---------------------------------------------------------------- checks
+
+/// Checks the token stream against the grammar GiNaC reads correctly and
+/// against the names `field` may use; builds the text handed to GiNaC.
+class Scanner {
+ public:
+  Scanner(std::string_view text, const ExpressionField& field, const SymbolTable& symbols)
+      : field_(field), symbols_(symbols), tokens_(tokenize(text)) {}
+
+  /// The checked text for GiNaC::parser, numbers rewritten exactly.
+  std::string run() {
+    frames_.push_back({});
+    for (pos_ = 0; pos_ < tokens_.size(); ++pos_) {
+      const Token& t = tokens_[pos_];
+      switch (t.kind) {
+        case Tok::Number: number(t); break;
+        case Tok::Identifier: identifier(t); break;
+        case Tok::Operator: op(t); break;
+        case Tok::LParen: operand_start(t); open(t, false, {}); break;
+        case Tok::RParen: close(t); break;
+        case Tok::Comma: comma(t); break;
+      }
+    }
+    finish();
+    return out_;
+  }
+
+ private:
+  /// One level of parentheses; the outermost one is the whole expression.
+  struct Frame {
+    bool call = false;          ///< the argument list of a function call
+    std::string function;
+    std::size_t offset = 0;     ///< of the '('
+    int commas = 0;
+    bool after_power = false;   ///< a '^' at this level with no other operator since
+  };
+
+  void emit(std::string_view s) {
+    if (!out_.empty()) out_ += ' ';
+    out_ += s;
+  }
+
+  void operand_start(const Token& t) {
+    if (!expect_operand_)
+      throw ExpressionError(t.offset, fmt::format("missing operator before '{}'", t.text));
+  }
+
+  void number(const Token& t) {
+    operand_start(t);
+    try {
+      std::ostringstream exact;
+      exact << exact_decimal(t.text);
+      emit("(" + exact.str() + ")");
+    } catch (const std::invalid_argument& e) {
+      throw ExpressionError(t.offset, e.what());
+    }
+    operand_done();
+  }
+
+  void identifier(const Token& t) {
+    operand_start(t);
+    const auto& functions = expression_functions();
+    const bool called = pos_ + 1 < tokens_.size() && tokens_[pos_ + 1].kind == Tok::LParen;
+    if (called) {
+      if (functions.find(t.text) == functions.end()) {
+        if (symbols_.find(t.text) || t.text == "pi")
+          throw ExpressionError(t.offset, fmt::format("'{}' is not a function", t.text));
+        throw ExpressionError(t.offset, fmt::format("unknown function '{}'{}", t.text,
+                                                    did_you_mean(t.text, function_names())));
+      }
+      emit(t.text);
+      open(tokens_[++pos_], true, std::string(t.text));
+      return;
+    }
+    if (functions.find(t.text) != functions.end())
+      throw ExpressionError(t.offset,
+                            fmt::format("'{0}' is a function; write {0}(...)", t.text));
+    if (t.text != "pi") check_symbol(t);
+    emit(t.text);
+    operand_done();
+  }
+
+  void check_symbol(const Token& t) const {
+    const SymbolTable::Entry* entry = symbols_.find(t.text);
+    if (!entry) {
+      std::vector<std::string> candidates = symbols_.names_of(field_.allowed);
+      candidates.push_back("pi");
+      const auto functions = function_names();
+      candidates.insert(candidates.end(), functions.begin(), functions.end());
+      throw ExpressionError(t.offset, fmt::format("unknown symbol '{}' in {}{}", t.text,
+                                                  field_.name, did_you_mean(t.text, candidates)));
+    }
+    if (std::find(field_.allowed.begin(), field_.allowed.end(), entry->kind) ==
+        field_.allowed.end())
+      throw ExpressionError(t.offset, fmt::format("{}; '{}' is {}", allowed_clause(field_),
+                                                  t.text, describe(entry->kind)));
+  }
+
+  void op(const Token& t) {
+    Frame& frame = frames_.back();
+    if (expect_operand_) {
+      if (t.text != "+" && t.text != "-")
+        throw ExpressionError(t.offset, fmt::format("expected an operand before '{}'", t.text));
+      // GiNaC reads a sign as "0 - <rest of the expression>", which is only
+      // right where the rest is the whole operand: at the start of an
+      // expression, after '(' and after ','.
+      const bool sign_allowed = pos_ == 0 || tokens_[pos_ - 1].kind == Tok::LParen ||
+                                tokens_[pos_ - 1].kind == Tok::Comma;
+      if (!sign_allowed)
+        throw ExpressionError(t.offset,
+                              fmt::format("a sign right after '{0}' needs parentheses: "
+                                          "write '{0}({1}...)'",
+                                          tokens_[pos_ - 1].text, t.text));
+    } else if (t.text == "^") {
+      if (frame.after_power)
+        throw ExpressionError(t.offset, "'a^b^c' is ambiguous; add parentheses");
+      frame.after_power = true;
+    } else {
+      frame.after_power = false;
+    }
+    emit(t.text);
+    expect_operand_ = true;
+  }
+
+  void open(const Token& paren, bool call, std::string function) {
+    Frame frame;
+    frame.call = call;
+    frame.function = std::move(function);
+    frame.offset = paren.offset;
+    frames_.push_back(frame);
+    emit("(");
+    expect_operand_ = true;
+  }
+
+  void close(const Token& t) {
+    if (frames_.size() == 1) throw ExpressionError(t.offset, "unmatched ')'");
+    const Frame frame = frames_.back();
+    const bool empty = tokens_[pos_ - 1].kind == Tok::LParen;
+    if (expect_operand_ && !(frame.call && empty))
+      throw ExpressionError(t.offset, "expected an operand before ')'");
+    if (frame.call) {
+      const int args = empty ? 0 : frame.commas + 1;
+      const int arity = expression_functions().find(frame.function)->second;
+      if (args != arity)
+        throw ExpressionError(t.offset, fmt::format("{} takes {} argument{}, got {}",
+                                                    frame.function, arity,
+                                                    arity == 1 ? "" : "s", args));
+    } else if (empty) {
+      throw ExpressionError(t.offset, "expected an operand before ')'");
+    }
+    frames_.pop_back();
+    emit(")");
+    operand_done();
+  }
+
+  void comma(const Token& t) {
+    Frame& frame = frames_.back();
+    if (!frame.call)
+      throw ExpressionError(t.offset, "',' outside the argument list of a function");
+    if (expect_operand_) throw ExpressionError(t.offset, "expected an operand before ','");
+    ++frame.commas;
+    frame.after_power = false;
+    emit(",");
+    expect_operand_ = true;
+  }
+
+  void finish() const {
+    if (tokens_.empty()) throw ExpressionError(0, "empty expression");
+    if (frames_.size() > 1) throw ExpressionError(frames_.back().offset, "unclosed '('");
+    if (expect_operand_) {
+      const Token& last = tokens_.back();
+      throw ExpressionError(last.offset, fmt::format("expression ends after '{}'", last.text));
+    }
+  }
+
+  void operand_done() { expect_operand_ = false; }
+
+  static std::vector<std::string> function_names() {
+    std::vector<std::string> names;
+    for (const auto& [name, arity] : expression_functions()) names.push_back(name);
+    return names;
+  }
+
+  const ExpressionField& field_;
+  const SymbolTable& symbols_;
+  std::vector<Token> tokens_;
+  std::size_t pos_ = 0;
+  std::vector<Frame> frames_;
+  bool expect_operand_ = true;
+  std::string out_;
+};
+
+/// GiNaC's message without its "parse error at line 0, column 0" prefix,
+/// its "[GiNaC::...]" C++ location suffix and a "function(): " prefix.
+std::string clean_ginac_message(std::string message) {
+  if (const auto bracket = message.find("\n["); bracket != std::string::npos)
+    message.erase(bracket);
+  const std::string parse_prefix = "parse error at line ";
+  if (const auto at = message.find(parse_prefix); at != std::string::npos) {
+    const auto colon = message.find(": ", at);
+    if (colon != std::string::npos) message.erase(0, colon + 2);
+  }
+  if (const auto call = message.find("(): "); call != std::string::npos &&
+                                              message.find(' ') > call)
+    message.erase(0, call + 4);
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    message.pop_back();
+  return message;
+}
+
+}  // namespace
+
+std::string describe(SymbolKind kind) {
+  switch (kind) {
+    case SymbolKind::Coordinate: return "a coordinate";
+    case SymbolKind::Velocity: return "a velocity";
+    case SymbolKind::Acceleration: return "an acceleration";
+    case SymbolKind::Momentum: return "a momentum";
+    case SymbolKind::Parameter: return "a parameter";
+    case SymbolKind::Gain: return "a gain";
+    case SymbolKind::Uncertain: return "an uncertain parameter";
+    case SymbolKind::Estimate: return "the estimate of an uncertain parameter";
+    case SymbolKind::Input: return "an input";
+  }
+  return {};
+}
+
+void SymbolTable::add(const std::string& name, const GiNaC::ex& symbol, SymbolKind kind) {
+  entries_.push_back({name, Entry{symbol, kind}});
+}
+
+const SymbolTable::Entry* SymbolTable::find(std::string_view name) const {
+  for (const auto& [entry_name, entry] : entries_)
+    if (entry_name == name) return &entry;
+  return nullptr;
+}
+
+std::vector<std::string> SymbolTable::names_of(const std::vector<SymbolKind>& kinds) const {
+  std::vector<std::string> names;
+  for (const auto& [name, entry] : entries_)
+    if (std::find(kinds.begin(), kinds.end(), entry.kind) != kinds.end()) names.push_back(name);
+  return names;
+}
+
+const std::map<std::string, int, std::less<>>& expression_functions() {
+  static const std::map<std::string, int, std::less<>> functions = {
+      {"sin", 1},   {"cos", 1},   {"tan", 1},   {"asin", 1},  {"acos", 1},  {"atan", 1},
+      {"sinh", 1},  {"cosh", 1},  {"tanh", 1},  {"asinh", 1}, {"acosh", 1}, {"atanh", 1},
+      {"exp", 1},   {"log", 1},   {"sqrt", 1},  {"abs", 1},   {"pow", 2}};
+  return functions;
+}
+
+GiNaC::ex parse_expression(std::string_view text, const ExpressionField& field,
+                           const SymbolTable& symbols) {
+  const std::string checked = Scanner(text, field, symbols).run();
+
+  GiNaC::symtab table;
+  for (const auto& name : symbols.names_of(field.allowed))
+    table[name] = symbols.find(name)->symbol;
+  table["pi"] = GiNaC::Pi;
+  GiNaC::parser reader(table, /*strict=*/true);
+  // The scan above leaves GiNaC only evaluation errors: poles (1/0, log(0))
+  // and whatever a later GiNaC may add.
+  try {
+    return reader(checked);
+  } catch (const GiNaC::pole_error& e) {
+    throw ExpressionError(0, "singular expression: " + clean_ginac_message(e.what()));
+  } catch (const std::exception& e) {
+    throw ExpressionError(0, "invalid expression: " + clean_ginac_message(e.what()));
+  }
+}
+
+}  // namespace idapbc

@@ -1,0 +1,83 @@
+#include "spec/identifiers.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+namespace idapbc {
+namespace {
+
+bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// C++20 keywords and alternative tokens, plus the C23 keywords C++ lacks
+// (those starting with an underscore cannot match a user name anyway).
+constexpr std::string_view kKeywords[] = {
+    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool",
+    "break", "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class",
+    "compl", "concept", "const", "consteval", "constexpr", "constinit", "const_cast",
+    "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+    "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern",
+    "false", "float", "for", "friend", "goto", "if", "inline", "int", "long",
+    "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr",
+    "operator", "or", "or_eq", "private", "protected", "public", "register",
+    "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+    "static_assert", "static_cast", "struct", "switch", "template", "this",
+    "thread_local", "throw", "true", "try", "typedef", "typeid", "typename", "union",
+    "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor",
+    "xor_eq",
+    // C only
+    "restrict", "typeof", "typeof_unqual"};
+
+// Names the emitted code and the runtime use for their own variables.
+constexpr std::string_view kGeneratedCodeNames[] = {
+    "q", "p", "q_dot", "q_ddot", "p_dot", "beta", "beta_hat", "prm",
+    "u", "n", "m", "k", "t", "out", "std", "Eigen"};
+
+// Every function GiNaC's default reader knows (GiNaC 1.8), its parser
+// literals (read as constants before the symbol table is consulted) and pi.
+constexpr std::string_view kGiNaCNames[] = {
+    "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
+    "asinh", "acosh", "atanh", "exp", "log", "sqrt", "pow", "power", "abs", "csgn",
+    "step", "conjugate", "real_part", "imag_part", "factorial", "binomial",
+    "tgamma", "lgamma", "beta", "psi", "zeta", "zetaderiv", "eta", "Li", "Li2",
+    "Li3", "G", "H", "S", "EllipticE", "EllipticK", "iterated_integral", "Order",
+    "lst", "pi", "Pi", "I", "Euler", "Catalan", "Digits"};
+
+template <std::size_t N>
+bool contains(const std::string_view (&words)[N], std::string_view s) {
+  return std::find(std::begin(words), std::end(words), s) != std::end(words);
+}
+
+}  // namespace
+
+bool is_cpp_identifier(std::string_view s) {
+  if (s.empty() || !(is_letter(s[0]) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return is_letter(c) || is_digit(c) || c == '_'; });
+}
+
+bool is_reserved_word(std::string_view s) {
+  return contains(kKeywords, s) || contains(kGeneratedCodeNames, s) || contains(kGiNaCNames, s);
+}
+
+std::string name_problem(std::string_view name, NameUse use) {
+  if (!is_cpp_identifier(name) || !is_letter(name[0]))
+    return "a name must match [A-Za-z][A-Za-z0-9_]*";
+  if (name.find("__") != std::string_view::npos)
+    return "names containing '__' are reserved in C++";
+  if (contains(kKeywords, name)) return "'" + std::string(name) + "' is a C/C++ keyword";
+  if (contains(kGiNaCNames, name))
+    return "'" + std::string(name) + "' is a GiNaC function or constant";
+  if (use == NameUse::Symbol && contains(kGeneratedCodeNames, name))
+    return "'" + std::string(name) + "' is reserved for the generated code";
+  return {};
+}
+
+std::optional<std::string> NameRegistry::claim(const std::string& name,
+                                               const std::string& owner) {
+  const auto [it, inserted] = owners_.emplace(name, owner);
+  if (inserted) return std::nullopt;
+  return it->second;
+}
+
+}  // namespace idapbc

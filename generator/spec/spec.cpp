@@ -1,0 +1,23 @@
+#include "spec/spec.hpp"
+
+namespace idapbc {
+
+std::string Spec::line_text(int line) const {
+  if (line < 1) return {};
+  std::size_t begin = 0;
+  for (int i = 1; i < line; ++i) {
+    begin = text.find('\n', begin);
+    if (begin == std::string::npos) return {};
+    ++begin;
+  }
+  std::size_t end = text.find('\n', begin);
+  if (end == std::string::npos) end = text.size();
+  if (end > begin && text[end - 1] == '\r') --end;  // CRLF files
+  return text.substr(begin, end - begin);
+}
+
+void Spec::fail(const SourceLoc& loc, const std::string& message) const {
+  throw InputError(loc, message, line_text(loc.line));
+}
+
+}  // namespace idapbc

@@ -1,0 +1,83 @@
+#include "spec/spec_loader.hpp"
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+#include "spec/loader_steps.hpp"
+
+namespace idapbc {
+
+void claim_name(LoadContext& ctx, const toml::node& node, const std::string& name,
+                const std::string& owner, NameUse use) {
+  if (const std::string problem = name_problem(name, use); !problem.empty())
+    ctx.spec.fail(loc_of(ctx.spec, node), "invalid name '" + name + "' for " + owner + ": " + problem);
+  if (const auto previous = ctx.names.claim(name, owner))
+    ctx.spec.fail(loc_of(ctx.spec, node),
+                  "name '" + name + "' of " + owner + " is already used by " + *previous);
+}
+
+const toml::table* section(const LoadContext& ctx, const std::string& key, bool required) {
+  const toml::node* node = ctx.top.find(key);
+  if (!node) {
+    if (required) ctx.spec.fail({ctx.spec.path, 0, 0}, "missing section [" + key + "]");
+    return nullptr;
+  }
+  if (const auto* table = node->as_table()) return table;
+  ctx.spec.fail(loc_of(ctx.spec, *node), "'" + key + "' must be a table ([" + key + "])");
+}
+
+std::vector<const toml::table*> table_array(const LoadContext& ctx, const std::string& key,
+                                            bool required) {
+  std::vector<const toml::table*> tables;
+  const toml::node* node = ctx.top.find(key);
+  if (node) {
+    const std::string type_error = "'" + key + "' must be an array of tables ([[" + key + "]])";
+    const auto* array = node->as_array();
+    if (!array) ctx.spec.fail(loc_of(ctx.spec, *node), type_error);
+    for (const auto& item : *array) {
+      if (!item.is_table()) ctx.spec.fail(loc_of(ctx.spec, item), type_error);
+      tables.push_back(item.as_table());
+    }
+  }
+  if (tables.empty() && required)
+    ctx.spec.fail({ctx.spec.path, 0, 0}, "missing section [[" + key + "]]");
+  return tables;
+}
+
+Spec load_spec_text(const std::string& text, const std::string& path) {
+  Spec spec;
+  spec.path = path;
+  spec.text = text;
+
+  toml::table root;
+  try {
+    root = toml::parse(std::string_view(text), std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    std::string description(e.description());
+    if (!description.empty()) description[0] = static_cast<char>(std::tolower(description[0]));
+    spec.fail({path, static_cast<int>(begin.line), static_cast<int>(begin.column)},
+              "invalid TOML: " + description);
+  }
+
+  const TableReader top(spec, root, "",
+                        {"name", "title", "description", "momenta", "coordinates", "parameters",
+                         "gains", "inputs", "model", "design", "uncertainty", "scenarios"});
+  LoadContext ctx{spec, top, {}, {}};
+  load_declarations(ctx);
+  load_equations(ctx);
+  load_scenarios(ctx);
+  return spec;
+}
+
+Spec load_spec(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot open the spec file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the spec file");
+  return load_spec_text(text.str(), path);
+}
+
+}  // namespace idapbc

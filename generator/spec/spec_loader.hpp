@@ -1,0 +1,23 @@
+// Loading a system spec (systems/*.toml, format in docs/spec-format.md):
+// TOML is parsed with source regions, every name is checked, every
+// expression is parsed into GiNaC against the symbols its field may use,
+// and the structural conditions of DESIGN.md section 1 that can be checked
+// before any derivation (sizes, symmetry, skewness, rank of G, Phi affine in
+// the accelerations) are enforced.
+#pragma once
+
+#include <string>
+
+#include "spec/spec.hpp"
+
+namespace idapbc {
+
+/// Reads and validates the spec file at `path`. Throws InputError for any
+/// bad input, a file that cannot be read included; the message points at
+/// the offending TOML value.
+Spec load_spec(const std::string& path);
+
+/// The same from the spec's text; `path` names it in messages.
+Spec load_spec_text(const std::string& text, const std::string& path);
+
+}  // namespace idapbc

@@ -1,0 +1,45 @@
+#include "csv_output.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace idapbc::runtime {
+
+std::string csv_file_name(Controller controller, bool failed) {
+  return fmt::format("{}{}.csv", controller_name(controller), failed ? ".failed" : "");
+}
+
+void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
+               const Trajectory& trajectory) {
+  fmt::memory_buffer text;
+  fmt::format_to(std::back_inserter(text), "{}\n", fmt::join(header, ","));
+  const int width = trajectory.layout().width();
+  for (std::size_t r = 0; r < trajectory.rows(); ++r) {
+    const double* row = trajectory.row(r);
+    fmt::format_to(std::back_inserter(text), "{}\n", fmt::join(row, row + width, ","));
+  }
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  const bool written = file && std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const bool closed = file && std::fclose(file) == 0;
+  if (!written || !closed)
+    throw std::runtime_error(
+        fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
+}
+
+std::filesystem::path write_run_csv(const std::filesystem::path& dir, const idapbc_system& system,
+                                    const RunResult& run) {
+  const bool failed = run.integration.failed;
+  const Trajectory& trajectory = run.integration.trajectory;
+  const std::filesystem::path path = dir / csv_file_name(run.controller, failed);
+  write_csv(path, trajectory.layout().column_names(system), trajectory);
+  std::error_code ignored;  // a stale file that is not there is fine
+  std::filesystem::remove(dir / csv_file_name(run.controller, !failed), ignored);
+  return path;
+}
+
+}  // namespace idapbc::runtime

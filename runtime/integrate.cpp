@@ -1,0 +1,178 @@
+#include "integrate.hpp"
+
+#include <fmt/format.h>
+
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+#include "signals.hpp"
+
+namespace idapbc::runtime {
+
+namespace odeint = boost::numeric::odeint;
+
+namespace {
+
+using State = std::vector<double>;
+
+// A runaway guard: this many steps between two recorded instants means the
+// step size has collapsed (e.g. near a singular loop).
+constexpr int kMaxStepsBetweenSamples = 200000;
+// Grid and sample instants closer than this fraction of dt are the same instant.
+constexpr double kTimeTolerance = 1e-9;
+
+auto make_stepper(const IntegrationOptions& options) {
+  return odeint::make_dense_output(options.atol, options.rtol,
+                                   odeint::runge_kutta_dopri5<State>());
+}
+using Stepper = decltype(make_stepper(IntegrationOptions{}));
+
+// Records rows and enforces the domain box.
+class Recorder {
+ public:
+  Recorder(ClosedLoop& loop, Trajectory& trajectory) : loop_(loop), trajectory_(trajectory),
+                                                        writer_(loop) {}
+
+  void record(double t, const State& x, const LoopEvaluation& e) {
+    writer_.write(t, x.data(), e, trajectory_.append_row());
+  }
+
+  void check_domain(double t, const State& x) const {
+    const idapbc_system& sys = loop_.system();
+    for (int i = 0; i < sys.n; ++i)
+      if (!(x[i] >= sys.domain_lo[i] && x[i] <= sys.domain_hi[i]))
+        throw SimulationFailure(fmt::format(
+            "{} = {:.6g} left the domain [{:.6g}, {:.6g}] at t = {:.6g}; state: {}",
+            sys.coordinates[i].name, x[i], sys.domain_lo[i], sys.domain_hi[i], t,
+            loop_.describe_state(x.data())));
+  }
+
+ private:
+  ClosedLoop& loop_;
+  Trajectory& trajectory_;
+  RowWriter writer_;
+};
+
+void integrate_continuous(ClosedLoop& loop, const IntegrationOptions& options,
+                          const std::vector<double>& grid, Recorder& recorder, State& x) {
+  auto rhs = [&loop](const State& state, State& dxdt, double t) {
+    loop.evaluate(t, state.data());
+    loop.state_derivative(state.data(), dxdt.data());
+  };
+  auto observe = [&](const State& state, double t) {
+    recorder.check_domain(t, state);
+    recorder.record(t, state, loop.evaluate(t, state.data()));
+  };
+  Stepper stepper = make_stepper(options);
+  odeint::integrate_times(std::ref(stepper), rhs, x, grid.begin(), grid.end(),
+                          std::min(options.dt, 1e-3), observe,
+                          odeint::max_step_checker(kMaxStepsBetweenSamples));
+}
+
+void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
+                       const std::vector<double>& grid, Recorder& recorder, State& x) {
+  const double period = 1 / options.rate_hz;
+  const double eps = kTimeTolerance * std::min(period, options.dt);
+  const double t_end = grid.back();
+  Stepper stepper = make_stepper(options);
+  double step = std::min(period, 1e-3);
+  ControlAction held;
+  std::vector<double> times;
+  std::size_t next = 0;  // next grid point to record
+
+  for (long k = 0;; ++k) {
+    const double t = std::min(static_cast<double>(k) * period, t_end);
+    held = loop.evaluate(t, x.data()).action;  // the sample: loop solved at this instant
+    // Grid points at the sample instant see the new action.
+    for (; next < grid.size() && grid[next] <= t + eps; ++next) {
+      recorder.check_domain(grid[next], x);
+      recorder.record(grid[next], x, loop.evaluate_held(grid[next], x.data(), held));
+    }
+    if (next == grid.size()) return;
+
+    const double t_next = std::min(static_cast<double>(k + 1) * period, t_end);
+    times.assign(1, t);
+    std::size_t last = next;
+    for (; last < grid.size() && grid[last] < t_next - eps; ++last) times.push_back(grid[last]);
+    times.push_back(t_next);
+
+    std::size_t observed = 0;
+    auto rhs = [&](const State& state, State& dxdt, double time) {
+      loop.evaluate_held(time, state.data(), held);
+      loop.state_derivative(state.data(), dxdt.data());
+    };
+    auto observe = [&](const State& state, double time) {
+      // Only the interior grid points: the interval's ends are sample instants.
+      const bool interior = observed > 0 && observed + 1 < times.size();
+      ++observed;
+      if (!interior) return;
+      recorder.check_domain(time, state);
+      recorder.record(time, state, loop.evaluate_held(time, state.data(), held));
+    };
+    odeint::integrate_times(std::ref(stepper), rhs, x, times.begin(), times.end(),
+                            std::min(step, t_next - t), observe,
+                            odeint::max_step_checker(kMaxStepsBetweenSamples));
+    step = stepper.current_time_step();
+    next = last;
+  }
+}
+
+}  // namespace
+
+void validate_integration_options(const IntegrationOptions& options) {
+  if (!(options.rtol > 0) || !(options.atol > 0))
+    throw std::invalid_argument(fmt::format("tolerances must be positive, got rtol = {}, atol = {}",
+                                            options.rtol, options.atol));
+  if (!(options.dt > 0) || !std::isfinite(options.dt))
+    throw std::invalid_argument(fmt::format("the output step dt must be positive, got {}", options.dt));
+  if (!(options.rate_hz >= 0) || !std::isfinite(options.rate_hz))
+    throw std::invalid_argument(
+        fmt::format("the sample rate must be 0 (continuous) or positive, got {}", options.rate_hz));
+}
+
+std::vector<double> output_grid(double t_end, double dt) {
+  const auto steps = static_cast<long>(std::floor(t_end / dt + kTimeTolerance));
+  std::vector<double> grid;
+  grid.reserve(steps + 2);
+  for (long i = 0; i <= steps; ++i) grid.push_back(static_cast<double>(i) * dt);
+  if (t_end - grid.back() > kTimeTolerance * dt)
+    grid.push_back(t_end);
+  else
+    grid.back() = t_end;
+  return grid;
+}
+
+Integration integrate(ClosedLoop& loop, const IntegrationOptions& options) {
+  validate_integration_options(options);
+  Integration result{RowLayout(loop.system())};
+  const std::vector<double> grid = output_grid(loop.setup().t_end, options.dt);
+  result.trajectory.reserve(grid.size());
+  Recorder recorder(loop, result.trajectory);
+  State x = loop.initial_state();
+
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (options.rate_hz > 0)
+      integrate_sampled(loop, options, grid, recorder, x);
+    else
+      integrate_continuous(loop, options, grid, recorder, x);
+  } catch (const SimulationFailure& failure) {
+    result.failed = true;
+    result.failure = failure.what();
+  } catch (const odeint::odeint_error& error) {
+    const Trajectory& rows = result.trajectory;
+    result.failed = true;
+    result.failure = fmt::format("the integrator gave up after t = {:.6g}: {}",
+                                 rows.empty() ? 0.0 : rows(rows.rows() - 1, 0), error.what());
+  }
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace idapbc::runtime

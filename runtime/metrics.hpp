@@ -1,0 +1,82 @@
+// Figures of merit of a run (definitions in docs/metrics.md): settling time,
+// overshoot and final error per coordinate, control effort, the Lyapunov
+// function's largest measured rate, and wall time.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "trajectory.hpp"
+
+namespace idapbc::runtime {
+
+/// What a settling band is a fraction of.
+enum class BandBasis {
+  Initial,  ///< the initial deviation |x(0) - target|
+  Peak      ///< the peak deviation max_t |x(t) - target| (a coordinate starting at its target)
+};
+
+/// "initial" or "peak".
+const char* band_basis_name(BandBasis basis);
+
+/// Settling of one signal into a band around its target.
+struct Settling {
+  double time;        ///< when |x - target| enters the band for good; NaN if it never does
+  double band;        ///< half-width of the band
+  BandBasis basis;    ///< what the band is a fraction of
+};
+
+/// Time after which |x(t) - target| stays within `fraction` of the reference
+/// deviation: the initial deviation, or the peak deviation when the initial
+/// one is below a tenth of the peak (the signal starts at or near its target
+/// and is driven away by the others). The entry time is interpolated linearly
+/// between the last sample outside the band and the next one. A signal that
+/// never leaves the band settles at t[0]; one whose last sample is outside has
+/// time NaN. `t` and `x` have the same, nonzero, size.
+Settling settling_time(const std::vector<double>& t, const std::vector<double>& x,
+                       double target, double fraction = 0.02);
+
+/// Largest excursion past the target, on the side opposite to the start:
+/// max(0, max_t -sign(x(0) - target) (x(t) - target)). NaN when x(0) == target.
+double overshoot(const std::vector<double>& x, double target);
+
+/// max_t |x(t) - target|.
+double peak_deviation(const std::vector<double>& x, double target);
+
+/// Trapezoidal integral of x(t)^2 dt.
+double integral_of_square(const std::vector<double>& t, const std::vector<double>& x);
+
+/// Metrics of one coordinate q_i against q*_i.
+struct CoordinateMetrics {
+  Settling settling;
+  double peak_deviation;   ///< max |q_i - q*_i|
+  double overshoot;        ///< absolute (NaN when q_i(0) = q*_i)
+  double overshoot_percent;  ///< of |q_i(0) - q*_i| (NaN when q_i(0) = q*_i)
+  double final_error;      ///< |q_i(T) - q*_i|
+};
+
+/// Metrics of one input u_j.
+struct InputMetrics {
+  double peak_abs;         ///< max |u_j|
+  double integral_square;  ///< integral of u_j^2 dt
+};
+
+/// All metrics of a run, computed over the rows it has (up to a failure).
+struct RunMetrics {
+  double t_final = 0;                         ///< time of the last row
+  std::vector<CoordinateMetrics> coordinates;  ///< n
+  std::vector<InputMetrics> inputs;            ///< m
+  double final_error = 0;                      ///< |q(T) - q*| (Euclidean)
+  std::vector<double> final_beta_hat;          ///< k
+  double max_dHd_star_dt = 0;      ///< largest measured d/dt H_d* (> 0: the Lyapunov function rose)
+  double t_max_dHd_star_dt = 0;    ///< when
+  double max_prediction_error = 0; ///< max |measured - predicted d/dt H_d*|
+  double wall_seconds = 0;         ///< of the integration
+};
+
+/// The metrics of `trajectory` against the equilibrium q_star (n values).
+/// A trajectory without rows gives NaN everywhere.
+RunMetrics compute_metrics(const Trajectory& trajectory, const std::vector<double>& q_star,
+                           double wall_seconds);
+
+}  // namespace idapbc::runtime

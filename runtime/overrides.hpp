@@ -1,0 +1,24 @@
+// `--set NAME=VALUE`: change any number of a run's setup from the command line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "run_setup.hpp"
+#include "system_abi.h"
+
+namespace idapbc::runtime {
+
+/// Applies "NAME=VALUE" assignments to `setup`, in order. NAME is an entry of
+/// prm by its prm_info name (parameters, gains, "gamma1".."gammak"), one of
+/// the vectors q0, q_dot0, beta_hat0, beta_true, gamma (comma-separated
+/// values), or t_end. Throws std::invalid_argument on a missing '=', an
+/// unknown name (the message lists the valid ones), a value that is not a
+/// number, or a vector of the wrong length.
+void apply_overrides(const idapbc_system& system, const std::vector<std::string>& assignments,
+                     RunSetup& setup);
+
+/// The names apply_overrides accepts, in the order its error message lists them.
+std::vector<std::string> override_names(const idapbc_system& system);
+
+}  // namespace idapbc::runtime

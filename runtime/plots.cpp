@@ -1,0 +1,241 @@
+#include "plots.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "csv_output.hpp"
+#include "shell.hpp"
+
+namespace idapbc::runtime {
+
+namespace {
+
+constexpr const char* kRunColor[] = {"#1f77b4", "#d62728"};  // adaptive, standard
+constexpr const char* kSeriesColor[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                        "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+
+const char* run_color(Controller c) { return kRunColor[c == Controller::Adaptive ? 0 : 1]; }
+const char* series_color(int i) { return kSeriesColor[i % 8]; }
+
+bool is_angle(const idapbc_named& q) { return std::string(q.unit) == "rad"; }
+
+// Unit as plotted: angles in degrees.
+std::string plotted_unit(const idapbc_named& q, const char* per = "") {
+  const std::string unit = is_angle(q) ? "deg" : q.unit;
+  if (unit.empty()) return *per ? fmt::format("1{}", per) : "";
+  return unit + per;
+}
+
+std::string axis_label(const std::string& what, const std::string& unit) {
+  return unit.empty() ? what : fmt::format("{} [{}]", what, unit);
+}
+
+// A gnuplot `using` column (1-based), in degrees for angles.
+std::string column(int index, bool degrees) {
+  return degrees ? fmt::format("(${}*180/pi)", index + 1) : std::to_string(index + 1);
+}
+
+std::string run_title(const ScenarioRuns& runs, const RunResult& run) {
+  std::string title = run.controller == Controller::Adaptive
+                          ? fmt::format("adaptive ({} law)", law_name(runs.setup.law))
+                          : std::string("standard");
+  if (run.integration.failed)
+    title += fmt::format(" - failed at t = {:.4g} s", run.metrics.t_final);
+  return title;
+}
+
+class ScriptWriter {
+ public:
+  ScriptWriter(const idapbc_system& system, const ScenarioRuns& runs) : system_(system), runs_(runs) {}
+
+  Figure begin(const std::string& name, const std::string& quantity, const std::string& xlabel,
+               const std::string& ylabel) const {
+    std::string title = fmt::format("{}: {}\n{}", system_.title, runs_.setup.title, quantity);
+    if (!runs_.overrides.empty()) {
+      std::string set;
+      for (const std::string& o : runs_.overrides) set += " " + o;
+      title += "   (--set" + set + ")";
+    }
+    Figure f{name, ""};
+    f.script = fmt::format(
+        "# {} of {} / {}; written by idapbc (runtime/plots.cpp). Run: gnuplot {}.gp\n"
+        "set terminal pngcairo size 900,540 noenhanced font \"sans,11\"\n"
+        "set output {}\n"
+        "set datafile separator \",\"\n"
+        "set title {}\n"
+        "set xlabel {}\n"
+        "set ylabel {}\n"
+        "set grid\n"
+        "set key outside right top\n",
+        quantity, system_.name, runs_.setup.scenario, name, gnuplot_string(name + ".png"),
+        gnuplot_string(title), gnuplot_string(xlabel), gnuplot_string(ylabel));
+    return f;
+  }
+
+  // One curve of a run's CSV.
+  std::string curve(const RunResult& run, const std::string& using_, const std::string& style,
+                    const std::string& color, const std::string& title) const {
+    return fmt::format("{} skip 1 using {} with lines {} lc rgb \"{}\" title {}",
+                       gnuplot_string(csv_file_name(run.controller, run.integration.failed)),
+                       using_, style, color, gnuplot_string(title));
+  }
+
+ private:
+  const idapbc_system& system_;
+  const ScenarioRuns& runs_;
+};
+
+std::string plot_command(const std::vector<std::string>& curves) {
+  std::string text = "plot ";
+  for (std::size_t i = 0; i < curves.size(); ++i) text += (i ? ", \\\n     " : "") + curves[i];
+  return text + "\n";
+}
+
+std::string constant_line(double value, const std::string& color, const std::string& title) {
+  return fmt::format("{} with lines dt 2 lw 1.5 lc rgb \"{}\" title {}", value, color,
+                     gnuplot_string(title));
+}
+
+}  // namespace
+
+std::string gnuplot_string(const std::string& text) {
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '\n') {
+      quoted += "\\n";
+      continue;
+    }
+    if (c == '\\' || c == '"') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::vector<Figure> scenario_figures(const idapbc_system& system, const ScenarioRuns& runs) {
+  std::vector<const RunResult*> plotted;
+  for (const RunResult& run : runs.runs)
+    if (run.integration.trajectory.rows() >= 2) plotted.push_back(&run);
+  if (plotted.empty()) return {};
+  const RowLayout layout(system);
+  const ScriptWriter writer(system, runs);
+  const std::string time_axis = "time [s]";
+  std::vector<Figure> figures;
+
+  for (int i = 0; i < system.n; ++i) {
+    const idapbc_named& q = system.coordinates[i];
+    const bool degrees = is_angle(q);
+    const std::string what = fmt::format("{} {}", q.label, q.name);
+    Figure f = writer.begin(fmt::format("coordinate_{}", q.name), what, time_axis,
+                            axis_label(what, plotted_unit(q)));
+    std::vector<std::string> curves;
+    for (const RunResult* run : plotted)
+      curves.push_back(writer.curve(*run, "1:" + column(layout.q(i), degrees), "lw 2",
+                                    run_color(run->controller), run_title(runs, *run)));
+    const double target = degrees ? system.q_star[i] * 180 / 3.14159265358979323846 : system.q_star[i];
+    curves.push_back(constant_line(target, "gray40", fmt::format("target {}* = {:.4g}", q.name, target)));
+    f.script += plot_command(curves);
+    figures.push_back(f);
+  }
+
+  for (int j = 0; j < system.m; ++j) {
+    const idapbc_named& u = system.inputs[j];
+    const std::string what = fmt::format("{} {}", u.label, u.name);
+    Figure f = writer.begin(fmt::format("input_{}", u.name), what, time_axis,
+                            axis_label(what, u.unit));
+    std::vector<std::string> curves;
+    for (const RunResult* run : plotted)
+      curves.push_back(writer.curve(*run, "1:" + column(layout.u(j), false), "lw 1.5",
+                                    run_color(run->controller), run_title(runs, *run)));
+    f.script += plot_command(curves);
+    figures.push_back(f);
+  }
+
+  for (const RunResult* run : plotted) {
+    if (run->controller != Controller::Adaptive || system.k == 0) continue;
+    Figure f = writer.begin("estimates", "parameter estimates of the adaptive controller",
+                            time_axis, "estimate");
+    std::vector<std::string> curves;
+    for (int i = 0; i < system.k; ++i) {
+      const idapbc_named& b = system.uncertain[i];
+      curves.push_back(writer.curve(*run, "1:" + column(layout.beta_hat(i), false), "lw 2",
+                                    series_color(i), fmt::format("{}_hat ({})", b.name, b.label)));
+      curves.push_back(constant_line(runs.setup.beta_true[i], series_color(i),
+                                     fmt::format("true {} = {:.4g}", b.name, runs.setup.beta_true[i])));
+    }
+    f.script += plot_command(curves);
+    figures.push_back(f);
+  }
+
+  for (int i = 0; i < system.n; ++i) {
+    const idapbc_named& q = system.coordinates[i];
+    const bool degrees = is_angle(q);
+    const std::string what = fmt::format("{} {}", q.label, q.name);
+    Figure f = writer.begin(fmt::format("phase_{}", q.name),
+                            fmt::format("phase portrait of {}", q.name),
+                            axis_label(what, plotted_unit(q)),
+                            axis_label(fmt::format("{}_dot", q.name), plotted_unit(q, "/s")));
+    std::vector<std::string> curves;
+    for (const RunResult* run : plotted)
+      curves.push_back(writer.curve(
+          *run, column(layout.q(i), degrees) + ":" + column(layout.q_dot(i), degrees), "lw 1.5",
+          run_color(run->controller), run_title(runs, *run)));
+    f.script += plot_command(curves);
+    figures.push_back(f);
+  }
+
+  Figure energy = writer.begin("energy", "closed-loop energy H_d (log scale)", time_axis,
+                               "H_d, H_d*");
+  energy.script += "set logscale y\nset format y \"%.0e\"\n";
+  std::vector<std::string> curves;
+  for (const RunResult* run : plotted) {
+    curves.push_back(writer.curve(*run, "1:" + column(layout.H_d(), false), "lw 2",
+                                  run_color(run->controller), "H_d, " + run_title(runs, *run)));
+    if (run->controller == Controller::Adaptive)
+      curves.push_back(writer.curve(*run, "1:" + column(layout.H_d_star(), false), "lw 2 dt 2",
+                                    run_color(run->controller),
+                                    "H_d* = H_d + parameter error, adaptive"));
+  }
+  energy.script += plot_command(curves);
+  figures.push_back(energy);
+  return figures;
+}
+
+std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
+                                                 const ScenarioRuns& runs,
+                                                 const std::filesystem::path& dir,
+                                                 std::ostream& warn, const std::string& gnuplot) {
+  const std::vector<Figure> figures = scenario_figures(system, runs);
+  if (figures.empty()) {
+    warn << fmt::format("warning: {} {}: no run has 2 rows to plot; no figures\n", system.name,
+                        runs.setup.scenario);
+    return {};
+  }
+  if (!program_available(gnuplot)) {
+    warn << fmt::format("warning: {} not found on PATH; figures skipped (--no-plot silences this)\n",
+                        gnuplot);
+    return {};
+  }
+  std::vector<std::filesystem::path> pngs;
+  for (const Figure& figure : figures) {
+    const std::filesystem::path script = dir / (figure.name + ".gp");
+    const std::filesystem::path log = dir / (figure.name + ".log");
+    std::ofstream(script) << figure.script;
+    const int status = run_shell(fmt::format("cd {} && {} {} > {} 2>&1", shell_quote(dir.string()),
+                                             shell_quote(gnuplot), shell_quote(script.filename().string()),
+                                             shell_quote(log.filename().string())));
+    std::stringstream output;
+    output << std::ifstream(log).rdbuf();
+    std::filesystem::remove(log);
+    if (status != 0) {
+      warn << fmt::format("warning: gnuplot failed on {} (exit status {}):\n{}", script.string(),
+                          status, output.str());
+      continue;
+    }
+    pngs.push_back(dir / (figure.name + ".png"));
+  }
+  return pngs;
+}
+
+}  // namespace idapbc::runtime

@@ -1,0 +1,43 @@
+// Figures of a scenario with gnuplot: one script and one PNG per quantity,
+// adaptive and standard overlaid, scripts kept beside the figures.
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "simulate.hpp"
+#include "system_abi.h"
+
+namespace idapbc::runtime {
+
+/// One figure: `name` (the .gp script and .png share it) and the script text.
+struct Figure {
+  std::string name;
+  std::string script;
+};
+
+/// The figures of one scenario, reading the CSV files written beside them:
+/// each coordinate against time ("coordinate_<q>", "rad" shown in degrees),
+/// each input ("input_<u>"), the estimates against the true values
+/// ("estimates", when an adaptive run has rows), each phase portrait
+/// ("phase_<q>", q against q_dot) and H_d on a log scale with H_d* of the
+/// adaptive loop ("energy"). Runs with fewer than 2 rows are left out; with
+/// none left there are no figures. pngcairo, 900 x 540.
+std::vector<Figure> scenario_figures(const idapbc_system& system, const ScenarioRuns& runs);
+
+/// Writes the figures' scripts into `dir` and runs `gnuplot script.gp` there
+/// for each. A missing gnuplot, a script that fails (its output is quoted) or a
+/// scenario with nothing to plot is a warning on `warn`, not an error. Returns
+/// the PNG files produced.
+std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
+                                                 const ScenarioRuns& runs,
+                                                 const std::filesystem::path& dir,
+                                                 std::ostream& warn,
+                                                 const std::string& gnuplot = "gnuplot");
+
+/// `text` as a gnuplot double-quoted string (backslash, quote and newline escaped).
+std::string gnuplot_string(const std::string& text);
+
+}  // namespace idapbc::runtime

@@ -1,0 +1,35 @@
+// One scenario of a system simulated under one or both controllers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "integrate.hpp"
+#include "metrics.hpp"
+#include "run_setup.hpp"
+#include "system_abi.h"
+
+namespace idapbc::runtime {
+
+/// One controller's run: its trajectory, how it ended, and its metrics.
+struct RunResult {
+  Controller controller;
+  Integration integration;
+  RunMetrics metrics;
+};
+
+/// A scenario as simulated: the setup after overrides and each run.
+struct ScenarioRuns {
+  RunSetup setup;
+  IntegrationOptions integration;
+  std::vector<std::string> overrides;  ///< the --set assignments applied
+  std::vector<RunResult> runs;         ///< adaptive first when both
+};
+
+/// Integrates `controller` on `setup` and computes the run's metrics against
+/// the table's q_star. Never throws for a run that fails midway (see
+/// integrate()); throws std::invalid_argument for an invalid setup or options.
+RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controller controller,
+                   const IntegrationOptions& options);
+
+}  // namespace idapbc::runtime

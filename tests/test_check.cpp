@@ -1,0 +1,144 @@
+// `idapbc check` on the shipped and synthetic systems, and on deliberate
+// mistakes that must fail with the right check and a useful report.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "check/report_format.hpp"
+#include "check/verification.hpp"
+#include "spec/spec_loader.hpp"
+
+using namespace idapbc;
+
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string ball_and_beam_path = std::string(IDAPBC_SOURCE_DIR) + "/systems/ball_and_beam.toml";
+
+/// The ball-and-beam spec with one substring replaced (must occur).
+Spec ball_and_beam_with(const std::string& from, const std::string& to) {
+  std::string text = read(ball_and_beam_path);
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  return load_spec_text(text, "mutated_ball_and_beam.toml");
+}
+
+const CheckResult& result(const CheckReport& r, const std::string& id) {
+  for (const CheckResult& c : r.results)
+    if (c.id == id) return c;
+  FAIL("no check " << id << " in\n" << format_report_text(r));
+  throw std::logic_error("unreachable");
+}
+
+bool mentions(const CheckResult& c, const std::string& what) {
+  for (const std::string& d : c.details)
+    if (d.find(what) != std::string::npos) return true;
+  return c.figure.find(what) != std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("ball and beam passes every check", "[check]") {
+  const Spec spec = load_spec(ball_and_beam_path);
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  REQUIRE(v.report.passed());
+  for (const char* id : {"model.M", "model.G", "design.M_d", "design.J2", "pde.kinetic",
+                         "pde.potential", "equilibrium.gradient", "equilibrium.hessian",
+                         "stability.linearization", "adaptive.remainder.paper"})
+    CHECK(result(v.report, id).status == CheckStatus::Pass);
+  // The unmatched uncertainty makes the paper's remainder nonzero.
+  CHECK(result(v.report, "adaptive.remainder.paper").figure.find("not sign-definite") !=
+        std::string::npos);
+  CHECK(result(v.report, "adaptive.acceleration").figure.rfind("yes", 0) == 0);
+}
+
+TEST_CASE("ball and beam: the solved J2 is the paper's j", "[check][J2]") {
+  const Spec spec = load_spec(ball_and_beam_path);
+  const Verification v = verify(spec);
+  REQUIRE(v.report.passed());
+  GiNaC::symtab names;
+  for (const Coordinate& c : spec.coordinates) names[c.name] = c.q;
+  for (std::size_t i = 0; i < spec.momenta.size(); ++i) names[spec.momentum_names[i]] = spec.momenta[i];
+  for (const Constant& c : spec.parameters) names[c.name] = c.symbol;
+  GiNaC::parser reader(names);
+  const GiNaC::ex expected = reader("q1*p1 - sqrt(2)*q1*p2/sqrt(L^2 + q1^2)");
+  const ZeroTester tester(v.model.sample_boxes({true, false, false, false}));
+  const ZeroVerdict same = tester.test(v.model.J2(0, 1) - expected);
+  INFO("J2(1,2) = " << v.model.J2(0, 1));
+  CHECK(same.is_zero);
+  CHECK(tester.test(v.model.J2(0, 1) + v.model.J2(1, 0)).is_zero);
+}
+
+TEST_CASE("M_d with m11 scaled by 1.1 fails the kinetic PDE with a counterexample",
+          "[check][mistake]") {
+  const Spec spec = ball_and_beam_with("[[\"sqrt(2)*sqrt(L^2 + q1^2)\"", "[[\"1.1*sqrt(2)*sqrt(L^2 + q1^2)\"");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  CHECK_FALSE(v.report.passed());
+  const CheckResult& kinetic = result(v.report, "pde.kinetic");
+  CHECK(kinetic.status == CheckStatus::Fail);
+  CHECK(mentions(kinetic, "not zero at q1 = "));
+  CHECK(result(v.report, "design.J2").status == CheckStatus::Fail);
+  CHECK(result(v.report, "pde.potential").status == CheckStatus::Fail);
+}
+
+TEST_CASE("V_d with the asinh term's sign flipped fails the potential PDE", "[check][mistake]") {
+  const Spec spec = ball_and_beam_with("q2 - asinh(q1/L)", "q2 + asinh(q1/L)");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  CHECK(result(v.report, "pde.kinetic").status == CheckStatus::Pass);
+  const CheckResult& potential = result(v.report, "pde.potential");
+  CHECK(potential.status == CheckStatus::Fail);
+  CHECK(mentions(potential, "not zero at"));
+  CHECK(mentions(potential, "simplified residual"));
+}
+
+TEST_CASE("V_d = -g(1 - cos q2) + ... fails the Hessian check", "[check][mistake]") {
+  const Spec spec = ball_and_beam_with("g*(1 - cos(q2))", "-g*(1 - cos(q2))");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  const CheckResult& hessian = result(v.report, "equilibrium.hessian");
+  CHECK(hessian.status == CheckStatus::Fail);
+  CHECK(mentions(hessian, "not a strict minimum"));
+  CHECK(result(v.report, "equilibrium.gradient").status == CheckStatus::Pass);
+}
+
+TEST_CASE("synthetic n = 3, m = 2 system with G(q) passes", "[check]") {
+  const Spec spec = load_spec(std::string(IDAPBC_TEST_DATA) + "/synthetic_3dof.toml");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  REQUIRE(v.report.passed());
+  const CheckResult& j2 = result(v.report, "design.J2");
+  CHECK(mentions(j2, "free unknown set to zero"));
+  // G_perp G = 0 with G depending on q1.
+  const GiNaC::matrix product = v.model.G_perp.mul(v.model.G);
+  for (unsigned j = 0; j < product.cols(); ++j) CHECK(GiNaC::normal(product(0, j)).is_zero());
+}
+
+TEST_CASE("a fully actuated system passes with no PDEs", "[check]") {
+  const Spec spec = load_spec(std::string(IDAPBC_TEST_DATA) + "/fully_actuated.toml");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  REQUIRE(v.report.passed());
+  CHECK(result(v.report, "pde.kinetic").figure.find("fully actuated") != std::string::npos);
+  CHECK(v.model.G_perp.rows() == 0);
+}
+
+TEST_CASE("the report is deterministic and the JSON names every check", "[check][report]") {
+  const Spec spec = load_spec(ball_and_beam_path);
+  const std::string a = format_report_text(verify(spec).report, false);
+  const std::string b = format_report_text(verify(spec).report, false);
+  CHECK(a == b);
+  const std::string json = format_report_json(verify(spec).report);
+  CHECK(json.find("\"pde.kinetic\"") != std::string::npos);
+  CHECK(json.find("\"passed\": true") != std::string::npos);
+}
