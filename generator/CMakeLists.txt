@@ -28,7 +28,7 @@ idapbc_stage(spec DEPS tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)
 idapbc_stage(zero DEPS Eigen3::Eigen fmt::fmt)
 idapbc_stage(emit DEPS fmt::fmt)
 idapbc_stage(model DEPS idapbc_spec idapbc_zero Eigen3::Eigen fmt::fmt)
-idapbc_stage(check DEPS idapbc_model nlohmann_json::nlohmann_json fmt::fmt)
+idapbc_stage(check DEPS idapbc_model idapbc_emit nlohmann_json::nlohmann_json fmt::fmt)
 idapbc_stage(codegen DEPS idapbc_check idapbc_emit fmt::fmt)
 
 # templates/*.mustache are compiled into the code generator.

@@ -221,18 +221,24 @@ std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
   for (const Figure& figure : figures) {
     const std::filesystem::path script = dir / (figure.name + ".gp");
     const std::filesystem::path log = dir / (figure.name + ".log");
-    std::ofstream(script) << figure.script;
+    if (!(std::ofstream(script) << figure.script)) {
+      warn << fmt::format("warning: cannot write {}; figure skipped\n", script.string());
+      continue;
+    }
     const int status = run_shell(fmt::format("cd {} && {} {} > {} 2>&1", shell_quote(dir.string()),
                                              shell_quote(gnuplot), shell_quote(script.filename().string()),
                                              shell_quote(log.filename().string())));
     std::stringstream output;
     output << std::ifstream(log).rdbuf();
-    std::filesystem::remove(log);
+    std::error_code ignored;
+    std::filesystem::remove(log, ignored);
     if (status != 0) {
       warn << fmt::format("warning: gnuplot failed on {} (exit status {}):\n{}", script.string(),
                           status, output.str());
       continue;
     }
+    if (!output.str().empty())  // gnuplot's own warnings, e.g. about empty data
+      warn << fmt::format("warning: gnuplot on {}:\n{}", script.string(), output.str());
     pngs.push_back(dir / (figure.name + ".png"));
   }
   return pngs;

@@ -662,6 +662,10 @@ TEST_CASE("parse_expression reports byte offsets in the text") {
   const ExpressionField field{"F", {SymbolKind::Coordinate}};
   CHECK(parse_expression("2*x + 0.25", field, symbols) == 2 * x + GiNaC::numeric(1, 4));
   CHECK(parse_expression("pow(x, 2) - pi", field, symbols) == GiNaC::pow(x, 2) - GiNaC::Pi);
+  // signs where GiNaC reads them right: at the start, after '(' and ','
+  CHECK(parse_expression("-x^2 + 2*(-x) + pow(x, -2)", field, symbols) ==
+        -GiNaC::pow(x, 2) - 2 * x + GiNaC::pow(x, -2));
+  CHECK(parse_expression("x/2/x", field, symbols) == GiNaC::numeric(1, 2));
   try {
     parse_expression("x + y", field, symbols);
     FAIL("no error");

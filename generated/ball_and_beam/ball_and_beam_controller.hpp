@@ -45,14 +45,6 @@ struct AdaptiveStep {
   MatKN B1;
 };
 
-/// Result of adaptive_matched().
-struct AdaptiveStep {
-  VecM u0;
-  MatMN U1;
-  VecK b0;
-  MatKN B1;
-};
-
 /// Result of energy().
 struct Energy {
   double H_d;

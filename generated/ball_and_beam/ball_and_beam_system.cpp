@@ -35,7 +35,8 @@ V in(const double* x) {
 
 template <class Matrix>
 void put(const Matrix& a, double* out) {
-  Eigen::Map<Matrix>(out) = a;
+  Eigen::Map<Matrix> target(out);
+  target = a;
 }
 
 void momentum(const double* q, const double* q_dot, const double* prm, double* p) {

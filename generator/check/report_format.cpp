@@ -1,5 +1,7 @@
 #include "check/report_format.hpp"
 
+#include "check/math_text.hpp"
+
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
@@ -58,9 +60,7 @@ std::string format_report_json(const CheckReport& report) {
   }
   nlohmann::ordered_json shown = nlohmann::ordered_json::object();
   for (const ShownExpression& s : report.shown) {
-    std::ostringstream text;
-    text << s.value;
-    shown[s.name] = text.str();
+    shown[s.name] = math_text(s.value);
   }
   j["derived"] = shown;
   return j.dump(2) + "\n";
@@ -72,7 +72,7 @@ std::string format_shown(const CheckReport& report, bool latex) {
     if (latex)
       out << s.name << ": $" << GiNaC::latex << s.value << GiNaC::dflt << "$\n";
     else
-      out << s.name << " = " << s.value << "\n";
+      out << s.name << " = " << math_text(s.value) << "\n";
   }
   return out.str();
 }

@@ -1,5 +1,7 @@
 #include "check/verification.hpp"
 
+#include "check/math_text.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -15,22 +17,8 @@ using GiNaC::matrix;
 
 namespace {
 
-std::string str(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-
-std::string str(const matrix& a) {
-  std::ostringstream s;
-  s << "[";
-  for (unsigned i = 0; i < a.rows(); ++i) {
-    if (i) s << "; ";
-    for (unsigned j = 0; j < a.cols(); ++j) s << (j ? ", " : "") << a(i, j);
-  }
-  s << "]";
-  return s.str();
-}
+std::string str(const ex& e) { return math_text(e); }
+std::string str(const matrix& a) { return math_text(a); }
 
 std::string fmt_eigenvalues(const Eigen::VectorXcd& ev) {
   std::string out;

@@ -37,7 +37,25 @@ std::string describe(const ex& e) {
   return out.str();
 }
 
-const char* language_name(Language language) { return language == Language::Cpp ? "C++" : "C"; }
+const char* language_name(Language language) {
+  switch (language) {
+    case Language::Cpp: return "C++";
+    case Language::C: return "C";
+    case Language::Math: break;
+  }
+  return "plain text";
+}
+
+/// An exact constant as report text: 2, -1/3, sqrt(2), Pi (GiNaC's spelling).
+Code exact_text(const ex& c) {
+  std::ostringstream out;
+  out << c;
+  const std::string text = out.str();
+  const bool negative = std::signbit(fold_constant(c));
+  if (text.find_first_of("+-*/^") == std::string::npos || (negative && text.find_first_of("+*/^", 1) == std::string::npos))
+    return {text, negative ? Binding::Negation : Binding::Atom};
+  return {text, negative ? Binding::Negation : Binding::Product};
+}
 
 /// The GiNaC functions that have a counterpart in <cmath> / <math.h>.
 struct MathFunction {
@@ -196,7 +214,7 @@ ex CodePrinter::canonical_sum(const ex& sum, bool& flipped) {
 
 Code CodePrinter::render(const ex& e) {
   if (is_a<GiNaC::symbol>(e)) return render_symbol(e);
-  if (is_exact_constant(e)) return literal(fold_constant(e));
+  if (is_exact_constant(e)) return language_ == Language::Math ? exact_text(e) : literal(fold_constant(e));
   if (is_exactly_a<GiNaC::add>(e)) return render_sum(e);
   if (is_exactly_a<GiNaC::mul>(e)) return render_product(e);
   if (is_exactly_a<GiNaC::power>(e)) {
@@ -260,7 +278,10 @@ Code CodePrinter::render_sum(const ex& e) {
   }
   const double value = constant.is_zero() ? 0.0 : fold_constant(constant);
   if (value != 0) {
-    sum.text += (std::signbit(value) ? " - " : " + ") + format_double(std::fabs(value));
+    const std::string magnitude = language_ == Language::Math
+                                      ? wrap(exact_text(std::signbit(value) ? -constant : constant), Binding::Product)
+                                      : format_double(std::fabs(value));
+    sum.text += (std::signbit(value) ? " - " : " + ") + magnitude;
   } else if (terms.size() == 1) {
     // The constant was mathematically zero (GiNaC did not see it): one term remains.
     sum.binding = terms.front().negative ? Binding::Negation : Binding::Product;
@@ -281,11 +302,15 @@ Code CodePrinter::render_product(const ex& e) {
     return join_factors(parts.numerator);
   }
 
+  const auto constant_text = [&] {
+    return language_ == Language::Math ? wrap(exact_text(parts.constant), Binding::Product)
+                                       : format_double(constant);
+  };
   std::string text;
   if (parts.numerator.empty()) {
-    text = format_double(constant);
+    text = constant_text();
   } else {
-    if (constant != 1) text = format_double(constant) + "*";
+    if (constant != 1) text = constant_text() + "*";
     text += wrap(operand(product_of(parts.numerator)), Binding::Product);
   }
   if (!parts.denominator.empty())
@@ -320,11 +345,15 @@ Code CodePrinter::render_power(const ex& e) {
     return {wrap(whole, Binding::Product) + "*" + wrap(root, Binding::Product), Binding::Product};
   }
   if (kind.kind == Kind::CubeRoot) return call("cbrt", {operand(base)});
+  if (language_ == Language::Math)
+    return {wrap(operand(base), Binding::Atom) + "^(" + operand(exponent).text + ")", Binding::Product};
   return call("pow", {operand(base), operand(exponent)});
 }
 
 Code CodePrinter::integer_power(const ex& base, long n) {
   if (n == 1) return operand(base);
+  if (language_ == Language::Math)
+    return {wrap(operand(base), Binding::Atom) + "^" + std::to_string(n), Binding::Product};
   if (n <= 4) {
     // Small powers as repeated multiplication: as accurate as pow(), and faster.
     const std::string factor = wrap(operand(base), Binding::Atom);
@@ -338,11 +367,12 @@ Code CodePrinter::integer_power(const ex& base, long n) {
 Code CodePrinter::render_call(const ex& e) {
   const std::string name = ex_to<GiNaC::function>(e).get_name();
   const MathFunction* f = find_math_function(name);
-  if (f == nullptr)
+  if (f == nullptr && language_ != Language::Math)
     throw CodegenError("cannot print " + describe(e) + ": the function '" + name + "' has no " +
                        language_name(language_) + " counterpart");
   std::vector<Code> arguments;
   for (const ex& argument : e) arguments.push_back(operand(argument));
+  if (language_ == Language::Math) return call(name, arguments);
   return call(language_ == Language::Cpp ? f->cpp : f->c, arguments);
 }
 

@@ -86,7 +86,6 @@ void load_uncertainty(LoadContext& ctx, const ValueReader& values, const Numeric
       values.matrix(t.get("Phi"), kPhi, "uncertainty.Phi", spec.k(), spec.n(), "k x n");
   check_affine_in_accelerations(spec, Phi, probe);
   spec.Phi = Phi.matrix;
-  if (spec.k() == 0) spec.Phi.value = GiNaC::matrix(0, static_cast<unsigned>(spec.n()));
 
   const toml::node& gamma = t.get("gamma");
   spec.gamma = values.constants(gamma, "gamma", spec.k(), "k");

@@ -187,25 +187,24 @@ void ball_and_beam_adaptive_matched(const double* q, const double* q_dot, const 
 /* Desired energy and its derivatives.
  * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1). */
 void ball_and_beam_energy(const double* q, const double* p, const ball_and_beam_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p) {
-  const double t0 = 2.0*q[1];
-  const double t1 = 1.4142135623730951*asinh(q[0]/prm->L);
-  const double t2 = prm->L*prm->L;
-  const double t3 = q[0]*q[0];
-  const double t4 = t2 + t3;
-  const double t5 = sqrt(t4);
-  const double t6 = 1.4142135623730951*p[0]/t5 - p[1]/t4;
-  const double t7 = t4*t5;
-  const double t8 = 1.4142135623730951*p[1]/t7 - p[0]/t4;
-  const double t9 = (t1 - t0)*prm->kp;
-  const double t10 = p[0]*q[0];
-  const double t11 = t4*t4;
-  const double t12 = p[1]*q[0];
-  *H_d = 0.125*(t0 - t1)*(t0 - t1)*prm->kp + 0.5*t6*p[0] + 0.5*t8*p[1] - (cos(q[1]) - 1.0)*prm->g;
-  y_d[0] = (1.4142135623730951*p[1] - p[0]*t5)/(t2*t5 + t3*t5);
-  grad_q_Hd[0] = 0.3535533905932738*t9/(prm->L*sqrt(t3/t2 + 1.0)) + 0.5*(2.0*t10/t11 - 4.242640687119285*t12/(t11*t5))*p[1] - 0.5*(1.4142135623730951*t10/t7 - 2.0*t12/t11)*p[0];
-  grad_q_Hd[1] = prm->g*sin(q[1]) - 0.5*t9;
-  Md_inv_p[0] = t6;
-  Md_inv_p[1] = t8;
+  const double t0 = 1.4142135623730951*asinh(q[0]/prm->L) - 2.0*q[1];
+  const double t1 = prm->L*prm->L;
+  const double t2 = q[0]*q[0];
+  const double t3 = t1 + t2;
+  const double t4 = sqrt(t3);
+  const double t5 = 1.4142135623730951*p[0]/t4 - p[1]/t3;
+  const double t6 = t3*t4;
+  const double t7 = 1.4142135623730951*p[1]/t6 - p[0]/t3;
+  const double t8 = t0*prm->kp;
+  const double t9 = p[0]*q[0];
+  const double t10 = t3*t3;
+  const double t11 = p[1]*q[0];
+  *H_d = 0.125*t0*t0*prm->kp + 0.5*t5*p[0] + 0.5*t7*p[1] - (cos(q[1]) - 1.0)*prm->g;
+  y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)/(t1*t4 + t2*t4);
+  grad_q_Hd[0] = 0.3535533905932738*t8/(prm->L*sqrt(t2/t1 + 1.0)) + 0.5*(2.0*t9/t10 - 4.242640687119285*t11/(t10*t4))*p[1] - 0.5*(1.4142135623730951*t9/t6 - 2.0*t11/t10)*p[0];
+  grad_q_Hd[1] = prm->g*sin(q[1]) - 0.5*t8;
+  Md_inv_p[0] = t5;
+  Md_inv_p[1] = t7;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".

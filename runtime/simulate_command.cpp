@@ -1,0 +1,121 @@
+#include "simulate_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "csv_output.hpp"
+#include "overrides.hpp"
+#include "plots.hpp"
+#include "run_setup.hpp"
+#include "summary.hpp"
+
+namespace idapbc::runtime {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<int> selected_scenarios(const idapbc_system& system, const SimulateOptions& options) {
+  std::vector<int> indices;
+  if (options.all) {
+    for (int i = 0; i < system.n_scenarios; ++i) indices.push_back(i);
+  } else if (!options.scenario.empty()) {
+    indices.push_back(find_scenario(system, options.scenario));
+  } else if (system.n_scenarios == 1) {
+    indices.push_back(0);
+  } else {
+    std::vector<std::string> names;
+    for (int i = 0; i < system.n_scenarios; ++i) names.emplace_back(system.scenarios[i].name);
+    throw std::invalid_argument(fmt::format("{} has {} scenarios: choose one of {}, or all",
+                                            system.name, system.n_scenarios, fmt::join(names, ", ")));
+  }
+  if (indices.empty()) throw std::invalid_argument(fmt::format("{} has no scenarios", system.name));
+  return indices;
+}
+
+std::vector<Controller> selected_controllers(ControllerSelection selection) {
+  switch (selection) {
+    case ControllerSelection::Adaptive: return {Controller::Adaptive};
+    case ControllerSelection::Standard: return {Controller::Standard};
+    case ControllerSelection::Both: break;
+  }
+  return {Controller::Adaptive, Controller::Standard};
+}
+
+RunSetup prepared_setup(const idapbc_system& system, int index, const SimulateOptions& options) {
+  RunSetup setup = scenario_setup(system, index);
+  if (options.law) setup.law = *options.law;
+  apply_overrides(system, options.set, setup);
+  validate_setup(system, setup);
+  return setup;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary);
+  if (!(file << text) || !file.flush())
+    throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+}
+
+}  // namespace
+
+int parse_law(const std::string& name) {
+  if (name == "paper") return IDAPBC_LAW_PAPER;
+  if (name == "matched") return IDAPBC_LAW_MATCHED;
+  throw std::invalid_argument(fmt::format("unknown law '{}' (expected paper or matched)", name));
+}
+
+ControllerSelection parse_controller_selection(const std::string& name) {
+  if (name == "both") return ControllerSelection::Both;
+  if (name == "adaptive") return ControllerSelection::Adaptive;
+  if (name == "standard") return ControllerSelection::Standard;
+  throw std::invalid_argument(
+      fmt::format("unknown controller '{}' (expected adaptive, standard or both)", name));
+}
+
+ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
+                               const SimulateOptions& options) {
+  ScenarioRuns runs{prepared_setup(system, index, options), options.integration, options.set, {}};
+  for (Controller controller : selected_controllers(options.controllers))
+    runs.runs.push_back(simulate(system, runs.setup, controller, options.integration));
+  return runs;
+}
+
+int run_simulate(const idapbc_system& system, const SimulateOptions& options, std::ostream& out,
+                 std::ostream& err) {
+  const std::vector<int> indices = selected_scenarios(system, options);
+  // Check every scenario's options before the first run writes anything.
+  validate_integration_options(options.integration);
+  for (int index : indices) prepared_setup(system, index, options);
+
+  const fs::path system_dir =
+      options.out_dir.empty() ? fs::path("results") / system.name : fs::path(options.out_dir);
+  std::vector<ScenarioRuns> all_runs;
+  bool all_ok = true;
+  for (int index : indices) {
+    ScenarioRuns runs = simulate_scenario(system, index, options);
+    const fs::path dir = options.all || options.out_dir.empty()
+                             ? system_dir / runs.setup.scenario
+                             : fs::path(options.out_dir);
+    fs::create_directories(dir);
+    for (const RunResult& run : runs.runs) {
+      const fs::path csv = write_run_csv(dir, system, run);
+      out << run_summary_line(system, runs, run) << "\n  -> " << csv.string() << "\n";
+      all_ok = all_ok && !run.integration.failed;
+    }
+    write_text(dir / "summary.json", summary_json(system, runs).dump(2) + "\n");
+    if (options.plot) plot_scenario(system, runs, dir, err);
+    all_runs.push_back(std::move(runs));
+  }
+  if (options.all) {
+    const fs::path md = system_dir / "summary.md";
+    write_text(md, summary_markdown(system, all_runs));
+    out << "summary: " << md.string() << "\n";
+  }
+  return all_ok ? 0 : 1;
+}
+
+}  // namespace idapbc::runtime

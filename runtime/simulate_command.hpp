@@ -1,0 +1,57 @@
+// `idapbc simulate`: the whole flow from options to CSV files, summaries and
+// figures. The command line fills SimulateOptions and calls run_simulate.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "integrate.hpp"
+#include "simulate.hpp"
+#include "system_abi.h"
+
+namespace idapbc::runtime {
+
+/// Which controllers to simulate.
+enum class ControllerSelection { Both, Adaptive, Standard };
+
+/// Everything `idapbc simulate` can be told.
+struct SimulateOptions {
+  std::string scenario;  ///< a scenario name; empty: the system's only scenario
+  bool all = false;      ///< every scenario, plus <out_dir>/summary.md
+  std::optional<int> law;  ///< IDAPBC_LAW_PAPER or _MATCHED; default: the system's default_law
+  ControllerSelection controllers = ControllerSelection::Both;
+  std::vector<std::string> set;    ///< "NAME=VALUE" overrides (see apply_overrides)
+  IntegrationOptions integration;  ///< rtol, atol, output step dt, rate_hz (0: continuous)
+  /// One scenario: its output folder (default results/<system>/<scenario>).
+  /// With `all`: the folder holding one folder per scenario and summary.md
+  /// (default results/<system>).
+  std::string out_dir;
+  bool plot = true;  ///< run gnuplot (false: --no-plot)
+};
+
+/// "paper" -> IDAPBC_LAW_PAPER, "matched" -> IDAPBC_LAW_MATCHED; throws
+/// std::invalid_argument otherwise.
+int parse_law(const std::string& name);
+
+/// "both", "adaptive" or "standard"; throws std::invalid_argument otherwise.
+ControllerSelection parse_controller_selection(const std::string& name);
+
+/// Simulates the selected controllers on scenario `index` with the options'
+/// law, overrides and integration options. Throws std::invalid_argument for
+/// bad overrides or options.
+ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
+                               const SimulateOptions& options);
+
+/// Runs `idapbc simulate`: for each selected scenario, writes
+/// <dir>/{adaptive,standard}.csv (".failed.csv" for a run that stopped),
+/// <dir>/summary.json and, unless plot is off, the figures with their gnuplot
+/// scripts; with `all`, also summary.md. Prints one summary per run on `out`
+/// and warnings on `err`. Returns 0 when every run reached t_end, 1 otherwise.
+/// Throws std::invalid_argument for bad options (before anything is written)
+/// and std::runtime_error when an output file cannot be written.
+int run_simulate(const idapbc_system& system, const SimulateOptions& options, std::ostream& out,
+                 std::ostream& err);
+
+}  // namespace idapbc::runtime
