@@ -78,6 +78,18 @@ TEST_CASE("ball and beam: the solved J2 is the paper's j", "[check][J2]") {
   CHECK(tester.test(v.model.J2(0, 1) + v.model.J2(1, 0)).is_zero);
 }
 
+TEST_CASE("the paper's eq. 37 read without the q1 factor does not match (docs/paper-discrepancies.md)",
+          "[check][J2][mistake]") {
+  const std::string j = "q1*p1 - sqrt(2)*p2/sqrt(L^2 + q1^2)";
+  const Spec spec = ball_and_beam_with("J2 = \"solve\"", "J2 = [[\"0\", \"" + j + "\"], [\"-(" + j + ")\", \"0\"]]");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  CHECK(result(v.report, "design.J2").status == CheckStatus::Pass);  // skew, as given
+  const CheckResult& kinetic = result(v.report, "pde.kinetic");
+  CHECK(kinetic.status == CheckStatus::Fail);
+  CHECK(mentions(kinetic, "not zero at"));
+}
+
 TEST_CASE("M_d with m11 scaled by 1.1 fails the kinetic PDE with a counterexample",
           "[check][mistake]") {
   const Spec spec = ball_and_beam_with("[[\"sqrt(2)*sqrt(L^2 + q1^2)\"", "[[\"1.1*sqrt(2)*sqrt(L^2 + q1^2)\"");
