@@ -59,3 +59,14 @@ foreach(test_source IN LISTS generated_tests)
   target_compile_definitions(${test_name} PRIVATE ${IDAPBC_TEST_DEFS})
   add_test(NAME ${test_name} COMMAND ${test_name})
 endforeach()
+
+# Documents whose ```console commands are run, with their documented exit codes
+# and output, so they cannot go stale (tests/docs/run_doc_commands.sh).
+foreach(doc tutorial)
+  set(doc_file ${PROJECT_SOURCE_DIR}/docs/${doc}.md)
+  if(EXISTS ${doc_file})
+    add_test(NAME doc_${doc}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.sh ${doc_file}
+                     $<TARGET_FILE:idapbc> ${PROJECT_SOURCE_DIR})
+  endif()
+endforeach()
