@@ -11,12 +11,6 @@
 function(idapbc_stage name)
   cmake_parse_arguments(S "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
-  if(NOT sources)  # a stage still being written: headers only
-    add_library(idapbc_${name} INTERFACE)
-    target_include_directories(idapbc_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(idapbc_${name} INTERFACE PkgConfig::GINAC ${S_DEPS})
-    return()
-  endif()
   add_library(idapbc_${name} STATIC ${sources})
   target_include_directories(idapbc_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(idapbc_${name} PUBLIC PkgConfig::GINAC ${S_DEPS}
