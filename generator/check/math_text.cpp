@@ -1,6 +1,7 @@
 #include "check/math_text.hpp"
 
 #include <sstream>
+#include <vector>
 
 #include "emit/codegen_error.hpp"
 #include "emit/expression_printer.hpp"
@@ -31,6 +32,34 @@ std::string math_text(const GiNaC::ex& e) {
     out << e;
     return out.str();
   }
+}
+
+GiNaC::ex readable(const GiNaC::ex& e) {
+  std::vector<GiNaC::ex> forms{e};
+  // Each rewriting is an identity; GiNaC may decline one (throwing) on
+  // expressions it cannot treat as polynomials, and then that form is skipped.
+  const auto attempt = [&](auto&& rewrite) {
+    try {
+      forms.push_back(rewrite());
+    } catch (const std::exception&) {
+    }
+  };
+  attempt([&] { return GiNaC::collect_common_factors(e); });
+  attempt([&] {
+    const GiNaC::ex fraction = GiNaC::numer_denom(e);
+    return GiNaC::collect_common_factors(fraction.op(0)) / GiNaC::collect_common_factors(fraction.op(1));
+  });
+  attempt([&] { return GiNaC::factor(e); });
+  GiNaC::ex best = e;
+  std::size_t best_length = math_text(e).size();
+  for (const GiNaC::ex& form : forms) {
+    const std::size_t length = math_text(form).size();
+    if (length < best_length) {
+      best = form;
+      best_length = length;
+    }
+  }
+  return best;
 }
 
 std::string math_text(const GiNaC::matrix& a) {

@@ -209,7 +209,7 @@ class Checker {
     for (std::size_t i = 0; i < model_.n; ++i)
       for (std::size_t j = i + 1; j < model_.n; ++j)
         entries += fmt::format("{}J2({},{}) = {}", entries.empty() ? "" : "; ", i + 1, j + 1,
-                               str(sol.J2(i, j)));
+                               str(readable(sol.J2(i, j))));
     r.figure = entries;
     for (const std::string& f : sol.free_unknowns)
       r.details.push_back("free unknown set to zero (pin it in the spec to choose another): " + f);
@@ -339,7 +339,7 @@ class Checker {
       r.status = chosen ? CheckStatus::Pass : CheckStatus::Info;
       r.figure = vanishes.is_zero
                      ? "= -y_d^T Kv y_d exactly (remainder vanishes)"
-                     : "= -y_d^T Kv y_d + " + str(d.law(law).remainder) + "  (not sign-definite)";
+                     : "= -y_d^T Kv y_d + " + str(readable(d.law(law).remainder)) + "  (not sign-definite)";
     }
   }
 
@@ -350,18 +350,18 @@ class Checker {
           report_.shown.push_back({a.rows() * a.cols() == 1 ? name
                                    : a.cols() == 1 ? fmt::format("{}[{}]", name, i + 1)
                                                    : fmt::format("{}[{},{}]", name, i + 1, j + 1),
-                                   a(i, j)});
+                                   readable(a(i, j))});
     };
     for (std::size_t i = 0; i < model_.n; ++i)
       for (std::size_t j = i + 1; j < model_.n; ++j)
-        report_.shown.push_back({fmt::format("J2[{},{}]", i + 1, j + 1), model_.J2(i, j)});
+        report_.shown.push_back({fmt::format("J2[{},{}]", i + 1, j + 1), readable(model_.J2(i, j))});
     put("u_es", d.u_es);
     put("u_di", d.u_di);
     if (model_.k > 0) {
       put("u_di_star", d.u_di_star);
       const auto& law = d.law(spec_.law);
       put("beta_hat_dot", law.beta_hat_dot);
-      report_.shown.push_back({"dHd_star_dt + y_d^T Kv y_d", law.remainder});
+      report_.shown.push_back({"dHd_star_dt + y_d^T Kv y_d", readable(law.remainder)});
     }
   }
 
