@@ -1,0 +1,200 @@
+// Common-subexpression elimination (emit/straight_line.hpp): shared
+// subexpressions become temps computed once, the code still computes the
+// same values (checked by reading it back with GiNaC's parser), the no-CSE
+// path prints each output whole, and the text is deterministic.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "emit/codegen_error.hpp"
+#include "emit/expression_printer.hpp"
+#include "emit/straight_line.hpp"
+
+using namespace idapbc;
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+const GiNaC::symbol a("a"), b("b"), c("c"), x("x"), y("y");
+
+const NameTable& names() {
+  static const NameTable table = {{a, "a"}, {b, "b"}, {c, "c"}, {x, "x"}, {y, "y"}};
+  return table;
+}
+
+StraightLine cse(const std::vector<ex>& outputs, Language lang = Language::Cpp) {
+  return straight_line(outputs, lang, names(), {});
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+/// All code of a straight line, temps and outputs.
+std::string all_text(const StraightLine& code) {
+  std::string text;
+  for (const auto& [name, value] : code.temps) text += name + " = " + value + ";\n";
+  for (const std::string& o : code.outputs) text += o + ";\n";
+  return text;
+}
+
+/// Reads the printed C++ back as GiNaC expressions, temps first: what the
+/// code computes, as a function of the symbols. Throws if a temp is read
+/// before it is defined (the parser does not know it yet).
+std::vector<ex> read_back(const StraightLine& code) {
+  GiNaC::symtab table = {{"a", a}, {"b", b}, {"c", c}, {"x", x}, {"y", y}};
+  const auto parse = [&](std::string text) {
+    text = std::regex_replace(text, std::regex("std::"), "");
+    GiNaC::parser reader(table, true);  // strict: an unknown name is an error
+    return reader(text);
+  };
+  for (const auto& [name, value] : code.temps) table[name] = parse(value);
+  std::vector<ex> values;
+  for (const std::string& o : code.outputs) values.push_back(parse(o));
+  return values;
+}
+
+/// True when `got` and `want` agree to 1e-13 relative at 20 seeded points with
+/// a, b, c, x, y in [0.5, 2] (inside every domain used below).
+bool same_values(const std::vector<ex>& got, const std::vector<ex>& want) {
+  if (got.size() != want.size()) return false;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.5, 2.0);
+  for (int n = 0; n < 20; ++n) {
+    GiNaC::exmap point;
+    for (const GiNaC::symbol& s : {a, b, c, x, y}) point[s] = u(rng);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const double g = GiNaC::ex_to<numeric>(got[i].subs(point).evalf()).to_double();
+      const double w = GiNaC::ex_to<numeric>(want[i].subs(point).evalf()).to_double();
+      if (std::abs(g - w) > 1e-13 * std::max(1.0, std::abs(w))) {
+        UNSCOPED_INFO("output " << i << ": got " << g << ", want " << w << " from " << want[i]);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("a subexpression shared by several outputs is computed once", "[cse]") {
+  const ex r = x * x + y * y;
+  const std::vector<ex> outputs = {a * sqrt(r), b / sqrt(r), c * pow(r, numeric(3, 2)),
+                                   sin(x) * a, cos(x) + sin(x)};
+  const StraightLine code = cse(outputs);
+  const std::string text = all_text(code);
+  INFO(text);
+  CHECK(count(text, "std::sqrt(") == 1);
+  CHECK(count(text, "std::sin(") == 1);
+  CHECK(count(text, "x*x + y*y") == 1);
+  // sqrt(r) and the sum under it each get a temp, so does sin(x); cos(x), used
+  // once, stays inline.
+  CHECK(count(text, "std::cos(x)") == 1);
+  REQUIRE(code.temps.size() == 3);
+  CHECK(code.temps[0] == std::pair<std::string, std::string>{"t0", "x*x + y*y"});
+  CHECK(code.temps[1] == std::pair<std::string, std::string>{"t1", "std::sqrt(t0)"});
+  CHECK(code.temps[2] == std::pair<std::string, std::string>{"t2", "std::sin(x)"});
+  CHECK(code.outputs[0] == "a*t1");
+  CHECK(code.outputs[1] == "b/t1");
+  CHECK(code.outputs[2] == "t0*t1*c");  // factors in text order: "(x*x..." < "c"
+  CHECK(same_values(read_back(code), outputs));
+}
+
+TEST_CASE("signs and constant factors do not hide sharing", "[cse]") {
+  const ex s = a + b;
+  const std::vector<ex> outputs = {s * c, -s * x, 2 * s * y, sin(x) * 3, -sin(x)};
+  const StraightLine code = cse(outputs);
+  INFO(all_text(code));
+  REQUIRE(code.temps.size() == 2);
+  CHECK(count(all_text(code), "a + b") == 1);
+  CHECK(count(all_text(code), "std::sin(x)") == 1);
+  CHECK(same_values(read_back(code), outputs));
+}
+
+TEST_CASE("a node used once, a symbol or a number never gets a temp", "[cse]") {
+  const StraightLine code = cse({a * b + x, a * c + y, numeric(1, 3) * a});
+  CHECK(code.temps.empty());
+  CHECK(code.outputs == std::vector<std::string>{"a*b + x", "a*c + y", "0.3333333333333333*a"});
+}
+
+TEST_CASE("temps are defined before use and numbered in evaluation order", "[cse]") {
+  // A chain of shared nodes, each inside the next.
+  const ex s1 = x + y, s2 = sin(s1) + a, s3 = sqrt(s2 * s2 + b);
+  const std::vector<ex> outputs = {s3 * c, s3 + s2 + s1, s1 * s2, pow(s1, 2) * s3};
+  const StraightLine code = cse(outputs);
+  INFO(all_text(code));
+  REQUIRE(code.temps.size() >= 3);
+  const std::regex temp_name("t([0-9]+)");
+  for (std::size_t i = 0; i < code.temps.size(); ++i) {
+    CHECK(code.temps[i].first == "t" + std::to_string(i));
+    const std::string& value = code.temps[i].second;
+    for (std::sregex_iterator m(value.begin(), value.end(), temp_name), end; m != end; ++m)
+      CHECK(std::stoul((*m)[1]) < i);
+  }
+  // read_back() would throw on a temp read before its definition.
+  CHECK(same_values(read_back(code), outputs));
+}
+
+TEST_CASE("the no-CSE path prints every output whole", "[cse][no-cse]") {
+  const ex r = x * x + y * y;
+  const std::vector<ex> outputs = {a * sqrt(r), b / sqrt(r), c * pow(r, numeric(3, 2))};
+  const StraightLine code = straight_line(outputs, Language::Cpp, names(), {false, "t"});
+  CHECK(code.temps.empty());
+  REQUIRE(code.outputs.size() == outputs.size());
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    CHECK(code.outputs[i] == print_expression(outputs[i], Language::Cpp, names()));
+  CHECK(code.outputs[1] == "b/std::sqrt(x*x + y*y)");
+  CHECK(count(all_text(code), "std::sqrt(") == 3);  // once per output
+  CHECK(same_values(read_back(code), outputs));
+  // Same values with and without CSE.
+  CHECK(same_values(read_back(cse(outputs)), outputs));
+}
+
+TEST_CASE("CSE in C99 uses the C spellings", "[cse]") {
+  const StraightLine code = cse({abs(x) * a, abs(x) + sqrt(y), sqrt(y) * b}, Language::C);
+  REQUIRE(code.temps.size() == 2);
+  CHECK(code.temps[0].second == "fabs(x)");
+  CHECK(code.temps[1].second == "sqrt(y)");
+}
+
+TEST_CASE("CSE output is deterministic", "[cse][determinism]") {
+  const auto build = [](bool reversed) {
+    // The same expressions, built in another order.
+    const ex r = reversed ? y * y + x * x : x * x + y * y;
+    const ex s = reversed ? sin(y) * cos(x) : cos(x) * sin(y);
+    return std::vector<ex>{s * sqrt(r) + a, reversed ? b * s - r : -r + s * b, pow(r, -2) * c};
+  };
+  const StraightLine first = cse(build(false));
+  for (int run = 0; run < 3; ++run) {
+    const StraightLine again = cse(build(run % 2 == 1));
+    CHECK(again.temps == first.temps);
+    CHECK(again.outputs == first.outputs);
+  }
+}
+
+TEST_CASE("temp names are checked", "[cse][error]") {
+  const std::vector<ex> outputs = {sin(x) * a, sin(x) * b};
+  SECTION("a custom prefix") {
+    const StraightLine code = straight_line(outputs, Language::Cpp, names(), {true, "tmp_"});
+    REQUIRE(code.temps.size() == 1);
+    CHECK(code.temps[0].first == "tmp_0");
+  }
+  SECTION("a prefix that is not an identifier") {
+    CHECK_THROWS_AS(straight_line(outputs, Language::Cpp, names(), {true, "1t"}), CodegenError);
+    CHECK_THROWS_AS(straight_line(outputs, Language::Cpp, names(), {true, "t;"}), CodegenError);
+  }
+  SECTION("a temp that would shadow a name of the table") {
+    const NameTable table = {{a, "t0"}, {b, "b"}, {x, "x"}};
+    CHECK_THROWS_AS(straight_line(outputs, Language::Cpp, table, {true, "t"}), CodegenError);
+    // t7 cannot be shadowed by the one temp t0.
+    const NameTable fine = {{a, "t7"}, {b, "b"}, {x, "x"}};
+    CHECK(straight_line(outputs, Language::Cpp, fine, {true, "t"}).temps.size() == 1);
+  }
+}
