@@ -556,3 +556,133 @@ TEST_CASE("describe and explain", "[zero][report]") {
           "not zero: sqrt(q1^2) = 0.375 at q1 = -0.375, L = 0.5 "
           "(numeric certificate (2 points, 50 digits))");
 }
+
+// ------------------------------------------- issue 2: radicals, asinh, acosh
+
+namespace {
+
+const realsymbol Lr("Lr");  // a length NOT declared positive
+const realsymbol y("y");    // acosh's domain: y > 1
+
+/// tester()'s boxes plus Lr in (-2, 2) and y in (1.1, 4).
+ZeroTester wide_tester(idapbc::ZeroOptions options = {}) {
+  return ZeroTester({{q1, -1, 1},
+                     {q2, -1.5, 1.5},
+                     {p1, -2, 2},
+                     {p2, -2, 2},
+                     {L, 0.1, 2},
+                     {g, 1, 10},
+                     {kp, 0.5, 2},
+                     {x, -0.9, 0.9},
+                     {Lr, -2, 2},
+                     {y, 1.1, 4}},
+                    options);
+}
+
+/// Zero by either method, reported as the tester found it.
+void require_zero(const ex& residual) {
+  INFO("residual: " << residual);
+  const ZeroVerdict v = wide_tester().test(residual);
+  INFO("verdict: " << idapbc::explain(v));
+  REQUIRE(v.is_zero);
+  REQUIRE(v.note.empty());
+  if (v.method == ZeroMethod::Numeric) REQUIRE(v.max_relative_residual < 1e-40);
+}
+
+/// Not zero, with a counterexample that really is one.
+ZeroVerdict require_wide_nonzero(const ex& residual) {
+  INFO("residual: " << residual);
+  const ZeroVerdict v = wide_tester().test(residual);
+  INFO("verdict: " << idapbc::explain(v));
+  REQUIRE_FALSE(v.is_zero);
+  REQUIRE(v.note.empty());
+  REQUIRE(v.counterexample_value != 0);
+  REQUIRE(value_at(residual, point_of(v)) == Approx(v.counterexample_value).epsilon(1e-9));
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("the positivity of L is what makes the radical identity true", "[zero][symbolic]") {
+  // With L declared positive: zero, symbolically (the simplifier pulls L
+  // out of the root).
+  require_symbolic_zero(half(pow(L, 2) / f()) - L / half(f()));
+  // With a real Lr of either sign, sqrt(Lr^2/(Lr^2+q1^2)) = |Lr|/sqrt(...):
+  // the same expression is 2|Lr|/sqrt(...) for Lr < 0, and the
+  // counterexample lies there.
+  const ex fr = pow(Lr, 2) + pow(q1, 2);
+  const ZeroVerdict v = require_wide_nonzero(half(pow(Lr, 2) / fr) - Lr / half(fr));
+  bool negative_Lr = false;
+  for (const auto& [symbol, value] : v.counterexample)
+    if (symbol.is_equal(Lr)) negative_Lr = value < 0;
+  REQUIRE(negative_Lr);
+}
+
+TEST_CASE("inverse hyperbolic identities are recognized", "[zero][numeric]") {
+  SECTION("as logarithms") {
+    require_zero(asinh(x) - log(x + half(pow(x, 2) + 1)));
+    require_zero(asinh(q1 / L) - log((q1 + half(f())) / L));
+    require_zero(acosh(y) - log(y + half(pow(y, 2) - 1)));
+    require_zero(atanh(x) - log((1 + x) / (1 - x)) / 2);
+    require_zero(atanh(x) - asinh(x / half(1 - pow(x, 2))));
+  }
+  SECTION("derivatives") {
+    require_zero(diff(asinh(x), x) - 1 / half(pow(x, 2) + 1));
+    require_zero(diff(acosh(y), y) - 1 / half(pow(y, 2) - 1));
+    require_zero(diff(atanh(x), x) - 1 / (1 - pow(x, 2)));
+    // d/dq1 asinh(q1/L) = 1/sqrt(L^2 + q1^2), the step that makes the ball
+    // and beam's V_d solve its potential PDE.
+    require_zero(diff(asinh(q1 / L), q1) - 1 / half(f()));
+    const BallAndBeam bb;
+    require_zero(diff(bb.V_d, q1) +
+                 kp * (q2 - asinh(q1 / L) / r2()) / (r2() * half(f())));
+    // The derivative of the log form agrees with that of asinh.
+    require_zero(diff(log(x + half(pow(x, 2) + 1)), x) - diff(asinh(x), x));
+  }
+}
+
+TEST_CASE("inverse hyperbolic near-identities are rejected", "[zero][numeric]") {
+  SECTION("a sign inside the logarithm: 2 asinh(x)") {
+    const ZeroVerdict v = require_wide_nonzero(asinh(x) - log(-x + half(pow(x, 2) + 1)));
+    const double at = v.counterexample.at(0).second;
+    REQUIRE(v.counterexample_value == Approx(2 * std::asinh(at)));
+  }
+  SECTION("the other branch of acosh") {
+    require_wide_nonzero(acosh(y) - log(y - half(pow(y, 2) - 1)));
+  }
+  SECTION("atanh without its factor 1/2") {
+    require_wide_nonzero(atanh(x) - log((1 + x) / (1 - x)));
+  }
+  SECTION("a wrong derivative") {
+    require_wide_nonzero(diff(asinh(x), x) - 1 / half(1 - pow(x, 2)));
+  }
+  SECTION("the ball and beam's potential residual with the asinh sign flipped") {
+    BallAndBeam bb;
+    REQUIRE(wide_tester().test(bb.potential_residual()).is_zero);
+    bb.V_d = g * (1 - cos(q2)) + kp / 2 * pow(q2 + asinh(q1 / L) / r2(), 2);
+    require_wide_nonzero(bb.potential_residual());
+  }
+}
+
+TEST_CASE("certificates on radicals and asinh are deterministic for a fixed seed",
+          "[zero][determinism]") {
+  const std::vector<ex> residuals = {
+      asinh(q1 / L) - log((q1 + half(f())) / L),                 // zero
+      asinh(x) - log(-x + half(pow(x, 2) + 1)),                   // not zero
+      half(pow(Lr, 2) / (pow(Lr, 2) + pow(q1, 2))) - Lr / half(pow(Lr, 2) + pow(q1, 2))};
+  for (const ex& residual : residuals) {
+    INFO(residual);
+    const ZeroVerdict a = wide_tester().test(residual), b = wide_tester().test(residual);
+    REQUIRE(idapbc::explain(a) == idapbc::explain(b));
+    REQUIRE(a.max_relative_residual == b.max_relative_residual);
+    REQUIRE(a.counterexample_value == b.counterexample_value);
+  }
+  // Another seed decides the same way, at other points.
+  idapbc::ZeroOptions other;
+  other.seed = 12345;
+  const ZeroVerdict a = wide_tester().test(residuals[1]);
+  const ZeroVerdict b = wide_tester(other).test(residuals[1]);
+  REQUIRE_FALSE(b.is_zero);
+  REQUIRE(a.counterexample.at(0).second != b.counterexample.at(0).second);
+  REQUIRE(wide_tester(other).test(residuals[0]).is_zero);
+}
