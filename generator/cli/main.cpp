@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/simulate_cli.hpp"
 #include "spec/diagnostics.hpp"
 
 int main(int argc, char** argv) {
@@ -37,6 +38,9 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("--target", diff.target, "cpp or c")->check(CLI::IsMember({"cpp", "c"}));
   diff_cmd->add_flag("--no-cse", diff.no_cse, "Compare against output made with --no-cse");
 
+  idapbc::cli::SimulateArgs simulate;
+  CLI::App* simulate_cmd = idapbc::cli::add_simulate_command(app, simulate);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -52,6 +56,7 @@ int main(int argc, char** argv) {
     if (check_cmd->parsed()) return idapbc::cli::check(check);
     if (gen_cmd->parsed()) return idapbc::cli::generate(gen);
     if (diff_cmd->parsed()) return idapbc::cli::diff(diff);
+    if (simulate_cmd->parsed()) return idapbc::cli::simulate(simulate);
   } catch (const idapbc::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

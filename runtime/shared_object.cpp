@@ -1,0 +1,110 @@
+#include "shared_object.hpp"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "runtime_build_config.hpp"
+#include "shell.hpp"
+
+namespace idapbc::runtime {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string environment(const char* name) {
+  const char* value = std::getenv(name);
+  return value ? value : "";
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+fs::path cache_root() {
+  if (const std::string dir = environment("IDAPBC_CACHE_DIR"); !dir.empty()) return dir;
+  if (const std::string dir = environment("XDG_CACHE_HOME"); !dir.empty())
+    return fs::path(dir) / "idapbc";
+  if (const std::string home = environment("HOME"); !home.empty())
+    return fs::path(home) / ".cache" / "idapbc";
+  throw LoadError("no cache directory: set IDAPBC_CACHE_DIR (or XDG_CACHE_HOME or HOME)");
+}
+
+fs::path cache_entry(const fs::path& root, const std::string& system,
+                     const std::string& spec_hash, const std::string& version) {
+  return root / fmt::format("{}-{}-{}", system, spec_hash, version);
+}
+
+fs::path shared_object_path(const fs::path& entry, const std::string& system) {
+  return entry / fmt::format("lib{}.so", system);
+}
+
+std::string compile_command(const fs::path& entry, const std::string& system,
+                            const fs::path& output) {
+  // cxx_flags is CMake's space-separated flag string: left unquoted on purpose
+  // so that the shell splits it the way CMake's own rules do.
+  return fmt::format("{} {} -fPIC -shared -DIDAPBC_SHARED_ENTRY -I{} -I{} -I{} {} -o {}",
+                     shell_quote(build_config::cxx_compiler), build_config::cxx_flags,
+                     shell_quote(build_config::eigen_include_dir),
+                     shell_quote(build_config::runtime_include_dir), shell_quote(entry.string()),
+                     shell_quote((entry / (system + "_system.cpp")).string()),
+                     shell_quote(output.string()));
+}
+
+fs::path compile_system(const fs::path& entry, const std::string& system) {
+  const fs::path target = shared_object_path(entry, system);
+  // The process id keeps two simultaneous runs of the same spec apart; the
+  // last rename wins, and both objects are identical.
+  const fs::path temp = entry / fmt::format(".lib{}.so.tmp-{}", system, ::getpid());
+  const fs::path log = entry / fmt::format(".compile.log.tmp-{}", ::getpid());
+  const std::string command = compile_command(entry, system, temp);
+  const int status =
+      run_shell(fmt::format("{} > {} 2>&1", command, shell_quote(log.string())));
+  const std::string output = read_text(log);
+  std::error_code ignored;
+  fs::remove(log, ignored);
+  if (status != 0) {
+    fs::remove(temp, ignored);
+    throw CompileError(fmt::format(
+        "compiling the generated {} failed (exit status {}).\ncommand: {}\n{}",
+        (entry / (system + "_system.cpp")).string(), status, command, output));
+  }
+  std::error_code ec;
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ignored);
+    throw CompileError(fmt::format("cannot move the compiled object to {}: {}", target.string(),
+                                   ec.message()));
+  }
+  return target;
+}
+
+LoadedSystem::LoadedSystem(const fs::path& path) : path_(path) {
+  // RTLD_LOCAL: two user systems may both define the same internal symbols.
+  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw LoadError(fmt::format("cannot load {}: {}", path.string(), ::dlerror()));
+  handle_ = std::shared_ptr<void>(handle, [](void* h) { ::dlclose(h); });
+  void* symbol = ::dlsym(handle, IDAPBC_ENTRY_SYMBOL);
+  if (!symbol)
+    throw LoadError(fmt::format("{} has no {} function", path.string(), IDAPBC_ENTRY_SYMBOL));
+  const auto entry = reinterpret_cast<idapbc_system_fn>(symbol);
+  table_ = entry();
+  if (!table_) throw LoadError(fmt::format("{}: {} returned no table", path.string(),
+                                           IDAPBC_ENTRY_SYMBOL));
+  if (table_->abi_version != IDAPBC_ABI_VERSION)
+    throw LoadError(fmt::format("{} was built for ABI version {}, this runtime has {}",
+                                path.string(), table_->abi_version, IDAPBC_ABI_VERSION));
+}
+
+}  // namespace idapbc::runtime

@@ -1,0 +1,72 @@
+// A user's generated system compiled into a shared object at run time and
+// loaded with dlopen (issue 4, "How it runs"): no CMake edit, no rebuild.
+// The compiled objects live in a cache keyed by the spec's hash and the
+// tool's version, so the second run of the same spec skips the compiler.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "system_abi.h"
+
+namespace idapbc::runtime {
+
+/// The compiler rejected the generated code; what() quotes its output, which
+/// names the generated file (and the command is given too).
+class CompileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A shared object that cannot be loaded or does not hold a usable table.
+class LoadError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The root of the cache: $IDAPBC_CACHE_DIR if set and not empty, else
+/// $XDG_CACHE_HOME/idapbc, else $HOME/.cache/idapbc. Throws LoadError when
+/// none of them is set.
+std::filesystem::path cache_root();
+
+/// The cache folder of one spec: <root>/<system>-<spec hash>-<tool version>.
+std::filesystem::path cache_entry(const std::filesystem::path& root, const std::string& system,
+                                  const std::string& spec_hash, const std::string& version);
+
+/// <entry>/lib<system>.so, the shared object compile_system writes.
+std::filesystem::path shared_object_path(const std::filesystem::path& entry,
+                                         const std::string& system);
+
+/// The shell command that compiles <entry>/<system>_system.cpp into `output`:
+/// the project's compiler and flags (build_config.hpp), -fPIC -shared,
+/// -DIDAPBC_SHARED_ENTRY, and the include paths of Eigen, runtime/ and `entry`.
+std::string compile_command(const std::filesystem::path& entry, const std::string& system,
+                            const std::filesystem::path& output);
+
+/// Compiles the generated files in `entry` into shared_object_path(entry,
+/// system). The object is written under a temporary name and renamed into
+/// place, so an interrupted or failed compile never leaves a half object
+/// that a later run would load. Throws CompileError with the command and the
+/// compiler's output.
+std::filesystem::path compile_system(const std::filesystem::path& entry, const std::string& system);
+
+/// A dlopen'ed system table; the library stays loaded while this lives.
+class LoadedSystem {
+ public:
+  /// dlopen's `path` and calls its idapbc_system_entry. Throws LoadError when
+  /// the file does not load, has no entry, returns no table, or its ABI
+  /// version differs from IDAPBC_ABI_VERSION.
+  explicit LoadedSystem(const std::filesystem::path& path);
+
+  const idapbc_system& table() const { return *table_; }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  std::shared_ptr<void> handle_;  // dlclose'd by its deleter
+  const idapbc_system* table_ = nullptr;
+};
+
+}  // namespace idapbc::runtime
