@@ -60,6 +60,28 @@ foreach(test_source IN LISTS generated_tests)
   add_test(NAME ${test_name} COMMAND ${test_name})
 endforeach()
 
+# Golden: regenerating every shipped spec (systems/<s>.toml with a
+# generated/<s>/) reproduces generated/ byte for byte, C++ and C99.
+file(GLOB shipped_specs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/systems/*.toml)
+foreach(spec IN LISTS shipped_specs)
+  get_filename_component(system ${spec} NAME_WE)
+  set(dir ${PROJECT_SOURCE_DIR}/generated/${system})
+  if(IS_DIRECTORY ${dir})
+    add_test(NAME golden_${system}_cpp COMMAND $<TARGET_FILE:idapbc> diff ${spec} ${dir})
+    add_test(NAME golden_${system}_c COMMAND $<TARGET_FILE:idapbc> diff ${spec} ${dir}/c --target c)
+  endif()
+endforeach()
+# Command-line behaviour checked by CMake scripts (tests/<name>.cmake), each in
+# its own scratch directory: diff reports changes, hostile names and failing
+# designs write nothing, a downstream project builds with idapbc_generate().
+foreach(script golden_diff_detects cli_hostile_names cli_generate_exit_codes downstream)
+  add_test(NAME ${script}
+           COMMAND ${CMAKE_COMMAND} -DIDAPBC_EXECUTABLE=$<TARGET_FILE:idapbc>
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=ball_and_beam
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/${script}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}.cmake)
+endforeach()
+
 # Documents whose ```console commands are run, with their documented exit codes
 # and output, so they cannot go stale (tests/docs/run_doc_commands.sh).
 foreach(doc tutorial)

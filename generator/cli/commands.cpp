@@ -31,15 +31,22 @@ std::string default_dir(const Spec& spec, Target target) {
 struct Generation {
   std::string dir;
   std::vector<GeneratedFile> files;
+  bool verified = true;  ///< false: a check failed, `files` is empty
 };
 
 /// Loads, verifies and renders; the check report goes to stderr on failure.
 Generation render_all(const GenerateArgs& args) {
   const Spec spec = load_spec(args.spec);
   const Verification v = verify(spec);
-  if (!v.report.passed()) std::cerr << format_report_text(v.report);
   const Target target = parse_target(args.target);
   Generation g;
+  if (!v.report.passed() || !v.design_derived) {
+    // A design that does not verify is a failed check (exit 1), not bad input.
+    std::cerr << format_report_text(v.report)
+              << spec.path << ": error: the design does not verify; nothing was generated\n";
+    g.verified = false;
+    return g;
+  }
   g.files = generate_files(spec, v, {target, !args.no_cse});
   g.dir = args.out_dir.empty() ? default_dir(spec, target) : args.out_dir;
   return g;
@@ -69,6 +76,7 @@ int check(const CheckArgs& args) {
 
 int generate(const GenerateArgs& args) {
   const Generation g = render_all(args);
+  if (!g.verified) return 1;
   std::vector<std::pair<std::string, std::string>> files;
   for (const GeneratedFile& f : g.files) files.emplace_back(f.name, f.text);
   write_files_atomically(g.dir, files);
@@ -79,6 +87,7 @@ int generate(const GenerateArgs& args) {
 
 int diff(const GenerateArgs& args) {
   const Generation g = render_all(args);
+  if (!g.verified) return 1;
   bool same = true;
   for (const GeneratedFile& f : g.files) {
     const std::filesystem::path path = std::filesystem::path(g.dir) / f.name;

@@ -31,7 +31,10 @@ constexpr std::string_view kKeywords[] = {
 // Names the emitted code and the runtime use for their own variables.
 constexpr std::string_view kGeneratedCodeNames[] = {
     "q", "p", "q_dot", "q_ddot", "p_dot", "beta", "beta_hat", "prm",
-    "u", "n", "m", "k", "t", "out", "std", "Eigen"};
+    "u", "n", "m", "k", "t", "out", "std", "Eigen",
+    // Params::gamma holds the adaptation gains: a parameter or gain named
+    // gamma would be a second member of that name.
+    "gamma"};
 
 // Every function GiNaC's default reader knows (GiNaC 1.8), its parser
 // literals (read as constants before the symbol table is consulted) and pi.

@@ -8,10 +8,29 @@
 
 namespace idapbc {
 
+namespace {
+
+/// `name` with control characters written as escapes (a newline as \n), so
+/// that an error quoting a hostile name stays on one line.
+std::string printable(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (byte < 0x20 || byte == 0x7f) out += "\\x" + std::string(1, "0123456789abcdef"[byte >> 4]) + "0123456789abcdef"[byte & 15];
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 void claim_name(LoadContext& ctx, const toml::node& node, const std::string& name,
                 const std::string& owner, NameUse use) {
   if (const std::string problem = name_problem(name, use); !problem.empty())
-    ctx.spec.fail(loc_of(ctx.spec, node), "invalid name '" + name + "' for " + owner + ": " + problem);
+    ctx.spec.fail(loc_of(ctx.spec, node),
+                  "invalid name '" + printable(name) + "' for " + owner + ": " + problem);
   if (const auto previous = ctx.names.claim(name, owner))
     ctx.spec.fail(loc_of(ctx.spec, node),
                   "name '" + name + "' of " + owner + " is already used by " + *previous);
