@@ -86,4 +86,37 @@ inline void adaptive_law_matched(const double* q, const double* q_dot, const dou
   B1[1 * 4 + 3] = -gamma[3] * v[1];
 }
 
+/// u* and the paper's law in one pass, as a careful programmer would write the
+/// controller's hot path: D, sqrt(D), 1/D, sin q2, cos q2 and M_d^-1 p computed
+/// once, one division. Same outputs as adaptive_control() followed by
+/// adaptive_law_paper(): out = [u0 (1), U1 (1 x 2), b0 (4), B1 (4 x 2,
+/// column-major)], 15 doubles.
+inline void adaptive_step_paper(const double* q, const double* q_dot, const double* p,
+                                const double* beta_hat, const double* prm, double* out) {
+  const double L = prm[kL], g = prm[kGravity], kp = prm[kKp], kv = prm[kKv];
+  const double* gamma = prm + kGamma1;
+  const double D = L * L + q[0] * q[0];
+  const double s = std::sqrt(D);
+  const double r = 1.0 / D;  // the only division
+  const double w = s * r;    // 1/s
+  const double sn = std::sin(q[1]), cs = std::cos(q[1]);
+  // M_d^-1 p = [sqrt2 p1/s - p2/D, -p1/D + sqrt2 p2/(s D)].
+  const double v0 = kSqrt2 * p[0] * w - p[1] * r;
+  const double v1 = (kSqrt2 * p[1] * w - p[0]) * r;
+  // u_es as in energy_shaping(), with 1/sqrt2 = sqrt2/2.
+  const double z = q[1] - std::asinh(q[0] / L) * (0.5 * kSqrt2);
+  const double kinetic =
+      q[0] * ((p[0] * p[0] - p[1] * p[1] * r) * w * (0.5 * kSqrt2) - p[0] * p[1] * r);
+  const double u_es = g * (q[0] * cs - kSqrt2 * s * sn) - kp * s * z * (0.5 * kSqrt2) - kinetic;
+  out[0] = u_es - kv * v1 + (beta_hat[1] + beta_hat[3]) * q_dot[1] + beta_hat[2] * q[0] * cs;
+  out[1] = 0;
+  out[2] = beta_hat[3];
+  out[3] = -gamma[0] * q_dot[0] * v0;
+  out[4] = -gamma[1] * q_dot[1] * v1;
+  out[5] = -gamma[2] * (sn * v0 + q[0] * cs * v1);
+  out[6] = -gamma[3] * q_dot[1] * v1;
+  for (int i = 7; i < 15; ++i) out[i] = 0;
+  out[7 + 1 * 4 + 3] = -gamma[3] * v1;
+}
+
 }  // namespace hand_ball_and_beam_formulas
