@@ -94,10 +94,17 @@ J2Solution solve_J2(const SymbolicModel& s, const ZeroTester& tester) {
     lu.setThreshold(1e-10);
     const auto rank = static_cast<std::size_t>(lu.rank());
     out.rank = rank;
+    // P A Q = L U. Eigen's P sends row r of A to row P.indices()[r] of P A,
+    // so the row at pivot position i is the r with P.indices()[r] = i; Q's
+    // indices already name the columns of A. (Taking P.indices()[i] as the
+    // row picks a zero row of A as a pivot when M_d = M is constant.)
+    std::vector<std::size_t> row_at(E);
+    for (std::size_t r = 0; r < E; ++r)
+      row_at[static_cast<std::size_t>(lu.permutationP().indices()[static_cast<Eigen::Index>(r)])] = r;
     std::vector<std::size_t> pivot_rows, pivot_cols;
     for (std::size_t i = 0; i < rank; ++i) {
-      pivot_rows.push_back(static_cast<std::size_t>(lu.permutationP().indices()[i]));
-      pivot_cols.push_back(static_cast<std::size_t>(lu.permutationQ().indices()[i]));
+      pivot_rows.push_back(row_at[i]);
+      pivot_cols.push_back(static_cast<std::size_t>(lu.permutationQ().indices()[static_cast<Eigen::Index>(i)]));
     }
     std::vector<bool> is_pivot_col(U, false);
     for (std::size_t col : pivot_cols) is_pivot_col[col] = true;
