@@ -68,7 +68,7 @@ class ScriptWriter {
         "set xlabel {}\n"
         "set ylabel {}\n"
         "set grid\n"
-        "set key outside right top\n",
+        "set key below\n",
         quantity, system_.name, runs_.setup.scenario, name, gnuplot_string(name + ".png"),
         gnuplot_string(title), gnuplot_string(xlabel), gnuplot_string(ylabel));
     return f;
