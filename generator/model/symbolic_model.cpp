@@ -22,10 +22,14 @@ matrix left_annihilator(const matrix& G, const GiNaC::exmap& sample_point) {
   Eigen::FullPivLU<Eigen::MatrixXd> lu(Gn);
   if (lu.rank() < static_cast<Eigen::Index>(m))
     throw std::runtime_error("G is rank-deficient at the nominal point");
-  // Rows permutationP().indices()[0..m) form an invertible m x m block B of G.
+  // P G Q = L U, and Eigen's P sends row r of G to row P.indices()[r]: the
+  // rows r with P.indices()[r] < m are the pivot rows, an invertible m x m
+  // block B of G. (Reading P.indices()[0..m) as the rows is only right when
+  // P is its own inverse; G = [0; I_2] with n = 3 gives a singular B.)
   std::vector<unsigned> pivot, rest;
   std::vector<bool> is_pivot(n, false);
-  for (unsigned i = 0; i < m; ++i) is_pivot[lu.permutationP().indices()[i]] = true;
+  for (unsigned r = 0; r < n; ++r)
+    is_pivot[r] = lu.permutationP().indices()[static_cast<Eigen::Index>(r)] < static_cast<Eigen::Index>(m);
   for (unsigned i = 0; i < n; ++i) (is_pivot[i] ? pivot : rest).push_back(i);
   matrix B(m, m), C(n - m, m);
   for (unsigned i = 0; i < m; ++i)
