@@ -1,0 +1,80 @@
+// Speed of `idapbc simulate` on the shipped ball and beam (issue 4, "Speed"):
+// the paper's case 1 (100 s, both controllers, continuous control, the
+// default tolerances and 0.01 s output grid; target under 20 ms), and the
+// sampled-data mode in controller samples per second.
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <stdexcept>
+
+#include "builtin_systems.hpp"
+#include "run_setup.hpp"
+#include "simulate.hpp"
+
+namespace {
+
+using namespace idapbc::runtime;
+
+const idapbc_system& ball_and_beam() {
+  for (idapbc_system_fn entry : idapbc::builtin_systems())
+    if (std::strcmp(entry()->name, "ball_and_beam") == 0) return *entry();
+  throw std::runtime_error("ball_and_beam is not among the shipped systems");
+}
+
+RunSetup case1() {
+  const idapbc_system& sys = ball_and_beam();
+  return scenario_setup(sys, find_scenario(sys, "case1"));
+}
+
+void require_ok(benchmark::State& state, const RunResult& run) {
+  if (run.integration.failed) state.SkipWithError(run.integration.failure.c_str());
+}
+
+// Case 1, 100 s, adaptive then standard: what `idapbc simulate ... --scenario
+// case1 --no-plot` integrates (without the CSV and JSON writing).
+void BM_Case1BothControllers(benchmark::State& state) {
+  const idapbc_system& sys = ball_and_beam();
+  const RunSetup setup = case1();
+  for (auto _ : state) {
+    for (Controller c : {Controller::Adaptive, Controller::Standard}) {
+      const RunResult run = simulate(sys, setup, c, IntegrationOptions{});
+      require_ok(state, run);
+      benchmark::DoNotOptimize(run.metrics.final_error);
+    }
+  }
+}
+BENCHMARK(BM_Case1BothControllers)->Unit(benchmark::kMillisecond);
+
+// One controller of case 1 at a time, to see which one costs.
+void BM_Case1OneController(benchmark::State& state) {
+  const idapbc_system& sys = ball_and_beam();
+  const RunSetup setup = case1();
+  const Controller c = state.range(0) == 0 ? Controller::Adaptive : Controller::Standard;
+  state.SetLabel(controller_name(c));
+  for (auto _ : state) {
+    const RunResult run = simulate(sys, setup, c, IntegrationOptions{});
+    require_ok(state, run);
+    benchmark::DoNotOptimize(run.metrics.final_error);
+  }
+}
+BENCHMARK(BM_Case1OneController)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Sampled-data adaptive control of case 1 at 1 kHz: items are controller
+// samples (100 000 per run), so items_per_second is samples per second.
+void BM_SampledData1kHz(benchmark::State& state) {
+  const idapbc_system& sys = ball_and_beam();
+  const RunSetup setup = case1();
+  IntegrationOptions options;
+  options.rate_hz = 1000;
+  for (auto _ : state) {
+    const RunResult run = simulate(sys, setup, Controller::Adaptive, options);
+    require_ok(state, run);
+    benchmark::DoNotOptimize(run.metrics.final_error);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(setup.t_end * 1000));
+}
+BENCHMARK(BM_SampledData1kHz)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
