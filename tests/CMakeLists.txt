@@ -92,3 +92,13 @@ foreach(doc tutorial)
                      $<TARGET_FILE:idapbc> ${PROJECT_SOURCE_DIR})
   endif()
 endforeach()
+
+# `idapbc simulate` end to end (tests/test_simulate_*.cpp), through the real
+# executable; the cached-compile test builds into a temporary cache.
+file(GLOB simulate_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_simulate_*.cpp)
+foreach(test_source IN LISTS simulate_tests)
+  get_filename_component(test_name ${test_source} NAME_WE)
+  idapbc_test(${test_name} LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(${test_name} PRIVATE IDAPBC_EXE="$<TARGET_FILE:idapbc>")
+  add_dependencies(${test_name} idapbc)
+endforeach()
