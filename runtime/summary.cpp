@@ -29,6 +29,13 @@ std::string number(double x) { return std::isnan(x) ? "n/a" : fmt::format("{:.3g
 
 std::string seconds(double t) { return std::isnan(t) ? "not settled" : fmt::format("{:.3g} s", t); }
 
+// "failed at t = 3.96 s", or "failed at t = 0" for a run that could
+// not even evaluate its initial state (e.g. a singular loop at t = 0).
+std::string failed_text(const char* word, const Integration& integration, const RunMetrics& m) {
+  if (integration.trajectory.empty()) return fmt::format("{} at t = 0", word);
+  return fmt::format("{} at t = {} s", word, number(m.t_final));
+}
+
 std::string with_unit(double x, const char* unit) {
   return *unit ? fmt::format("{} {}", number(x), unit) : number(x);
 }
@@ -184,7 +191,7 @@ std::string summary_markdown(const idapbc_system& system,
       const RunMetrics& m = run.metrics;
       const Integration& integration = run.integration;
       md += fmt::format("| {} | {} | {} |", s.setup.scenario, controller_title(s.setup, run.controller),
-                        integration.failed ? fmt::format("failed at t = {} s", number(m.t_final))
+                        integration.failed ? failed_text("failed", integration, m)
                                            : std::string("ok"));
       for (const CoordinateMetrics& c : m.coordinates) md += fmt::format(" {} |", seconds(c.settling.time));
       for (const InputMetrics& u : m.inputs)
@@ -206,7 +213,7 @@ std::string run_summary_line(const idapbc_system& system, const ScenarioRuns& ru
   std::string line = fmt::format(
       "{} {}: {}, {} rows in {:.3g} ms", runs.setup.scenario,
       controller_title(runs.setup, run.controller),
-      integration.failed ? fmt::format("FAILED at t = {}", number(m.t_final)) : std::string("ok"),
+      integration.failed ? failed_text("FAILED", integration, m) : std::string("ok"),
       integration.trajectory.rows(), 1e3 * m.wall_seconds);
   if (!integration.trajectory.empty()) {
     std::vector<std::string> settling;
