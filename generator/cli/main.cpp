@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/init_command.hpp"
+#include "cli/list_command.hpp"
 #include "cli/simulate_cli.hpp"
 #include "spec/diagnostics.hpp"
 
@@ -38,6 +40,10 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("--target", diff.target, "cpp or c")->check(CLI::IsMember({"cpp", "c"}));
   diff_cmd->add_flag("--no-cse", diff.no_cse, "Compare against output made with --no-cse");
 
+  idapbc::cli::InitArgs init;
+  CLI::App* init_cmd = idapbc::cli::add_init_command(app, init);
+  idapbc::cli::ListArgs list;
+  CLI::App* list_cmd = idapbc::cli::add_list_command(app, list);
   idapbc::cli::SimulateArgs simulate;
   CLI::App* simulate_cmd = idapbc::cli::add_simulate_command(app, simulate);
 
@@ -56,6 +62,8 @@ int main(int argc, char** argv) {
     if (check_cmd->parsed()) return idapbc::cli::check(check);
     if (gen_cmd->parsed()) return idapbc::cli::generate(gen);
     if (diff_cmd->parsed()) return idapbc::cli::diff(diff);
+    if (init_cmd->parsed()) return idapbc::cli::init(init);
+    if (list_cmd->parsed()) return idapbc::cli::list(list);
     if (simulate_cmd->parsed()) return idapbc::cli::simulate(simulate);
   } catch (const idapbc::InputError& e) {
     std::cerr << e.what() << "\n";
