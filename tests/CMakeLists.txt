@@ -28,6 +28,7 @@ idapbc_test(test_spec_loader LIBS idapbc_spec)
 idapbc_test(test_zero LIBS idapbc_zero)
 idapbc_test(test_printer LIBS idapbc_emit)
 idapbc_test(test_cse LIBS idapbc_emit)
+idapbc_test(test_horner LIBS idapbc_emit)
 idapbc_test(test_model LIBS idapbc_model)
 idapbc_test(test_check LIBS idapbc_check)
 
@@ -91,6 +92,16 @@ foreach(doc tutorial)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.sh ${doc_file}
                      $<TARGET_FILE:idapbc> ${PROJECT_SOURCE_DIR})
   endif()
+endforeach()
+
+# End-to-end tests of the command line (tests/test_cli_*.cpp): they run the
+# real executable, whose path CMake passes in.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_*.cpp)
+foreach(test_source IN LISTS cli_tests)
+  get_filename_component(test_name ${test_source} NAME_WE)
+  idapbc_test(${test_name} LIBS idapbc_spec nlohmann_json::nlohmann_json)
+  target_compile_definitions(${test_name} PRIVATE IDAPBC_EXE="$<TARGET_FILE:idapbc>")
+  add_dependencies(${test_name} idapbc)
 endforeach()
 
 # `idapbc simulate` end to end (tests/test_simulate_*.cpp), through the real
