@@ -260,6 +260,14 @@ TEST_CASE("check exits 1 on a failing design and says which check failed", "[cli
     CHECK(starts_with(report_line(r.out, "kinetic matching PDE"), "FAIL"));
     CHECK(r.out.find("not zero at q1 = ") != std::string::npos);
     CHECK(starts_with(report_line(r.out, "potential matching PDE"), "FAIL"));
+    // generate refuses it as a failed check: exit 1, the report, nothing written.
+    const Run gen = run_idapbc({"generate", spec.string(), "-o", (dir / "out").string()});
+    CHECK(gen.exit_code == 1);
+    CHECK(gen.out.empty());
+    CHECK(starts_with(report_line(gen.err, "kinetic matching PDE"), "FAIL"));
+    CHECK(lines_of(gen.err).back() ==
+          spec.string() + ": error: the design does not verify; nothing was generated");
+    CHECK_FALSE(fs::exists(dir / "out"));
   }
   SECTION("V_d with the asinh term's sign flipped: the potential PDE fails") {
     const fs::path spec = mutated_spec(dir, "(q2 - asinh(q1/L)/sqrt(2))", "(q2 + asinh(q1/L)/sqrt(2))");
