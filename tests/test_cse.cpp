@@ -198,3 +198,19 @@ TEST_CASE("temp names are checked", "[cse][error]") {
     CHECK(straight_line(outputs, Language::Cpp, fine, {true, "t"}).temps.size() == 1);
   }
 }
+
+TEST_CASE("divisions by one shared denominator use one reciprocal", "[cse][reciprocal]") {
+  const ex d = x * x + y;
+  const std::vector<ex> outputs = {a / d, b / d, c / sqrt(x)};
+  const StraightLine code = cse(outputs);
+  INFO(all_text(code));
+  // x*x + y itself is used only by its reciprocal, so it stays inline there.
+  REQUIRE(code.temps.size() == 1);
+  CHECK(code.temps[0].second == "1.0/(x*x + y)");
+  CHECK(code.outputs == std::vector<std::string>{"a*t0", "b*t0", "c/std::sqrt(x)"});
+  CHECK(count(all_text(code), "/") == 2);  // one per distinct denominator
+  CHECK(same_values(read_back(code), outputs));
+  // Without CSE every division stays a division.
+  const StraightLine plain = straight_line(outputs, Language::Cpp, names(), {false, "t"});
+  CHECK(plain.outputs[0] == "a/(x*x + y)");
+}

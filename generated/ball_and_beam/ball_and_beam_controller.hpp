@@ -65,29 +65,26 @@ inline VecN momentum(const VecN& q, const VecN& q_dot, const Params& prm) {
 /// Energy-shaping control of standard IDA-PBC.
 /// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws).
 inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = p[0]*p[0];
-  const double t1 = prm.L*prm.L;
-  const double t2 = q[0]*q[0]*q[0];
-  const double t3 = prm.L*prm.L*prm.L*prm.L;
-  const double t4 = q[0]*q[0]*q[0]*q[0];
-  const double t5 = std::sin(q[1]);
-  const double t6 = q[0]*q[0];
-  const double t7 = std::sqrt(t1 + t6);
-  const double t8 = std::cos(q[1]);
-  const double t9 = std::asinh(q[0]/prm.L);
+  const double t0 = prm.L*prm.L;
+  const double t1 = q[0]*q[0];
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = std::cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = std::sqrt(t4);
+  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
+  const double t7 = p[0]*p[0];
   VecM out;
-  out[0] = -0.5*(1.4142135623730951*t0*t1*q[0] + 1.4142135623730951*t0*t2 + 1.4142135623730951*t3*prm.kp*q[1] + 1.4142135623730951*prm.kp*t4*q[1] + 2.8284271247461903*t3*prm.g*t5 + 2.8284271247461903*t1*prm.kp*t6*q[1] + 2.8284271247461903*prm.g*t4*t5 + 5.656854249492381*t1*prm.g*t6*t5 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*p[0]*p[1]*q[0]*t7 - 2.0*t1*prm.g*q[0]*t8*t7 - 2.0*t1*prm.kp*t6*t9 - 2.0*prm.g*t2*t8*t7 - t3*prm.kp*t9 - prm.kp*t4*t9)/(t1*t7 + t6*t7);
+  out[0] = 0.5*((((2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L)/(t4*t5);
   return out;
 }
 
 /// Damping injection of standard IDA-PBC.
 /// Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws).
 inline VecM u_di(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::sqrt(t0 + t1);
+  const double t0 = prm.L*prm.L + q[0]*q[0];
+  const double t1 = std::sqrt(t0);
   VecM out;
-  out[0] = -(1.4142135623730951*p[1]*prm.kv - p[0]*prm.kv*t2)/(t0*t2 + t1*t2);
+  out[0] = -(1.4142135623730951*p[1] - p[0]*t1)*prm.kv/(t0*t1);
   return out;
 }
 
@@ -96,17 +93,14 @@ inline VecM u_di(const VecN& q, const VecN& p, const Params& prm) {
 inline VecM u_standard(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = prm.L*prm.L;
   const double t1 = q[0]*q[0];
-  const double t2 = std::sqrt(t0 + t1);
-  const double t3 = t0*t2 + t1*t2;
-  const double t4 = p[0]*p[0];
-  const double t5 = q[0]*q[0]*q[0];
-  const double t6 = prm.L*prm.L*prm.L*prm.L;
-  const double t7 = q[0]*q[0]*q[0]*q[0];
-  const double t8 = std::sin(q[1]);
-  const double t9 = std::cos(q[1]);
-  const double t10 = std::asinh(q[0]/prm.L);
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = std::cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = std::sqrt(t4);
+  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
+  const double t7 = p[0]*p[0];
   VecM out;
-  out[0] = -(1.4142135623730951*p[1]*prm.kv - p[0]*prm.kv*t2)/t3 - 0.5*(1.4142135623730951*t4*t0*q[0] + 1.4142135623730951*t4*t5 + 1.4142135623730951*t6*prm.kp*q[1] + 1.4142135623730951*prm.kp*t7*q[1] + 2.8284271247461903*t6*prm.g*t8 + 2.8284271247461903*t0*prm.kp*t1*q[1] + 2.8284271247461903*prm.g*t7*t8 + 5.656854249492381*t0*prm.g*t1*t8 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*p[0]*p[1]*q[0]*t2 - 2.0*t0*prm.g*q[0]*t9*t2 - 2.0*t0*prm.kp*t1*t10 - 2.0*prm.g*t5*t9*t2 - t6*prm.kp*t10 - prm.kp*t7*t10)/t3;
+  out[0] = 0.5*((((2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv)/(t4*t5);
   return out;
 }
 
@@ -114,84 +108,85 @@ inline VecM u_standard(const VecN& q, const VecN& p, const Params& prm) {
 /// Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*).
 inline VecM compensation(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecK& beta_hat, [[maybe_unused]] const Params& prm) {
   VecM out;
-  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*std::cos(q[1]) + beta_hat[3]*q_ddot[1] + beta_hat[3]*q_dot[1];
+  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*std::cos(q[1]) + beta_hat[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
 
 /// Adaptive IDA-PBC control.
 /// Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws).
 inline VecM u_star(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
-  const double t0 = std::cos(q[1]);
-  const double t1 = prm.L*prm.L;
-  const double t2 = q[0]*q[0];
-  const double t3 = std::sqrt(t1 + t2);
-  const double t4 = t1*t3 + t2*t3;
-  const double t5 = p[0]*p[0];
-  const double t6 = q[0]*q[0]*q[0];
-  const double t7 = prm.L*prm.L*prm.L*prm.L;
-  const double t8 = q[0]*q[0]*q[0]*q[0];
-  const double t9 = std::sin(q[1]);
-  const double t10 = std::asinh(q[0]/prm.L);
+  const double t0 = prm.L*prm.L;
+  const double t1 = q[0]*q[0];
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = std::cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = std::sqrt(t4);
+  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
+  const double t7 = p[0]*p[0];
   VecM out;
-  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t0 + beta_hat[3]*q_ddot[1] + beta_hat[3]*q_dot[1] - (1.4142135623730951*p[1]*prm.kv - p[0]*prm.kv*t3)/t4 - 0.5*(1.4142135623730951*t5*t1*q[0] + 1.4142135623730951*t5*t6 + 1.4142135623730951*t7*prm.kp*q[1] + 1.4142135623730951*prm.kp*t8*q[1] + 2.8284271247461903*t7*prm.g*t9 + 2.8284271247461903*t1*prm.kp*t2*q[1] + 2.8284271247461903*prm.g*t8*t9 + 5.656854249492381*t1*prm.g*t2*t9 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*p[0]*p[1]*q[0]*t3 - 2.0*t1*prm.g*q[0]*t0*t3 - 2.0*t1*prm.kp*t2*t10 - 2.0*prm.g*t6*t0*t3 - t7*prm.kp*t10 - prm.kp*t8*t10)/t4;
+  out[0] = 0.5*((((2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv)/(t4*t5) + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + beta_hat[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
 
 /// Adaptive law "paper" (the seed paper's eq. 26, sign derived).
 /// Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law).
 inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::sqrt(t0 + t1);
-  const double t3 = t0*t2 + t1*t2;
+  const double t0 = prm.L*prm.L + q[0]*q[0];
+  const double t1 = std::sqrt(t0);
+  const double t2 = 1.0/(t0*t1);
+  const double t3 = std::cos(q[1]);
   const double t4 = std::sin(q[1]);
-  const double t5 = std::cos(q[1]);
+  const double t5 = q_ddot[1] + q_dot[1];
   VecK out;
-  out[0] = -(1.4142135623730951*p[0]*t0*prm.gamma[0]*q_dot[0] + 1.4142135623730951*p[0]*prm.gamma[0]*t1*q_dot[0] - p[1]*prm.gamma[0]*q_dot[0]*t2)/t3;
-  out[1] = -(1.4142135623730951*p[1]*prm.gamma[1]*q_dot[1] - p[0]*prm.gamma[1]*q_dot[1]*t2)/t3;
-  out[2] = -(1.4142135623730951*p[0]*t0*prm.gamma[2]*t4 + 1.4142135623730951*p[0]*prm.gamma[2]*t1*t4 + 1.4142135623730951*p[1]*prm.gamma[2]*q[0]*t5 - p[0]*prm.gamma[2]*q[0]*t5*t2 - p[1]*prm.gamma[2]*t4*t2)/t3;
-  out[3] = -(1.4142135623730951*p[1]*prm.gamma[3]*q_ddot[1] + 1.4142135623730951*p[1]*prm.gamma[3]*q_dot[1] - p[0]*prm.gamma[3]*q_ddot[1]*t2 - p[0]*prm.gamma[3]*q_dot[1]*t2)/t3;
+  out[0] = -(1.4142135623730951*p[0]*t0 - p[1]*t1)*prm.gamma[0]*q_dot[0]*t2;
+  out[1] = -(1.4142135623730951*p[1] - p[0]*t1)*prm.gamma[1]*q_dot[1]*t2;
+  out[2] = ((p[0]*q[0]*t3 + p[1]*t4)*t1 - 1.4142135623730951*(p[0]*t0*t4 + p[1]*q[0]*t3))*prm.gamma[2]*t2;
+  out[3] = -(1.4142135623730951*p[1]*t5 - p[0]*t5*t1)*prm.gamma[3]*t2;
   return out;
 }
 
 /// Adaptive law "matched".
 /// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law).
 inline VecK beta_hat_dot_matched(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::sqrt(t0 + t1);
-  const double t3 = t0*t2 + t1*t2;
-  const double t4 = std::cos(q[1]);
+  const double t0 = prm.L*prm.L + q[0]*q[0];
+  const double t1 = std::sqrt(t0);
+  const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
+  const double t3 = 1.0/(t0*t1);
+  const double t4 = q_ddot[1] + q_dot[1];
   VecK out;
   out[0] = 0.0;
-  out[1] = -(1.4142135623730951*p[1]*prm.gamma[1]*q_dot[1] - p[0]*prm.gamma[1]*q_dot[1]*t2)/t3;
-  out[2] = -(1.4142135623730951*p[1]*prm.gamma[2]*q[0]*t4 - p[0]*prm.gamma[2]*q[0]*t4*t2)/t3;
-  out[3] = -(1.4142135623730951*p[1]*prm.gamma[3]*q_ddot[1] + 1.4142135623730951*p[1]*prm.gamma[3]*q_dot[1] - p[0]*prm.gamma[3]*q_ddot[1]*t2 - p[0]*prm.gamma[3]*q_dot[1]*t2)/t3;
+  out[1] = -t2*prm.gamma[1]*q_dot[1]*t3;
+  out[2] = -t2*prm.gamma[2]*q[0]*std::cos(q[1])*t3;
+  out[3] = -(1.4142135623730951*p[1]*t4 - p[0]*t4*t1)*prm.gamma[3]*t3;
   return out;
 }
 
 /// u* and the "paper" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
 inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
-  const double t0 = p[0]*p[0];
-  const double t1 = prm.L*prm.L;
-  const double t2 = q[0]*q[0]*q[0];
-  const double t3 = prm.L*prm.L*prm.L*prm.L;
-  const double t4 = q[0]*q[0]*q[0]*q[0];
-  const double t5 = std::sin(q[1]);
-  const double t6 = q[0]*q[0];
-  const double t7 = std::sqrt(t1 + t6);
-  const double t8 = std::cos(q[1]);
-  const double t9 = std::asinh(q[0]/prm.L);
-  const double t10 = t1*t7 + t6*t7;
+  const double t0 = std::sin(q[1]);
+  const double t1 = 2.0*prm.g*t0 + prm.kp*q[1];
+  const double t2 = p[0]*p[0];
+  const double t3 = std::cos(q[1]);
+  const double t4 = prm.L*prm.L;
+  const double t5 = t4 + q[0]*q[0];
+  const double t6 = std::sqrt(t5);
+  const double t7 = 2.0*(beta_hat[2] + prm.g)*t3*t6;
+  const double t8 = std::asinh(q[0]/prm.L);
+  const double t9 = (1.4142135623730951*t1 - prm.kp*t8)*t4;
+  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t6;
+  const double t11 = 1.4142135623730951*p[1];
+  const double t12 = p[0]*t6;
+  const double t13 = t11 - t12;
+  const double t14 = 1.0/(t5*t6);
   AdaptiveStep out;
-  out.u0[0] = -0.5*(1.4142135623730951*t0*t1*q[0] + 1.4142135623730951*t0*t2 + 1.4142135623730951*t3*prm.kp*q[1] + 1.4142135623730951*prm.kp*t4*q[1] + 2.8284271247461903*p[1]*prm.kv + 2.8284271247461903*t3*prm.g*t5 + 2.8284271247461903*t1*prm.kp*t6*q[1] + 2.8284271247461903*prm.g*t4*t5 + 5.656854249492381*t1*prm.g*t6*t5 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*beta_hat[1]*t1*q_dot[1]*t7 - 2.0*beta_hat[1]*t6*q_dot[1]*t7 - 2.0*beta_hat[2]*t1*q[0]*t8*t7 - 2.0*beta_hat[2]*t2*t8*t7 - 2.0*beta_hat[3]*t1*q_dot[1]*t7 - 2.0*beta_hat[3]*t6*q_dot[1]*t7 - 2.0*p[0]*p[1]*q[0]*t7 - 2.0*p[0]*prm.kv*t7 - 2.0*t1*prm.g*q[0]*t8*t7 - 2.0*t1*prm.kp*t6*t9 - 2.0*prm.g*t2*t8*t7 - t3*prm.kp*t9 - prm.kp*t4*t9)/t10;
+  out.u0[0] = -0.5*((((1.4142135623730951*(t1*q[0] + t2) - t7 - prm.kp*q[0]*t8)*q[0] + 2.0*t9 - t10)*q[0] + (1.4142135623730951*t2 - t7)*t4 - (t11 + 2.0*t12)*p[1])*q[0] + (t9 - t10)*t4 + 2.0*t13*prm.kv)*t14;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
-  out.b0[0] = -(1.4142135623730951*p[0]*t1*prm.gamma[0]*q_dot[0] + 1.4142135623730951*p[0]*prm.gamma[0]*t6*q_dot[0] - p[1]*prm.gamma[0]*q_dot[0]*t7)/t10;
-  out.b0[1] = -(1.4142135623730951*p[1]*prm.gamma[1]*q_dot[1] - p[0]*prm.gamma[1]*q_dot[1]*t7)/t10;
-  out.b0[2] = -(1.4142135623730951*p[0]*t1*prm.gamma[2]*t5 + 1.4142135623730951*p[0]*prm.gamma[2]*t6*t5 + 1.4142135623730951*p[1]*prm.gamma[2]*q[0]*t8 - p[0]*prm.gamma[2]*q[0]*t8*t7 - p[1]*prm.gamma[2]*t5*t7)/t10;
-  out.b0[3] = -(1.4142135623730951*p[1]*prm.gamma[3]*q_dot[1] - p[0]*prm.gamma[3]*q_dot[1]*t7)/t10;
+  out.b0[0] = -(1.4142135623730951*p[0]*t5 - p[1]*t6)*prm.gamma[0]*q_dot[0]*t14;
+  out.b0[1] = -t13*prm.gamma[1]*q_dot[1]*t14;
+  out.b0[2] = ((p[0]*q[0]*t3 + p[1]*t0)*t6 - 1.4142135623730951*(p[0]*t5*t0 + p[1]*q[0]*t3))*prm.gamma[2]*t14;
+  out.b0[3] = -t13*prm.gamma[3]*q_dot[1]*t14;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -199,32 +194,35 @@ inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN&
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -(1.4142135623730951*p[1]*prm.gamma[3] - p[0]*prm.gamma[3]*t7)/t10;
+  out.B1(3, 1) = -t13*prm.gamma[3]*t14;
   return out;
 }
 
 /// u* and the "matched" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
 inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
-  const double t0 = p[0]*p[0];
-  const double t1 = prm.L*prm.L;
-  const double t2 = q[0]*q[0]*q[0];
-  const double t3 = prm.L*prm.L*prm.L*prm.L;
-  const double t4 = q[0]*q[0]*q[0]*q[0];
-  const double t5 = std::sin(q[1]);
-  const double t6 = q[0]*q[0];
-  const double t7 = std::sqrt(t1 + t6);
-  const double t8 = std::cos(q[1]);
-  const double t9 = std::asinh(q[0]/prm.L);
-  const double t10 = t1*t7 + t6*t7;
+  const double t0 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
+  const double t1 = p[0]*p[0];
+  const double t2 = std::cos(q[1]);
+  const double t3 = prm.L*prm.L;
+  const double t4 = t3 + q[0]*q[0];
+  const double t5 = std::sqrt(t4);
+  const double t6 = 2.0*(beta_hat[2] + prm.g)*t2*t5;
+  const double t7 = std::asinh(q[0]/prm.L);
+  const double t8 = (1.4142135623730951*t0 - prm.kp*t7)*t3;
+  const double t9 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
+  const double t10 = 1.4142135623730951*p[1];
+  const double t11 = p[0]*t5;
+  const double t12 = t10 - t11;
+  const double t13 = 1.0/(t4*t5);
   AdaptiveStep out;
-  out.u0[0] = -0.5*(1.4142135623730951*t0*t1*q[0] + 1.4142135623730951*t0*t2 + 1.4142135623730951*t3*prm.kp*q[1] + 1.4142135623730951*prm.kp*t4*q[1] + 2.8284271247461903*p[1]*prm.kv + 2.8284271247461903*t3*prm.g*t5 + 2.8284271247461903*t1*prm.kp*t6*q[1] + 2.8284271247461903*prm.g*t4*t5 + 5.656854249492381*t1*prm.g*t6*t5 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*beta_hat[1]*t1*q_dot[1]*t7 - 2.0*beta_hat[1]*t6*q_dot[1]*t7 - 2.0*beta_hat[2]*t1*q[0]*t8*t7 - 2.0*beta_hat[2]*t2*t8*t7 - 2.0*beta_hat[3]*t1*q_dot[1]*t7 - 2.0*beta_hat[3]*t6*q_dot[1]*t7 - 2.0*p[0]*p[1]*q[0]*t7 - 2.0*p[0]*prm.kv*t7 - 2.0*t1*prm.g*q[0]*t8*t7 - 2.0*t1*prm.kp*t6*t9 - 2.0*prm.g*t2*t8*t7 - t3*prm.kp*t9 - prm.kp*t4*t9)/t10;
+  out.u0[0] = -0.5*((((1.4142135623730951*(t0*q[0] + t1) - t6 - prm.kp*q[0]*t7)*q[0] + 2.0*t8 - t9)*q[0] + (1.4142135623730951*t1 - t6)*t3 - (t10 + 2.0*t11)*p[1])*q[0] + (t8 - t9)*t3 + 2.0*t12*prm.kv)*t13;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
   out.b0[0] = 0.0;
-  out.b0[1] = -(1.4142135623730951*p[1]*prm.gamma[1]*q_dot[1] - p[0]*prm.gamma[1]*q_dot[1]*t7)/t10;
-  out.b0[2] = -(1.4142135623730951*p[1]*prm.gamma[2]*q[0]*t8 - p[0]*prm.gamma[2]*q[0]*t8*t7)/t10;
-  out.b0[3] = -(1.4142135623730951*p[1]*prm.gamma[3]*q_dot[1] - p[0]*prm.gamma[3]*q_dot[1]*t7)/t10;
+  out.b0[1] = -t12*prm.gamma[1]*q_dot[1]*t13;
+  out.b0[2] = -t12*prm.gamma[2]*q[0]*t2*t13;
+  out.b0[3] = -t12*prm.gamma[3]*q_dot[1]*t13;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -232,7 +230,7 @@ inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const Vec
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -(1.4142135623730951*p[1]*prm.gamma[3] - p[0]*prm.gamma[3]*t7)/t10;
+  out.B1(3, 1) = -t12*prm.gamma[3]*t13;
   return out;
 }
 
@@ -244,20 +242,20 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t2 = q[0]*q[0];
   const double t3 = t1 + t2;
   const double t4 = std::sqrt(t3);
-  const double t5 = 1.4142135623730951*p[0]/t4 - p[1]/t3;
-  const double t6 = t3*t4;
-  const double t7 = 1.4142135623730951*p[1]/t6 - p[0]/t3;
-  const double t8 = t0*prm.kp;
-  const double t9 = p[0]*q[0];
+  const double t5 = 1.0/t3;
+  const double t6 = 1.4142135623730951*p[0]/t4 - p[1]*t5;
+  const double t7 = 1.0/(t3*t4);
+  const double t8 = 1.4142135623730951*p[1]*t7 - p[0]*t5;
+  const double t9 = t0*prm.kp;
   const double t10 = t3*t3;
-  const double t11 = p[1]*q[0];
+  const double t11 = 1.0/t10;
   Energy out;
-  out.H_d = 0.125*t0*t0*prm.kp + 0.5*t5*p[0] + 0.5*t7*p[1] - prm.g*(std::cos(q[1]) - 1.0);
-  out.y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)/(t1*t4 + t2*t4);
-  out.grad_q_Hd[0] = 0.3535533905932738*t8/(prm.L*std::sqrt(t2/t1 + 1.0)) + 0.5*(2.0*t9/t10 - 4.242640687119285*t11/(t10*t4))*p[1] - 0.5*(1.4142135623730951*t9/t6 - 2.0*t11/t10)*p[0];
-  out.grad_q_Hd[1] = prm.g*std::sin(q[1]) - 0.5*t8;
-  out.Md_inv_p[0] = t5;
-  out.Md_inv_p[1] = t7;
+  out.H_d = 0.125*t0*t0*prm.kp + 0.5*t6*p[0] + 0.5*t8*p[1] - prm.g*(std::cos(q[1]) - 1.0);
+  out.y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)*t7;
+  out.grad_q_Hd[0] = 0.3535533905932738*t9/(prm.L*std::sqrt(t2/t1 + 1.0)) + 0.5*(2.0*p[0]*t11 - 4.242640687119285*p[1]/(t10*t4))*p[1]*q[0] - 0.5*(1.4142135623730951*p[0]*t7 - 2.0*p[1]*t11)*p[0]*q[0];
+  out.grad_q_Hd[1] = prm.g*std::sin(q[1]) - 0.5*t9;
+  out.Md_inv_p[0] = t6;
+  out.Md_inv_p[1] = t8;
   return out;
 }
 
@@ -266,10 +264,10 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
 inline double dHd_star_dt_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
   const double t0 = prm.L*prm.L;
   const double t1 = q[0]*q[0];
-  const double t2 = std::sin(q[1]);
-  const double t3 = std::sqrt(t0 + t1);
-  const double t4 = p[0]*p[0];
-  return -(1.4142135623730951*beta_hat[0]*p[0]*t0*q_dot[0] + 1.4142135623730951*beta_hat[0]*p[0]*t1*q_dot[0] + 1.4142135623730951*beta_hat[2]*p[0]*t0*t2 + 1.4142135623730951*beta_hat[2]*p[0]*t1*t2 - beta_hat[0]*p[1]*q_dot[0]*t3 - beta_hat[2]*p[1]*t2*t3)/(t0*t3 + t1*t3) - (2.0*p[1]*p[1]*prm.kv + t4*t0*prm.kv + t4*prm.kv*t1 - 2.8284271247461903*p[0]*p[1]*prm.kv*t3)/(3.0*prm.L*prm.L*prm.L*prm.L*t1 + 3.0*t0*q[0]*q[0]*q[0]*q[0] + std::pow(prm.L, 6) + std::pow(q[0], 6));
+  const double t2 = t0 + t1;
+  const double t3 = std::sqrt(t2);
+  const double t4 = std::sin(q[1]);
+  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6)) + ((beta_hat[0]*q_dot[0] + beta_hat[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t4)*p[0])/(t2*t3);
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -277,28 +275,30 @@ inline double dHd_star_dt_paper(const VecN& q, const VecN& q_dot, [[maybe_unused
 inline double dHd_star_dt_matched(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
   const double t0 = prm.L*prm.L;
   const double t1 = q[0]*q[0];
-  const double t2 = std::sin(q[1]);
-  const double t3 = std::sqrt(t0 + t1);
-  const double t4 = p[0]*p[0];
-  return -(1.4142135623730951*beta[0]*p[0]*t0*q_dot[0] + 1.4142135623730951*beta[0]*p[0]*t1*q_dot[0] + 1.4142135623730951*beta[2]*p[0]*t0*t2 + 1.4142135623730951*beta[2]*p[0]*t1*t2 - beta[0]*p[1]*q_dot[0]*t3 - beta[2]*p[1]*t2*t3)/(t0*t3 + t1*t3) - (2.0*p[1]*p[1]*prm.kv + t4*t0*prm.kv + t4*prm.kv*t1 - 2.8284271247461903*p[0]*p[1]*prm.kv*t3)/(3.0*prm.L*prm.L*prm.L*prm.L*t1 + 3.0*t0*q[0]*q[0]*q[0]*q[0] + std::pow(prm.L, 6) + std::pow(q[0], 6));
+  const double t2 = t0 + t1;
+  const double t3 = std::sqrt(t2);
+  const double t4 = std::sin(q[1]);
+  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6)) + ((beta[0]*q_dot[0] + beta[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t4)*p[0])/(t2*t3);
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1).
 inline double dHd_dt_standard(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
-  const double t0 = std::pow(prm.L, 6);
-  const double t1 = std::pow(q[0], 6);
-  const double t2 = prm.L*prm.L*prm.L*prm.L;
-  const double t3 = q[0]*q[0]*q[0]*q[0];
-  const double t4 = std::sin(q[1]);
-  const double t5 = std::cos(q[1]);
-  const double t6 = std::pow(q[0], 5);
-  const double t7 = prm.L*prm.L;
-  const double t8 = q[0]*q[0];
-  const double t9 = std::sqrt(t7 + t8);
-  const double t10 = q[0]*q[0]*q[0];
-  const double t11 = p[0]*p[0];
-  return -(1.4142135623730951*beta[0]*p[0]*q_dot[0]*t0 + 1.4142135623730951*beta[0]*p[0]*q_dot[0]*t1 + 1.4142135623730951*beta[1]*p[1]*t2*q_dot[1] + 1.4142135623730951*beta[1]*p[1]*t3*q_dot[1] + 1.4142135623730951*beta[2]*p[0]*t0*t4 + 1.4142135623730951*beta[2]*p[0]*t1*t4 + 1.4142135623730951*beta[2]*p[1]*t2*q[0]*t5 + 1.4142135623730951*beta[2]*p[1]*t5*t6 + 1.4142135623730951*beta[3]*p[1]*t2*q_ddot[1] + 1.4142135623730951*beta[3]*p[1]*t2*q_dot[1] + 1.4142135623730951*beta[3]*p[1]*t3*q_ddot[1] + 1.4142135623730951*beta[3]*p[1]*t3*q_dot[1] + 2.0*p[1]*p[1]*prm.kv*t9 + 2.8284271247461903*beta[1]*p[1]*t7*t8*q_dot[1] + 2.8284271247461903*beta[2]*p[1]*t7*t10*t5 + 2.8284271247461903*beta[3]*p[1]*t7*t8*q_ddot[1] + 2.8284271247461903*beta[3]*p[1]*t7*t8*q_dot[1] + 4.242640687119285*beta[0]*p[0]*t2*t8*q_dot[0] + 4.242640687119285*beta[0]*p[0]*t7*t3*q_dot[0] + 4.242640687119285*beta[2]*p[0]*t2*t8*t4 + 4.242640687119285*beta[2]*p[0]*t7*t3*t4 + t11*t7*prm.kv*t9 + t11*prm.kv*t8*t9 - 2.0*beta[0]*p[1]*t7*t8*q_dot[0]*t9 - 2.0*beta[1]*p[0]*t7*t8*q_dot[1]*t9 - 2.0*beta[2]*p[0]*t7*t10*t5*t9 - 2.0*beta[2]*p[1]*t7*t8*t4*t9 - 2.0*beta[3]*p[0]*t7*t8*q_ddot[1]*t9 - 2.0*beta[3]*p[0]*t7*t8*q_dot[1]*t9 - 2.8284271247461903*p[0]*p[1]*t7*prm.kv - 2.8284271247461903*p[0]*p[1]*prm.kv*t8 - beta[0]*p[1]*t2*q_dot[0]*t9 - beta[0]*p[1]*t3*q_dot[0]*t9 - beta[1]*p[0]*t2*q_dot[1]*t9 - beta[1]*p[0]*t3*q_dot[1]*t9 - beta[2]*p[0]*t2*q[0]*t5*t9 - beta[2]*p[0]*t5*t6*t9 - beta[2]*p[1]*t2*t4*t9 - beta[2]*p[1]*t3*t4*t9 - beta[3]*p[0]*t2*q_ddot[1]*t9 - beta[3]*p[0]*t2*q_dot[1]*t9 - beta[3]*p[0]*t3*q_ddot[1]*t9 - beta[3]*p[0]*t3*q_dot[1]*t9)/(3.0*t2*t8*t9 + 3.0*t7*t3*t9 + t0*t9 + t1*t9);
+  const double t0 = beta[1]*q_dot[1];
+  const double t1 = std::cos(q[1]);
+  const double t2 = beta[3]*(q_ddot[1] + q_dot[1]);
+  const double t3 = t0 + beta[2]*q[0]*t1 + t2;
+  const double t4 = prm.L*prm.L;
+  const double t5 = q[0]*q[0];
+  const double t6 = std::sqrt(t4 + t5);
+  const double t7 = 3.0*t4 + t5;
+  const double t8 = std::sin(q[1]);
+  const double t9 = t0 + t2;
+  const double t10 = beta[0]*q_dot[0] + beta[2]*t8;
+  const double t11 = p[0]*t6;
+  const double t12 = 2.8284271247461903*p[1] - t11;
+  const double t13 = 2.0*t4 + t5;
+  return ((((((t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0] + 2.0*beta[2]*t4*t1*t6)*q[0] + (2.0*t9*t6 - 4.242640687119285*t10*t4)*t4 + t12*prm.kv)*p[0] + ((t13*beta[0]*q_dot[0] + t13*beta[2]*t8)*t6 - 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t4*t1)*q[0] + 2.0*t9*t4))*p[1])*q[0] - (1.4142135623730951*p[1] - t11)*beta[2]*prm.L*prm.L*prm.L*prm.L*t1)*q[0] + (((t10*p[1] + t9*p[0])*t6 - 1.4142135623730951*(t10*p[0]*t4 + t9*p[1]))*t4 + t12*p[0]*prm.kv)*t4 - 2.0*p[1]*p[1]*prm.kv*t6)/((((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + std::pow(q[0], 6))*t6);
 }
 
 }  // namespace idapbc::ball_and_beam

@@ -19,15 +19,14 @@ struct Dynamics {
 /// The true plant in Lagrangian form: mass q_ddot = G u + force.
 /// Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant).
 inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, const Params& prm) {
-  const double t0 = std::sin(q[1]);
-  const double t1 = std::cos(q[1]);
+  const double t0 = beta[2] + prm.g;
   Dynamics out;
   out.mass(0, 0) = 1.0;
   out.mass(0, 1) = 0.0;
   out.mass(1, 0) = 0.0;
   out.mass(1, 1) = beta[3] + prm.L*prm.L + q[0]*q[0];
-  out.force[0] = q[0]*q_dot[1]*q_dot[1] - beta[0]*q_dot[0] - beta[2]*t0 - prm.g*t0;
-  out.force[1] = -2.0*q[0]*q_dot[0]*q_dot[1] - beta[1]*q_dot[1] - beta[2]*q[0]*t1 - beta[3]*q_dot[1] - prm.g*q[0]*t1;
+  out.force[0] = q[0]*q_dot[1]*q_dot[1] - t0*std::sin(q[1]) - beta[0]*q_dot[0];
+  out.force[1] = -(t0*std::cos(q[1]) + 2.0*q_dot[0]*q_dot[1])*q[0] - (beta[1] + beta[3])*q_dot[1];
   out.G(0, 0) = 0.0;
   out.G(1, 0) = 1.0;
   return out;
@@ -38,7 +37,7 @@ inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, con
 inline VecN momentum_rate(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const Params& prm) {
   VecN out;
   out[0] = q_ddot[0];
-  out[1] = 2.0*q[0]*q_dot[0]*q_dot[1] + prm.L*prm.L*q_ddot[1] + q[0]*q[0]*q_ddot[1];
+  out[1] = (2.0*q_dot[0]*q_dot[1] + q[0]*q_ddot[1])*q[0] + prm.L*prm.L*q_ddot[1];
   return out;
 }
 

@@ -60,23 +60,20 @@ struct Energy {
 /// Momentum of the nominal model.
 /// Implements p = M(q) q_dot (DESIGN.md 1, momentum convention).
 inline VecN momentum([[maybe_unused]] const VecN& q, const VecN& q_dot, const Params& prm) {
-  const double t0 = prm.I2*q_dot[1];
   VecN out;
-  out[0] = prm.I1*q_dot[0] + t0;
-  out[1] = prm.I2*q_dot[0] + t0;
+  out[0] = prm.I1*q_dot[0] + prm.I2*q_dot[1];
+  out[1] = prm.I2*(q_dot[0] + q_dot[1]);
   return out;
 }
 
 /// Energy-shaping control of standard IDA-PBC.
 /// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws).
 inline VecM u_es(const VecN& q, [[maybe_unused]] const VecN& p, const Params& prm) {
-  const double t0 = prm.I2*prm.I2;
-  const double t1 = std::sin(q[0]);
+  const double t0 = q[0] + q[1];
+  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
   const double t2 = prm.a2*prm.a2;
-  const double t3 = prm.a2*prm.a2*prm.a2;
-  const double t4 = prm.a1*prm.a1;
   VecM out;
-  out[0] = -(prm.I1*prm.a1*prm.a2*prm.a3*prm.kp*q[0] + t0*prm.a1*prm.a2*prm.m3*t1 + t0*prm.a2*prm.a3*prm.m3*t1 + prm.I2*prm.a1*t2*prm.kp*q[0] + prm.I2*prm.a1*t2*prm.kp*q[1] + prm.I2*prm.a1*prm.a2*prm.a3*prm.kp*q[1] - prm.I1*t3*prm.kp*q[0] - t0*prm.a1*prm.a3*prm.m3*t1 - t0*t2*prm.m3*t1 - prm.I2*t4*prm.a3*prm.kp*q[0] - prm.I2*t4*prm.a3*prm.kp*q[1] - prm.I2*t3*prm.kp*q[1])/(2.0*t0*prm.a1*prm.a2 - t0*t4 - t0*t2);
+  out[0] = ((((prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1)*prm.a1 + (t1 + t2*prm.kp*q[1])*prm.a2)*prm.I2 - prm.I1*(prm.a1*prm.a3 - t2)*prm.a2*prm.kp*q[0])/(((2.0*prm.a2 - prm.a1)*prm.a1 - t2)*prm.I2*prm.I2);
   return out;
 }
 
@@ -84,20 +81,19 @@ inline VecM u_es(const VecN& q, [[maybe_unused]] const VecN& p, const Params& pr
 /// Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws).
 inline VecM u_di([[maybe_unused]] const VecN& q, const VecN& p, const Params& prm) {
   VecM out;
-  out[0] = (p[0]*prm.a2*prm.kv - p[1]*prm.a1*prm.kv)/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  out[0] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/(prm.a1*prm.a3 - prm.a2*prm.a2);
   return out;
 }
 
 /// Standard IDA-PBC control (Ortega et al. 2002).
 /// Implements u = u_es + u_di (DESIGN.md 1, control laws).
 inline VecM u_standard(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = prm.a2*prm.a2;
-  const double t1 = prm.I2*prm.I2;
-  const double t2 = std::sin(q[0]);
-  const double t3 = prm.a2*prm.a2*prm.a2;
-  const double t4 = prm.a1*prm.a1;
+  const double t0 = q[0] + q[1];
+  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
+  const double t2 = prm.a2*prm.a2;
+  const double t3 = prm.a1*prm.a3 - t2;
   VecM out;
-  out[0] = (p[0]*prm.a2*prm.kv - p[1]*prm.a1*prm.kv)/(prm.a1*prm.a3 - t0) - (prm.I1*prm.a1*prm.a2*prm.a3*prm.kp*q[0] + t1*prm.a1*prm.a2*prm.m3*t2 + t1*prm.a2*prm.a3*prm.m3*t2 + prm.I2*prm.a1*t0*prm.kp*q[0] + prm.I2*prm.a1*t0*prm.kp*q[1] + prm.I2*prm.a1*prm.a2*prm.a3*prm.kp*q[1] - prm.I1*t3*prm.kp*q[0] - t1*prm.a1*prm.a3*prm.m3*t2 - t1*t0*prm.m3*t2 - prm.I2*t4*prm.a3*prm.kp*q[0] - prm.I2*t4*prm.a3*prm.kp*q[1] - prm.I2*t3*prm.kp*q[1])/(2.0*t1*prm.a1*prm.a2 - t1*t4 - t1*t0);
+  out[0] = ((((prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1)*prm.a1 + (t1 + t2*prm.kp*q[1])*prm.a2)*prm.I2 - prm.I1*t3*prm.a2*prm.kp*q[0])/(((2.0*prm.a2 - prm.a1)*prm.a1 - t2)*prm.I2*prm.I2) + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t3;
   return out;
 }
 
@@ -112,25 +108,24 @@ inline VecM compensation([[maybe_unused]] const VecN& q, const VecN& q_dot, [[ma
 /// Adaptive IDA-PBC control.
 /// Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws).
 inline VecM u_star(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
-  const double t0 = prm.a2*prm.a2;
-  const double t1 = prm.I2*prm.I2;
-  const double t2 = std::sin(q[0]);
-  const double t3 = prm.a2*prm.a2*prm.a2;
-  const double t4 = prm.a1*prm.a1;
+  const double t0 = q[0] + q[1];
+  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
+  const double t2 = prm.a2*prm.a2;
+  const double t3 = prm.a1*prm.a3 - t2;
   VecM out;
-  out[0] = (p[0]*prm.a2*prm.kv - p[1]*prm.a1*prm.kv)/(prm.a1*prm.a3 - t0) + beta_hat[1]*q_dot[1] - (prm.I1*prm.a1*prm.a2*prm.a3*prm.kp*q[0] + t1*prm.a1*prm.a2*prm.m3*t2 + t1*prm.a2*prm.a3*prm.m3*t2 + prm.I2*prm.a1*t0*prm.kp*q[0] + prm.I2*prm.a1*t0*prm.kp*q[1] + prm.I2*prm.a1*prm.a2*prm.a3*prm.kp*q[1] - prm.I1*t3*prm.kp*q[0] - t1*prm.a1*prm.a3*prm.m3*t2 - t1*t0*prm.m3*t2 - prm.I2*t4*prm.a3*prm.kp*q[0] - prm.I2*t4*prm.a3*prm.kp*q[1] - prm.I2*t3*prm.kp*q[1])/(2.0*t1*prm.a1*prm.a2 - t1*t4 - t1*t0);
+  out[0] = ((((prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1)*prm.a1 + (t1 + t2*prm.kp*q[1])*prm.a2)*prm.I2 - prm.I1*t3*prm.a2*prm.kp*q[0])/(((2.0*prm.a2 - prm.a1)*prm.a1 - t2)*prm.I2*prm.I2) + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t3 + beta_hat[1]*q_dot[1];
   return out;
 }
 
 /// Adaptive law "paper" (the seed paper's eq. 26, sign derived).
 /// Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law).
 inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const Params& prm) {
-  const double t0 = prm.a1*prm.a3 - prm.a2*prm.a2;
-  const double t1 = std::sin(q[0]);
+  const double t0 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t1 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
   VecK out;
-  out[0] = -(p[0]*prm.a3*prm.gamma[0]*q_dot[0] - p[1]*prm.a2*prm.gamma[0]*q_dot[0])/t0;
-  out[1] = (p[0]*prm.a2*prm.gamma[1]*q_dot[1] - p[1]*prm.a1*prm.gamma[1]*q_dot[1])/t0;
-  out[2] = (p[0]*prm.a3*prm.gamma[2]*t1 - p[1]*prm.a2*prm.gamma[2]*t1)/t0;
+  out[0] = -t0*prm.gamma[0]*q_dot[0]*t1;
+  out[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]*t1;
+  out[2] = t0*prm.gamma[2]*std::sin(q[0])*t1;
   return out;
 }
 
@@ -139,7 +134,7 @@ inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]
 inline VecK beta_hat_dot_matched([[maybe_unused]] const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const Params& prm) {
   VecK out;
   out[0] = 0.0;
-  out[1] = (p[0]*prm.a2*prm.gamma[1]*q_dot[1] - p[1]*prm.a1*prm.gamma[1]*q_dot[1])/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  out[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]/(prm.a1*prm.a3 - prm.a2*prm.a2);
   out[2] = 0.0;
   return out;
 }
@@ -147,23 +142,24 @@ inline VecK beta_hat_dot_matched([[maybe_unused]] const VecN& q, const VecN& q_d
 /// u* and the "paper" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
 inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
-  const double t0 = prm.I2*prm.I2;
-  const double t1 = prm.a1*prm.a1;
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = prm.a2*prm.a2*prm.a2;
-  const double t4 = prm.a2*prm.a2*prm.a2*prm.a2;
-  const double t5 = prm.a1*prm.a1*prm.a1;
-  const double t6 = prm.a3*prm.a3;
-  const double t7 = std::sin(q[0]);
-  const double t8 = std::pow(prm.a2, 5);
-  const double t9 = prm.a1*prm.a3 - t2;
+  const double t0 = beta_hat[1]*q_dot[1];
+  const double t1 = std::sin(q[0]);
+  const double t2 = prm.m3*t1;
+  const double t3 = 2.0*prm.a2 + prm.a3 - prm.a1;
+  const double t4 = prm.a3*prm.a3;
+  const double t5 = q[0] + q[1];
+  const double t6 = prm.a2*prm.a2;
+  const double t7 = prm.a1*prm.a3;
+  const double t8 = prm.a2*prm.a2*prm.a2*prm.a2;
+  const double t9 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t10 = 1.0/(t7 - t6);
   AdaptiveStep out;
-  out.u0[0] = (2.0*beta_hat[1]*t0*t1*prm.a2*prm.a3*q_dot[1] + 2.0*p[0]*t0*prm.a1*t2*prm.kv + 2.0*prm.I1*prm.a1*t3*prm.a3*prm.kp*q[0] + 2.0*prm.I2*prm.a1*t3*prm.a3*prm.kp*q[1] + beta_hat[1]*t0*t1*t2*q_dot[1] + beta_hat[1]*t0*t4*q_dot[1] + p[1]*t0*t5*prm.kv + p[1]*t0*prm.a1*t2*prm.kv + t0*t1*t6*prm.m3*t7 + t0*prm.a1*t3*prm.m3*t7 + t0*t3*prm.a3*prm.m3*t7 + prm.I2*t5*t6*prm.kp*q[0] + prm.I2*t5*t6*prm.kp*q[1] + prm.I2*prm.a1*t4*prm.kp*q[0] + prm.I2*prm.a1*t4*prm.kp*q[1] - 2.0*beta_hat[1]*t0*prm.a1*t3*q_dot[1] - 2.0*p[1]*t0*t1*prm.a2*prm.kv - 2.0*prm.I2*t1*t2*prm.a3*prm.kp*q[0] - 2.0*prm.I2*t1*t2*prm.a3*prm.kp*q[1] - beta_hat[1]*t0*t5*prm.a3*q_dot[1] - beta_hat[1]*t0*prm.a1*t2*prm.a3*q_dot[1] - p[0]*t0*t1*prm.a2*prm.kv - p[0]*t0*t3*prm.kv - prm.I1*t1*prm.a2*t6*prm.kp*q[0] - prm.I1*prm.kp*q[0]*t8 - t0*t1*prm.a2*prm.a3*prm.m3*t7 - t0*prm.a1*prm.a2*t6*prm.m3*t7 - t0*t4*prm.m3*t7 - prm.I2*t1*prm.a2*t6*prm.kp*q[1] - prm.I2*prm.kp*q[1]*t8)/(2.0*t0*t1*prm.a2*prm.a3 + t0*t1*t2 + t0*t4 - 2.0*t0*prm.a1*t3 - t0*t5*prm.a3 - t0*prm.a1*t2*prm.a3);
+  out.u0[0] = -(((((((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1 + ((2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t3*beta_hat[1]*q_dot[1])*prm.a2 - t4*prm.m3*t1)*prm.I2 + (((2.0*prm.a3*q[1] + prm.a2*t5)*prm.a2 - 2.0*prm.a1*prm.a3*t5)*prm.a2 - prm.a1*t4*q[1])*prm.kp)*prm.a2 - (((beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t5)*prm.a3 - p[1]*prm.I2*prm.kv)*prm.a1 - prm.I2*t4*prm.m3*t1)*prm.a1)*prm.a1 + (((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2 - t6*prm.kp*q[1])*prm.a2*prm.a2*prm.a2)*prm.I2 + ((2.0*t6 - t7)*prm.a1*prm.a3 - t8)*prm.I1*prm.a2*prm.kp*q[0])/((((t3*prm.a2 - 2.0*t7)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t8)*prm.I2*prm.I2);
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = 0.0;
-  out.b0[0] = -(p[0]*prm.a3*prm.gamma[0]*q_dot[0] - p[1]*prm.a2*prm.gamma[0]*q_dot[0])/t9;
-  out.b0[1] = (p[0]*prm.a2*prm.gamma[1]*q_dot[1] - p[1]*prm.a1*prm.gamma[1]*q_dot[1])/t9;
-  out.b0[2] = (p[0]*prm.a3*prm.gamma[2]*t7 - p[1]*prm.a2*prm.gamma[2]*t7)/t9;
+  out.b0[0] = -t9*prm.gamma[0]*q_dot[0]*t10;
+  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]*t10;
+  out.b0[2] = t9*prm.gamma[2]*t1*t10;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -176,21 +172,21 @@ inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN&
 /// u* and the "matched" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
 inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
-  const double t0 = prm.I2*prm.I2;
-  const double t1 = prm.a1*prm.a1;
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = prm.a2*prm.a2*prm.a2;
-  const double t4 = prm.a2*prm.a2*prm.a2*prm.a2;
-  const double t5 = prm.a1*prm.a1*prm.a1;
-  const double t6 = prm.a3*prm.a3;
-  const double t7 = std::sin(q[0]);
-  const double t8 = std::pow(prm.a2, 5);
+  const double t0 = beta_hat[1]*q_dot[1];
+  const double t1 = std::sin(q[0]);
+  const double t2 = prm.m3*t1;
+  const double t3 = 2.0*prm.a2 + prm.a3 - prm.a1;
+  const double t4 = prm.a3*prm.a3;
+  const double t5 = q[0] + q[1];
+  const double t6 = prm.a2*prm.a2;
+  const double t7 = prm.a1*prm.a3;
+  const double t8 = prm.a2*prm.a2*prm.a2*prm.a2;
   AdaptiveStep out;
-  out.u0[0] = (2.0*beta_hat[1]*t0*t1*prm.a2*prm.a3*q_dot[1] + 2.0*p[0]*t0*prm.a1*t2*prm.kv + 2.0*prm.I1*prm.a1*t3*prm.a3*prm.kp*q[0] + 2.0*prm.I2*prm.a1*t3*prm.a3*prm.kp*q[1] + beta_hat[1]*t0*t1*t2*q_dot[1] + beta_hat[1]*t0*t4*q_dot[1] + p[1]*t0*t5*prm.kv + p[1]*t0*prm.a1*t2*prm.kv + t0*t1*t6*prm.m3*t7 + t0*prm.a1*t3*prm.m3*t7 + t0*t3*prm.a3*prm.m3*t7 + prm.I2*t5*t6*prm.kp*q[0] + prm.I2*t5*t6*prm.kp*q[1] + prm.I2*prm.a1*t4*prm.kp*q[0] + prm.I2*prm.a1*t4*prm.kp*q[1] - 2.0*beta_hat[1]*t0*prm.a1*t3*q_dot[1] - 2.0*p[1]*t0*t1*prm.a2*prm.kv - 2.0*prm.I2*t1*t2*prm.a3*prm.kp*q[0] - 2.0*prm.I2*t1*t2*prm.a3*prm.kp*q[1] - beta_hat[1]*t0*t5*prm.a3*q_dot[1] - beta_hat[1]*t0*prm.a1*t2*prm.a3*q_dot[1] - p[0]*t0*t1*prm.a2*prm.kv - p[0]*t0*t3*prm.kv - prm.I1*t1*prm.a2*t6*prm.kp*q[0] - prm.I1*prm.kp*q[0]*t8 - t0*t1*prm.a2*prm.a3*prm.m3*t7 - t0*prm.a1*prm.a2*t6*prm.m3*t7 - t0*t4*prm.m3*t7 - prm.I2*t1*prm.a2*t6*prm.kp*q[1] - prm.I2*prm.kp*q[1]*t8)/(2.0*t0*t1*prm.a2*prm.a3 + t0*t1*t2 + t0*t4 - 2.0*t0*prm.a1*t3 - t0*t5*prm.a3 - t0*prm.a1*t2*prm.a3);
+  out.u0[0] = -(((((((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1 + ((2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t3*beta_hat[1]*q_dot[1])*prm.a2 - t4*prm.m3*t1)*prm.I2 + (((2.0*prm.a3*q[1] + prm.a2*t5)*prm.a2 - 2.0*prm.a1*prm.a3*t5)*prm.a2 - prm.a1*t4*q[1])*prm.kp)*prm.a2 - (((beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t5)*prm.a3 - p[1]*prm.I2*prm.kv)*prm.a1 - prm.I2*t4*prm.m3*t1)*prm.a1)*prm.a1 + (((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2 - t6*prm.kp*q[1])*prm.a2*prm.a2*prm.a2)*prm.I2 + ((2.0*t6 - t7)*prm.a1*prm.a3 - t8)*prm.I1*prm.a2*prm.kp*q[0])/((((t3*prm.a2 - 2.0*t7)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t8)*prm.I2*prm.I2);
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = 0.0;
   out.b0[0] = 0.0;
-  out.b0[1] = (p[0]*prm.a2*prm.gamma[1]*q_dot[1] - p[1]*prm.a1*prm.gamma[1]*q_dot[1])/(prm.a1*prm.a3 - t2);
+  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]/(t7 - t6);
   out.b0[2] = 0.0;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
@@ -206,22 +202,20 @@ inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const Vec
 inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = prm.I1 - prm.I2;
   const double t1 = prm.a1 - prm.a2;
-  const double t2 = prm.I1*prm.a2 - prm.I2*prm.a1;
-  const double t3 = prm.I2*t1;
-  const double t4 = t2*q[0]/t3 - q[1];
-  const double t5 = prm.a1*prm.a3 - prm.a2*prm.a2;
-  const double t6 = p[0]*prm.a3/t5 - p[1]*prm.a2/t5;
-  const double t7 = p[0]*prm.a2;
-  const double t8 = t7/t5;
-  const double t9 = p[1]*prm.a1;
-  const double t10 = t9/t5;
+  const double t2 = 1.0/t1;
+  const double t3 = prm.I1*prm.a2 - prm.I2*prm.a1;
+  const double t4 = t3*q[0]/(prm.I2*t1) - q[1];
+  const double t5 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t6 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  const double t7 = p[0]*prm.a2 - p[1]*prm.a1;
+  const double t8 = t7*t6;
   Energy out;
-  out.H_d = t0*prm.m3*(std::cos(q[0]) - 1.0)/t1 + 0.5*t4*t4*prm.kp + 0.5*p[0]*t6 - 0.5*(t8 - t10)*p[1];
-  out.y_d[0] = -(t7 - t9)/t5;
-  out.grad_q_Hd[0] = t4*t2*prm.kp/t3 - t0*prm.m3*std::sin(q[0])/t1;
+  out.H_d = t0*prm.m3*(std::cos(q[0]) - 1.0)*t2 + 0.5*t4*t4*prm.kp + 0.5*p[0]*t5*t6 - 0.5*t7*p[1]*t6;
+  out.y_d[0] = -t8;
+  out.grad_q_Hd[0] = (t4*t3*prm.kp/prm.I2 - t0*prm.m3*std::sin(q[0]))*t2;
   out.grad_q_Hd[1] = -t4*prm.kp;
-  out.Md_inv_p[0] = t6;
-  out.Md_inv_p[1] = t10 - t8;
+  out.Md_inv_p[0] = t5*t6;
+  out.Md_inv_p[1] = -t8;
   return out;
 }
 
@@ -229,29 +223,27 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1).
 inline double dHd_star_dt_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
   const double t0 = prm.a2*prm.a2;
-  const double t1 = prm.a1*prm.a1;
-  const double t2 = std::sin(q[0]);
-  return -(2.0*p[0]*p[1]*prm.a1*prm.a2*prm.kv - p[0]*p[0]*t0*prm.kv - p[1]*p[1]*t1*prm.kv)/(2.0*prm.a1*t0*prm.a3 - t1*prm.a3*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2) - (beta_hat[0]*p[0]*prm.a3*q_dot[0] + beta_hat[2]*p[1]*prm.a2*t2 - beta_hat[0]*p[1]*prm.a2*q_dot[0] - beta_hat[2]*p[0]*prm.a3*t2)/(prm.a1*prm.a3 - t0);
+  const double t1 = prm.a1*prm.a3;
+  const double t2 = p[0]*prm.a3 - p[1]*prm.a2;
+  return -((2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1)*prm.kv/((2.0*t0 - t1)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2) - (beta_hat[0]*t2*q_dot[0] - beta_hat[2]*t2*std::sin(q[0]))/(t1 - t0);
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1).
 inline double dHd_star_dt_matched(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
   const double t0 = prm.a2*prm.a2;
-  const double t1 = prm.a1*prm.a1;
-  const double t2 = std::sin(q[0]);
-  return -(2.0*p[0]*p[1]*prm.a1*prm.a2*prm.kv - p[0]*p[0]*t0*prm.kv - p[1]*p[1]*t1*prm.kv)/(2.0*prm.a1*t0*prm.a3 - t1*prm.a3*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2) - (beta[0]*p[0]*prm.a3*q_dot[0] + beta[2]*p[1]*prm.a2*t2 - beta[0]*p[1]*prm.a2*q_dot[0] - beta[2]*p[0]*prm.a3*t2)/(prm.a1*prm.a3 - t0);
+  const double t1 = prm.a1*prm.a3;
+  const double t2 = p[0]*prm.a3 - p[1]*prm.a2;
+  return -((2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1)*prm.kv/((2.0*t0 - t1)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2) - (beta[0]*t2*q_dot[0] - beta[2]*t2*std::sin(q[0]))/(t1 - t0);
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1).
 inline double dHd_dt_standard(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
-  const double t0 = prm.a2*prm.a2;
-  const double t1 = prm.a3*prm.a3;
-  const double t2 = std::sin(q[0]);
-  const double t3 = prm.a2*prm.a2*prm.a2;
-  const double t4 = prm.a1*prm.a1;
-  return -(2.0*p[0]*p[1]*prm.a1*prm.a2*prm.kv + beta[0]*p[0]*t0*prm.a3*q_dot[0] + beta[0]*p[1]*prm.a1*prm.a2*prm.a3*q_dot[0] + beta[1]*p[0]*prm.a1*prm.a2*prm.a3*q_dot[1] + beta[1]*p[1]*prm.a1*t0*q_dot[1] + beta[2]*p[0]*prm.a1*t1*t2 + beta[2]*p[1]*t3*t2 - beta[0]*p[0]*prm.a1*t1*q_dot[0] - beta[0]*p[1]*t3*q_dot[0] - beta[1]*p[0]*t3*q_dot[1] - beta[1]*p[1]*t4*prm.a3*q_dot[1] - beta[2]*p[0]*t0*prm.a3*t2 - beta[2]*p[1]*prm.a1*prm.a2*prm.a3*t2 - p[0]*p[0]*t0*prm.kv - p[1]*p[1]*t4*prm.kv)/(2.0*prm.a1*t0*prm.a3 - t4*t1 - prm.a2*prm.a2*prm.a2*prm.a2);
+  const double t0 = beta[0]*q_dot[0] - beta[2]*std::sin(q[0]);
+  const double t1 = t0*prm.a3;
+  const double t2 = p[0]*prm.kv;
+  return ((((t0*prm.a2 - beta[1]*prm.a1*q_dot[1])*p[1] - (t1 - beta[1]*prm.a2*q_dot[1] - t2)*p[0])*prm.a2 - ((t1 + 2.0*t2)*p[1] + beta[1]*p[0]*prm.a3*q_dot[1])*prm.a1)*prm.a2 + ((t0*p[0]*prm.a3 + beta[1]*p[1]*prm.a1*q_dot[1])*prm.a3 + p[1]*p[1]*prm.a1*prm.kv)*prm.a1)/((2.0*prm.a2*prm.a2 - prm.a1*prm.a3)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2);
 }
 
 }  // namespace idapbc::inertia_wheel_pendulum

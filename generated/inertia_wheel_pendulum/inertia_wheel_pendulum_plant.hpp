@@ -19,13 +19,12 @@ struct Dynamics {
 /// The true plant in Lagrangian form: mass q_ddot = G u + force.
 /// Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant).
 inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, const Params& prm) {
-  const double t0 = std::sin(q[0]);
   Dynamics out;
   out.mass(0, 0) = prm.I1;
   out.mass(0, 1) = prm.I2;
   out.mass(1, 0) = prm.I2;
   out.mass(1, 1) = prm.I2;
-  out.force[0] = beta[2]*t0 + prm.m3*t0 - beta[0]*q_dot[0];
+  out.force[0] = (beta[2] + prm.m3)*std::sin(q[0]) - beta[0]*q_dot[0];
   out.force[1] = -beta[1]*q_dot[1];
   out.G(0, 0) = 0.0;
   out.G(1, 0) = 1.0;
@@ -35,10 +34,9 @@ inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, con
 /// Rate of the momentum along a motion.
 /// Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1).
 inline VecN momentum_rate([[maybe_unused]] const VecN& q, [[maybe_unused]] const VecN& q_dot, const VecN& q_ddot, const Params& prm) {
-  const double t0 = prm.I2*q_ddot[1];
   VecN out;
-  out[0] = prm.I1*q_ddot[0] + t0;
-  out[1] = prm.I2*q_ddot[0] + t0;
+  out[0] = prm.I1*q_ddot[0] + prm.I2*q_ddot[1];
+  out[1] = prm.I2*(q_ddot[0] + q_ddot[1]);
   return out;
 }
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "emit/horner.hpp"
+
 namespace idapbc {
 
 using GiNaC::ex;
@@ -135,9 +137,9 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   for (const FunctionOutput& o : f.outputs)
     for (unsigned i = 0; i < o.value.rows(); ++i)
       for (unsigned j = 0; j < o.value.cols(); ++j) values.push_back(o.value(i, j));
-  const StraightLine code =
-      straight_line(values, target == Target::Cpp ? Language::Cpp : Language::C,
-                    name_table(s, target), CseOptions{cse, "t"});
+  const Language lang = target == Target::Cpp ? Language::Cpp : Language::C;
+  const NameTable names = name_table(s, target);
+  const StraightLine code = straight_line(horner_form(values, lang, names), lang, names, CseOptions{cse, "t"});
 
   if (target == Target::C)
     for (const std::string& u : unused) r.statements.push_back(fmt::format("(void){};", u));

@@ -313,9 +313,17 @@ Code CodePrinter::render_product(const ex& e) {
     if (constant != 1) text = constant_text() + "*";
     text += wrap(operand(product_of(parts.numerator)), Binding::Product);
   }
-  if (!parts.denominator.empty())
-    text += "/" + wrap(operand(product_of(parts.denominator)), Binding::Atom);
+  if (!parts.denominator.empty()) {
+    const ex denominator = product_of(parts.denominator);
+    // 1/D itself is the definition of a reciprocal; anything else may use one.
+    text += parts.numerator.empty() && constant == 1 ? CodePrinter::divide(denominator).text
+                                                     : divide(denominator).text;
+  }
   return {text, Binding::Product};
+}
+
+Code CodePrinter::divide(const ex& denominator) {
+  return {"/" + wrap(operand(denominator), Binding::Atom), Binding::Product};
 }
 
 Code CodePrinter::join_factors(const GiNaC::exvector& factors) {

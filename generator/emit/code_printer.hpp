@@ -9,7 +9,9 @@
 //   sum        terms, each by magnitude (a - b prints b, not -b)
 //   negation   the negated node (-a*b prints a*b)
 //   product    c*N/D: numerator product N and denominator product D as whole
-//              nodes, D with positive exponents (a/(x*x) shares x^2)
+//              nodes, D with positive exponents (a/(x*x) shares x^2); the
+//              division goes through the virtual divide() hook, which the CSE
+//              uses to turn several divisions by D into one reciprocal 1/D
 //   N or D     their factors
 //   x^(k+1/2)  x^k and x^(1/2) (x*std::sqrt(x) shares sqrt(x))
 //   x^n        x; function call: its arguments
@@ -70,6 +72,10 @@ class CodePrinter {
 
   /// Code for an operand of the node being rendered.
   virtual Code operand(const GiNaC::ex& e) = 0;
+  /// The text that divides a product's numerator by `denominator` (a product
+  /// with positive exponents): "/(c*d)" here; the CSE multiplies by a shared
+  /// reciprocal instead ("*t3" with t3 = 1.0/(c*d)), one division for all.
+  virtual Code divide(const GiNaC::ex& denominator);
   /// The text that orders `e` among the operands of a sum or product: its
   /// plain code, without temporaries.
   virtual const std::string& order_key(const GiNaC::ex& e) = 0;

@@ -51,6 +51,12 @@ class UseCounter final : public CodePrinter {
     }
     return {};
   }
+  // A division counts as a use of the reciprocal 1/D, which uses D: a
+  // reciprocal used twice becomes a temp, and the divisions multiply by it.
+  Code divide(const ex& denominator) override {
+    operand(GiNaC::pow(denominator, -1));
+    return {};
+  }
   const std::string& order_key(const ex& e) override { return plain_.order_key(e); }
 
  private:
@@ -74,6 +80,11 @@ class TempPrinter final : public CodePrinter {
     const auto temp = temps_.find(e);
     if (temp != temps_.end()) return {temp->second, detail::Binding::Atom};
     return render(e);
+  }
+  Code divide(const ex& denominator) override {
+    const auto temp = temps_.find(GiNaC::pow(denominator, -1));
+    if (temp != temps_.end()) return {"*" + temp->second, detail::Binding::Product};
+    return CodePrinter::divide(denominator);
   }
   const std::string& order_key(const ex& e) override { return plain_.order_key(e); }
 

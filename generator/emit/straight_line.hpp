@@ -37,6 +37,8 @@ struct CseOptions {
 ///  - square roots across half-integer powers: x^(1/2), x^(3/2), x^(-1/2)
 ///    and x^(-3/2) all use one std::sqrt(x);
 ///  - x^-n and x^n, since x^-n prints as 1.0/x^n;
+///  - divisions by one denominator D in several places: they multiply by a
+///    temp holding 1.0/D instead (a*t, b*t), so D is divided into once;
 ///  - whole numerators and denominators: a*b in 2*a*b and a*b/c, c*d in
 ///    x/(c*d) and y/(c*d);
 ///  - x and -x, and x and 2*x (a sign or constant factor is applied to the

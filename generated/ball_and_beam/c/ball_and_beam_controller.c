@@ -30,26 +30,23 @@ void ball_and_beam_momentum(const double* q, const double* q_dot, const ball_and
 /* Energy-shaping control of standard IDA-PBC.
  * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws). */
 void ball_and_beam_u_es(const double* q, const double* p, const ball_and_beam_params* prm, double* u_es) {
-  const double t0 = p[0]*p[0];
-  const double t1 = prm->L*prm->L;
-  const double t2 = q[0]*q[0]*q[0];
-  const double t3 = prm->L*prm->L*prm->L*prm->L;
-  const double t4 = q[0]*q[0]*q[0]*q[0];
-  const double t5 = sin(q[1]);
-  const double t6 = q[0]*q[0];
-  const double t7 = asinh(q[0]/prm->L);
-  const double t8 = cos(q[1]);
-  const double t9 = sqrt(t1 + t6);
-  u_es[0] = -0.5*(1.4142135623730951*t0*t1*q[0] + 1.4142135623730951*t0*t2 + 1.4142135623730951*t3*prm->kp*q[1] + 1.4142135623730951*prm->kp*t4*q[1] + 2.8284271247461903*t3*prm->g*t5 + 2.8284271247461903*t1*prm->kp*t6*q[1] + 2.8284271247461903*prm->g*t4*t5 + 5.656854249492381*t1*prm->g*t6*t5 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*t7*t1*prm->kp*t6 - 2.0*t8*t1*prm->g*q[0]*t9 - 2.0*t8*prm->g*t2*t9 - 2.0*p[0]*p[1]*q[0]*t9 - t7*t3*prm->kp - t7*prm->kp*t4)/(t1*t9 + t6*t9);
+  const double t0 = prm->L*prm->L;
+  const double t1 = q[0]*q[0];
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = sqrt(t4);
+  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
+  const double t7 = p[0]*p[0];
+  u_es[0] = 0.5*((((2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L)/(t4*t5);
 }
 
 /* Damping injection of standard IDA-PBC.
  * Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws). */
 void ball_and_beam_u_di(const double* q, const double* p, const ball_and_beam_params* prm, double* u_di) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = sqrt(t0 + t1);
-  u_di[0] = -(1.4142135623730951*p[1]*prm->kv - p[0]*prm->kv*t2)/(t0*t2 + t1*t2);
+  const double t0 = prm->L*prm->L + q[0]*q[0];
+  const double t1 = sqrt(t0);
+  u_di[0] = -(1.4142135623730951*p[1] - p[0]*t1)*prm->kv/(t0*t1);
 }
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
@@ -57,92 +54,90 @@ void ball_and_beam_u_di(const double* q, const double* p, const ball_and_beam_pa
 void ball_and_beam_u_standard(const double* q, const double* p, const ball_and_beam_params* prm, double* u) {
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
-  const double t2 = sqrt(t0 + t1);
-  const double t3 = t0*t2 + t1*t2;
-  const double t4 = p[0]*p[0];
-  const double t5 = q[0]*q[0]*q[0];
-  const double t6 = prm->L*prm->L*prm->L*prm->L;
-  const double t7 = q[0]*q[0]*q[0]*q[0];
-  const double t8 = sin(q[1]);
-  const double t9 = asinh(q[0]/prm->L);
-  const double t10 = cos(q[1]);
-  u[0] = -(1.4142135623730951*p[1]*prm->kv - p[0]*prm->kv*t2)/t3 - 0.5*(1.4142135623730951*t4*t0*q[0] + 1.4142135623730951*t4*t5 + 1.4142135623730951*t6*prm->kp*q[1] + 1.4142135623730951*prm->kp*t7*q[1] + 2.8284271247461903*t6*prm->g*t8 + 2.8284271247461903*t0*prm->kp*t1*q[1] + 2.8284271247461903*prm->g*t7*t8 + 5.656854249492381*t0*prm->g*t1*t8 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*t9*t0*prm->kp*t1 - 2.0*t10*t0*prm->g*q[0]*t2 - 2.0*t10*prm->g*t5*t2 - 2.0*p[0]*p[1]*q[0]*t2 - t9*t6*prm->kp - t9*prm->kp*t7)/t3;
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = sqrt(t4);
+  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
+  const double t7 = p[0]*p[0];
+  u[0] = 0.5*((((2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv)/(t4*t5);
 }
 
 /* Adaptive compensation of the matched uncertainty.
  * Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*). */
 void ball_and_beam_compensation(const double* q, const double* q_dot, const double* q_ddot, const double* beta_hat, const ball_and_beam_params* prm, double* u_c) {
   (void)prm;
-  u_c[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*cos(q[1])*q[0] + beta_hat[3]*q_ddot[1] + beta_hat[3]*q_dot[1];
+  u_c[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*cos(q[1])*q[0] + beta_hat[3]*(q_ddot[1] + q_dot[1]);
 }
 
 /* Adaptive IDA-PBC control.
  * Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws). */
 void ball_and_beam_u_star(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u) {
-  const double t0 = cos(q[1]);
-  const double t1 = prm->L*prm->L;
-  const double t2 = q[0]*q[0];
-  const double t3 = sqrt(t1 + t2);
-  const double t4 = t1*t3 + t2*t3;
-  const double t5 = p[0]*p[0];
-  const double t6 = q[0]*q[0]*q[0];
-  const double t7 = prm->L*prm->L*prm->L*prm->L;
-  const double t8 = q[0]*q[0]*q[0]*q[0];
-  const double t9 = sin(q[1]);
-  const double t10 = asinh(q[0]/prm->L);
-  u[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*t0*q[0] + beta_hat[3]*q_ddot[1] + beta_hat[3]*q_dot[1] - (1.4142135623730951*p[1]*prm->kv - p[0]*prm->kv*t3)/t4 - 0.5*(1.4142135623730951*t5*t1*q[0] + 1.4142135623730951*t5*t6 + 1.4142135623730951*t7*prm->kp*q[1] + 1.4142135623730951*prm->kp*t8*q[1] + 2.8284271247461903*t7*prm->g*t9 + 2.8284271247461903*t1*prm->kp*t2*q[1] + 2.8284271247461903*prm->g*t8*t9 + 5.656854249492381*t1*prm->g*t2*t9 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*t10*t1*prm->kp*t2 - 2.0*t0*t1*prm->g*q[0]*t3 - 2.0*t0*prm->g*t6*t3 - 2.0*p[0]*p[1]*q[0]*t3 - t10*t7*prm->kp - t10*prm->kp*t8)/t4;
+  const double t0 = prm->L*prm->L;
+  const double t1 = q[0]*q[0];
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = sqrt(t4);
+  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
+  const double t7 = p[0]*p[0];
+  u[0] = 0.5*((((2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv)/(t4*t5) + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + beta_hat[3]*(q_ddot[1] + q_dot[1]);
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
  * Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law). */
 void ball_and_beam_beta_hat_dot_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const ball_and_beam_params* prm, double* beta_hat_dot) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = sqrt(t0 + t1);
-  const double t3 = t0*t2 + t1*t2;
-  const double t4 = cos(q[1]);
-  const double t5 = sin(q[1]);
-  beta_hat_dot[0] = -(1.4142135623730951*p[0]*t0*prm->gamma[0]*q_dot[0] + 1.4142135623730951*p[0]*prm->gamma[0]*t1*q_dot[0] - p[1]*prm->gamma[0]*q_dot[0]*t2)/t3;
-  beta_hat_dot[1] = -(1.4142135623730951*p[1]*prm->gamma[1]*q_dot[1] - p[0]*prm->gamma[1]*q_dot[1]*t2)/t3;
-  beta_hat_dot[2] = -(1.4142135623730951*t4*p[1]*prm->gamma[2]*q[0] + 1.4142135623730951*p[0]*t0*prm->gamma[2]*t5 + 1.4142135623730951*p[0]*prm->gamma[2]*t1*t5 - t4*p[0]*prm->gamma[2]*q[0]*t2 - p[1]*prm->gamma[2]*t5*t2)/t3;
-  beta_hat_dot[3] = -(1.4142135623730951*p[1]*prm->gamma[3]*q_ddot[1] + 1.4142135623730951*p[1]*prm->gamma[3]*q_dot[1] - p[0]*prm->gamma[3]*q_ddot[1]*t2 - p[0]*prm->gamma[3]*q_dot[1]*t2)/t3;
+  const double t0 = prm->L*prm->L + q[0]*q[0];
+  const double t1 = sqrt(t0);
+  const double t2 = 1.0/(t0*t1);
+  const double t3 = cos(q[1]);
+  const double t4 = sin(q[1]);
+  const double t5 = q_ddot[1] + q_dot[1];
+  beta_hat_dot[0] = -(1.4142135623730951*p[0]*t0 - p[1]*t1)*prm->gamma[0]*q_dot[0]*t2;
+  beta_hat_dot[1] = -(1.4142135623730951*p[1] - p[0]*t1)*prm->gamma[1]*q_dot[1]*t2;
+  beta_hat_dot[2] = ((t3*p[0]*q[0] + p[1]*t4)*t1 - 1.4142135623730951*(t3*p[1]*q[0] + p[0]*t0*t4))*prm->gamma[2]*t2;
+  beta_hat_dot[3] = -(1.4142135623730951*p[1]*t5 - p[0]*t5*t1)*prm->gamma[3]*t2;
 }
 
 /* Adaptive law "matched".
  * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law). */
 void ball_and_beam_beta_hat_dot_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const ball_and_beam_params* prm, double* beta_hat_dot) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = sqrt(t0 + t1);
-  const double t3 = t0*t2 + t1*t2;
-  const double t4 = cos(q[1]);
+  const double t0 = prm->L*prm->L + q[0]*q[0];
+  const double t1 = sqrt(t0);
+  const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
+  const double t3 = 1.0/(t0*t1);
+  const double t4 = q_ddot[1] + q_dot[1];
   beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = -(1.4142135623730951*p[1]*prm->gamma[1]*q_dot[1] - p[0]*prm->gamma[1]*q_dot[1]*t2)/t3;
-  beta_hat_dot[2] = -(1.4142135623730951*t4*p[1]*prm->gamma[2]*q[0] - t4*p[0]*prm->gamma[2]*q[0]*t2)/t3;
-  beta_hat_dot[3] = -(1.4142135623730951*p[1]*prm->gamma[3]*q_ddot[1] + 1.4142135623730951*p[1]*prm->gamma[3]*q_dot[1] - p[0]*prm->gamma[3]*q_ddot[1]*t2 - p[0]*prm->gamma[3]*q_dot[1]*t2)/t3;
+  beta_hat_dot[1] = -t2*prm->gamma[1]*q_dot[1]*t3;
+  beta_hat_dot[2] = -t2*cos(q[1])*prm->gamma[2]*q[0]*t3;
+  beta_hat_dot[3] = -(1.4142135623730951*p[1]*t4 - p[0]*t4*t1)*prm->gamma[3]*t3;
 }
 
 /* u* and the "paper" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
 void ball_and_beam_adaptive_paper(const double* q, const double* q_dot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u0, double* U1, double* b0, double* B1) {
-  const double t0 = p[0]*p[0];
-  const double t1 = prm->L*prm->L;
-  const double t2 = q[0]*q[0]*q[0];
-  const double t3 = prm->L*prm->L*prm->L*prm->L;
-  const double t4 = q[0]*q[0]*q[0]*q[0];
-  const double t5 = sin(q[1]);
-  const double t6 = q[0]*q[0];
-  const double t7 = asinh(q[0]/prm->L);
-  const double t8 = sqrt(t1 + t6);
-  const double t9 = cos(q[1]);
-  const double t10 = t1*t8 + t6*t8;
-  u0[0] = -0.5*(1.4142135623730951*t0*t1*q[0] + 1.4142135623730951*t0*t2 + 1.4142135623730951*t3*prm->kp*q[1] + 1.4142135623730951*prm->kp*t4*q[1] + 2.8284271247461903*p[1]*prm->kv + 2.8284271247461903*t3*prm->g*t5 + 2.8284271247461903*t1*prm->kp*t6*q[1] + 2.8284271247461903*prm->g*t4*t5 + 5.656854249492381*t1*prm->g*t6*t5 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*t7*t1*prm->kp*t6 - 2.0*beta_hat[1]*t1*q_dot[1]*t8 - 2.0*beta_hat[1]*t6*q_dot[1]*t8 - 2.0*beta_hat[2]*t9*t1*q[0]*t8 - 2.0*beta_hat[2]*t9*t2*t8 - 2.0*beta_hat[3]*t1*q_dot[1]*t8 - 2.0*beta_hat[3]*t6*q_dot[1]*t8 - 2.0*t9*t1*prm->g*q[0]*t8 - 2.0*t9*prm->g*t2*t8 - 2.0*p[0]*p[1]*q[0]*t8 - 2.0*p[0]*prm->kv*t8 - t7*t3*prm->kp - t7*prm->kp*t4)/t10;
+  const double t0 = sin(q[1]);
+  const double t1 = 2.0*prm->g*t0 + prm->kp*q[1];
+  const double t2 = p[0]*p[0];
+  const double t3 = cos(q[1]);
+  const double t4 = prm->L*prm->L;
+  const double t5 = t4 + q[0]*q[0];
+  const double t6 = sqrt(t5);
+  const double t7 = 2.0*(beta_hat[2] + prm->g)*t3*t6;
+  const double t8 = asinh(q[0]/prm->L);
+  const double t9 = (1.4142135623730951*t1 - t8*prm->kp)*t4;
+  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t6;
+  const double t11 = 1.4142135623730951*p[1];
+  const double t12 = p[0]*t6;
+  const double t13 = t11 - t12;
+  const double t14 = 1.0/(t5*t6);
+  u0[0] = -0.5*((((1.4142135623730951*(t1*q[0] + t2) - t7 - t8*prm->kp*q[0])*q[0] + 2.0*t9 - t10)*q[0] + (1.4142135623730951*t2 - t7)*t4 - (t11 + 2.0*t12)*p[1])*q[0] + (t9 - t10)*t4 + 2.0*t13*prm->kv)*t14;
   U1[0] = 0.0;
   U1[1] = beta_hat[3];
-  b0[0] = -(1.4142135623730951*p[0]*t1*prm->gamma[0]*q_dot[0] + 1.4142135623730951*p[0]*prm->gamma[0]*t6*q_dot[0] - p[1]*prm->gamma[0]*q_dot[0]*t8)/t10;
-  b0[1] = -(1.4142135623730951*p[1]*prm->gamma[1]*q_dot[1] - p[0]*prm->gamma[1]*q_dot[1]*t8)/t10;
-  b0[2] = -(1.4142135623730951*t9*p[1]*prm->gamma[2]*q[0] + 1.4142135623730951*p[0]*t1*prm->gamma[2]*t5 + 1.4142135623730951*p[0]*prm->gamma[2]*t6*t5 - t9*p[0]*prm->gamma[2]*q[0]*t8 - p[1]*prm->gamma[2]*t5*t8)/t10;
-  b0[3] = -(1.4142135623730951*p[1]*prm->gamma[3]*q_dot[1] - p[0]*prm->gamma[3]*q_dot[1]*t8)/t10;
+  b0[0] = -(1.4142135623730951*p[0]*t5 - p[1]*t6)*prm->gamma[0]*q_dot[0]*t14;
+  b0[1] = -t13*prm->gamma[1]*q_dot[1]*t14;
+  b0[2] = ((t3*p[0]*q[0] + p[1]*t0)*t6 - 1.4142135623730951*(t3*p[1]*q[0] + p[0]*t5*t0))*prm->gamma[2]*t14;
+  b0[3] = -t13*prm->gamma[3]*q_dot[1]*t14;
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -150,30 +145,33 @@ void ball_and_beam_adaptive_paper(const double* q, const double* q_dot, const do
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -(1.4142135623730951*p[1]*prm->gamma[3] - p[0]*prm->gamma[3]*t8)/t10;
+  B1[7] = -t13*prm->gamma[3]*t14;
 }
 
 /* u* and the "matched" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
 void ball_and_beam_adaptive_matched(const double* q, const double* q_dot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u0, double* U1, double* b0, double* B1) {
-  const double t0 = p[0]*p[0];
-  const double t1 = prm->L*prm->L;
-  const double t2 = q[0]*q[0]*q[0];
-  const double t3 = prm->L*prm->L*prm->L*prm->L;
-  const double t4 = q[0]*q[0]*q[0]*q[0];
-  const double t5 = sin(q[1]);
-  const double t6 = q[0]*q[0];
+  const double t0 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
+  const double t1 = p[0]*p[0];
+  const double t2 = cos(q[1]);
+  const double t3 = prm->L*prm->L;
+  const double t4 = t3 + q[0]*q[0];
+  const double t5 = sqrt(t4);
+  const double t6 = 2.0*(beta_hat[2] + prm->g)*t2*t5;
   const double t7 = asinh(q[0]/prm->L);
-  const double t8 = sqrt(t1 + t6);
-  const double t9 = cos(q[1]);
-  const double t10 = t1*t8 + t6*t8;
-  u0[0] = -0.5*(1.4142135623730951*t0*t1*q[0] + 1.4142135623730951*t0*t2 + 1.4142135623730951*t3*prm->kp*q[1] + 1.4142135623730951*prm->kp*t4*q[1] + 2.8284271247461903*p[1]*prm->kv + 2.8284271247461903*t3*prm->g*t5 + 2.8284271247461903*t1*prm->kp*t6*q[1] + 2.8284271247461903*prm->g*t4*t5 + 5.656854249492381*t1*prm->g*t6*t5 - 1.4142135623730951*p[1]*p[1]*q[0] - 2.0*t7*t1*prm->kp*t6 - 2.0*beta_hat[1]*t1*q_dot[1]*t8 - 2.0*beta_hat[1]*t6*q_dot[1]*t8 - 2.0*beta_hat[2]*t9*t1*q[0]*t8 - 2.0*beta_hat[2]*t9*t2*t8 - 2.0*beta_hat[3]*t1*q_dot[1]*t8 - 2.0*beta_hat[3]*t6*q_dot[1]*t8 - 2.0*t9*t1*prm->g*q[0]*t8 - 2.0*t9*prm->g*t2*t8 - 2.0*p[0]*p[1]*q[0]*t8 - 2.0*p[0]*prm->kv*t8 - t7*t3*prm->kp - t7*prm->kp*t4)/t10;
+  const double t8 = (1.4142135623730951*t0 - t7*prm->kp)*t3;
+  const double t9 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
+  const double t10 = 1.4142135623730951*p[1];
+  const double t11 = p[0]*t5;
+  const double t12 = t10 - t11;
+  const double t13 = 1.0/(t4*t5);
+  u0[0] = -0.5*((((1.4142135623730951*(t0*q[0] + t1) - t6 - t7*prm->kp*q[0])*q[0] + 2.0*t8 - t9)*q[0] + (1.4142135623730951*t1 - t6)*t3 - (t10 + 2.0*t11)*p[1])*q[0] + (t8 - t9)*t3 + 2.0*t12*prm->kv)*t13;
   U1[0] = 0.0;
   U1[1] = beta_hat[3];
   b0[0] = 0.0;
-  b0[1] = -(1.4142135623730951*p[1]*prm->gamma[1]*q_dot[1] - p[0]*prm->gamma[1]*q_dot[1]*t8)/t10;
-  b0[2] = -(1.4142135623730951*t9*p[1]*prm->gamma[2]*q[0] - t9*p[0]*prm->gamma[2]*q[0]*t8)/t10;
-  b0[3] = -(1.4142135623730951*p[1]*prm->gamma[3]*q_dot[1] - p[0]*prm->gamma[3]*q_dot[1]*t8)/t10;
+  b0[1] = -t12*prm->gamma[1]*q_dot[1]*t13;
+  b0[2] = -t12*t2*prm->gamma[2]*q[0]*t13;
+  b0[3] = -t12*prm->gamma[3]*q_dot[1]*t13;
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -181,7 +179,7 @@ void ball_and_beam_adaptive_matched(const double* q, const double* q_dot, const 
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -(1.4142135623730951*p[1]*prm->gamma[3] - p[0]*prm->gamma[3]*t8)/t10;
+  B1[7] = -t12*prm->gamma[3]*t13;
 }
 
 /* Desired energy and its derivatives.
@@ -192,19 +190,19 @@ void ball_and_beam_energy(const double* q, const double* p, const ball_and_beam_
   const double t2 = q[0]*q[0];
   const double t3 = t1 + t2;
   const double t4 = sqrt(t3);
-  const double t5 = 1.4142135623730951*p[0]/t4 - p[1]/t3;
-  const double t6 = t3*t4;
-  const double t7 = 1.4142135623730951*p[1]/t6 - p[0]/t3;
-  const double t8 = t0*prm->kp;
-  const double t9 = p[0]*q[0];
+  const double t5 = 1.0/t3;
+  const double t6 = 1.4142135623730951*p[0]/t4 - p[1]*t5;
+  const double t7 = 1.0/(t3*t4);
+  const double t8 = 1.4142135623730951*p[1]*t7 - p[0]*t5;
+  const double t9 = t0*prm->kp;
   const double t10 = t3*t3;
-  const double t11 = p[1]*q[0];
-  *H_d = 0.125*t0*t0*prm->kp + 0.5*t5*p[0] + 0.5*t7*p[1] - (cos(q[1]) - 1.0)*prm->g;
-  y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)/(t1*t4 + t2*t4);
-  grad_q_Hd[0] = 0.3535533905932738*t8/(prm->L*sqrt(t2/t1 + 1.0)) + 0.5*(2.0*t9/t10 - 4.242640687119285*t11/(t10*t4))*p[1] - 0.5*(1.4142135623730951*t9/t6 - 2.0*t11/t10)*p[0];
-  grad_q_Hd[1] = prm->g*sin(q[1]) - 0.5*t8;
-  Md_inv_p[0] = t5;
-  Md_inv_p[1] = t7;
+  const double t11 = 1.0/t10;
+  *H_d = 0.125*t0*t0*prm->kp + 0.5*t6*p[0] + 0.5*t8*p[1] - (cos(q[1]) - 1.0)*prm->g;
+  y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)*t7;
+  grad_q_Hd[0] = 0.3535533905932738*t9/(prm->L*sqrt(t2/t1 + 1.0)) + 0.5*(2.0*p[0]*t11 - 4.242640687119285*p[1]/(t10*t4))*p[1]*q[0] - 0.5*(1.4142135623730951*p[0]*t7 - 2.0*p[1]*t11)*p[0]*q[0];
+  grad_q_Hd[1] = prm->g*sin(q[1]) - 0.5*t9;
+  Md_inv_p[0] = t6;
+  Md_inv_p[1] = t8;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
@@ -213,10 +211,10 @@ double ball_and_beam_dHd_star_dt_paper(const double* q, const double* q_dot, con
   (void)q_ddot;
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
-  const double t2 = sin(q[1]);
-  const double t3 = sqrt(t0 + t1);
-  const double t4 = p[0]*p[0];
-  return -(1.4142135623730951*beta_hat[0]*p[0]*t0*q_dot[0] + 1.4142135623730951*beta_hat[0]*p[0]*t1*q_dot[0] + 1.4142135623730951*beta_hat[2]*p[0]*t0*t2 + 1.4142135623730951*beta_hat[2]*p[0]*t1*t2 - beta_hat[0]*p[1]*q_dot[0]*t3 - beta_hat[2]*p[1]*t2*t3)/(t0*t3 + t1*t3) - (2.0*p[1]*p[1]*prm->kv + t4*t0*prm->kv + t4*prm->kv*t1 - 2.8284271247461903*p[0]*p[1]*prm->kv*t3)/(3.0*prm->L*prm->L*prm->L*prm->L*t1 + 3.0*t0*q[0]*q[0]*q[0]*q[0] + pow(prm->L, 6) + pow(q[0], 6));
+  const double t2 = t0 + t1;
+  const double t3 = sqrt(t2);
+  const double t4 = sin(q[1]);
+  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6)) + ((beta_hat[0]*q_dot[0] + beta_hat[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t4)*p[0])/(t2*t3);
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -225,41 +223,42 @@ double ball_and_beam_dHd_star_dt_matched(const double* q, const double* q_dot, c
   (void)q_ddot;
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
-  const double t2 = sin(q[1]);
-  const double t3 = sqrt(t0 + t1);
-  const double t4 = p[0]*p[0];
-  return -(1.4142135623730951*beta[0]*p[0]*t0*q_dot[0] + 1.4142135623730951*beta[0]*p[0]*t1*q_dot[0] + 1.4142135623730951*beta[2]*p[0]*t0*t2 + 1.4142135623730951*beta[2]*p[0]*t1*t2 - beta[0]*p[1]*q_dot[0]*t3 - beta[2]*p[1]*t2*t3)/(t0*t3 + t1*t3) - (2.0*p[1]*p[1]*prm->kv + t4*t0*prm->kv + t4*prm->kv*t1 - 2.8284271247461903*p[0]*p[1]*prm->kv*t3)/(3.0*prm->L*prm->L*prm->L*prm->L*t1 + 3.0*t0*q[0]*q[0]*q[0]*q[0] + pow(prm->L, 6) + pow(q[0], 6));
+  const double t2 = t0 + t1;
+  const double t3 = sqrt(t2);
+  const double t4 = sin(q[1]);
+  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6)) + ((beta[0]*q_dot[0] + beta[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t4)*p[0])/(t2*t3);
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1). */
 double ball_and_beam_dHd_dt_standard(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const ball_and_beam_params* prm) {
-  const double t0 = pow(prm->L, 6);
-  const double t1 = pow(q[0], 6);
-  const double t2 = prm->L*prm->L*prm->L*prm->L;
-  const double t3 = q[0]*q[0]*q[0]*q[0];
-  const double t4 = cos(q[1]);
-  const double t5 = pow(q[0], 5);
-  const double t6 = sin(q[1]);
-  const double t7 = prm->L*prm->L;
-  const double t8 = q[0]*q[0];
-  const double t9 = sqrt(t7 + t8);
-  const double t10 = q[0]*q[0]*q[0];
-  const double t11 = p[0]*p[0];
-  return -(1.4142135623730951*beta[0]*p[0]*t0*q_dot[0] + 1.4142135623730951*beta[0]*p[0]*t1*q_dot[0] + 1.4142135623730951*beta[1]*p[1]*t2*q_dot[1] + 1.4142135623730951*beta[1]*p[1]*t3*q_dot[1] + 1.4142135623730951*beta[2]*t4*p[1]*t5 + 1.4142135623730951*beta[2]*t4*p[1]*t2*q[0] + 1.4142135623730951*beta[2]*p[0]*t0*t6 + 1.4142135623730951*beta[2]*p[0]*t1*t6 + 1.4142135623730951*beta[3]*p[1]*t2*q_ddot[1] + 1.4142135623730951*beta[3]*p[1]*t2*q_dot[1] + 1.4142135623730951*beta[3]*p[1]*t3*q_ddot[1] + 1.4142135623730951*beta[3]*p[1]*t3*q_dot[1] + 2.0*p[1]*p[1]*prm->kv*t9 + 2.8284271247461903*beta[1]*p[1]*t7*t8*q_dot[1] + 2.8284271247461903*beta[2]*t4*p[1]*t7*t10 + 2.8284271247461903*beta[3]*p[1]*t7*t8*q_ddot[1] + 2.8284271247461903*beta[3]*p[1]*t7*t8*q_dot[1] + 4.242640687119285*beta[0]*p[0]*t2*t8*q_dot[0] + 4.242640687119285*beta[0]*p[0]*t7*t3*q_dot[0] + 4.242640687119285*beta[2]*p[0]*t2*t8*t6 + 4.242640687119285*beta[2]*p[0]*t7*t3*t6 + t11*t7*prm->kv*t9 + t11*prm->kv*t8*t9 - 2.0*beta[0]*p[1]*t7*t8*q_dot[0]*t9 - 2.0*beta[1]*p[0]*t7*t8*q_dot[1]*t9 - 2.0*beta[2]*t4*p[0]*t7*t10*t9 - 2.0*beta[2]*p[1]*t7*t8*t6*t9 - 2.0*beta[3]*p[0]*t7*t8*q_ddot[1]*t9 - 2.0*beta[3]*p[0]*t7*t8*q_dot[1]*t9 - 2.8284271247461903*p[0]*p[1]*t7*prm->kv - 2.8284271247461903*p[0]*p[1]*prm->kv*t8 - beta[0]*p[1]*t2*q_dot[0]*t9 - beta[0]*p[1]*t3*q_dot[0]*t9 - beta[1]*p[0]*t2*q_dot[1]*t9 - beta[1]*p[0]*t3*q_dot[1]*t9 - beta[2]*t4*p[0]*t5*t9 - beta[2]*t4*p[0]*t2*q[0]*t9 - beta[2]*p[1]*t2*t6*t9 - beta[2]*p[1]*t3*t6*t9 - beta[3]*p[0]*t2*q_ddot[1]*t9 - beta[3]*p[0]*t2*q_dot[1]*t9 - beta[3]*p[0]*t3*q_ddot[1]*t9 - beta[3]*p[0]*t3*q_dot[1]*t9)/(3.0*t2*t8*t9 + 3.0*t7*t3*t9 + t0*t9 + t1*t9);
+  const double t0 = beta[1]*q_dot[1];
+  const double t1 = cos(q[1]);
+  const double t2 = beta[3]*(q_ddot[1] + q_dot[1]);
+  const double t3 = t0 + beta[2]*t1*q[0] + t2;
+  const double t4 = prm->L*prm->L;
+  const double t5 = q[0]*q[0];
+  const double t6 = sqrt(t4 + t5);
+  const double t7 = 3.0*t4 + t5;
+  const double t8 = sin(q[1]);
+  const double t9 = t0 + t2;
+  const double t10 = beta[0]*q_dot[0] + beta[2]*t8;
+  const double t11 = p[0]*t6;
+  const double t12 = 2.8284271247461903*p[1] - t11;
+  const double t13 = 2.0*t4 + t5;
+  return ((((((t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0] + 2.0*beta[2]*t1*t4*t6)*q[0] + (2.0*t9*t6 - 4.242640687119285*t10*t4)*t4 + t12*prm->kv)*p[0] + ((t13*beta[0]*q_dot[0] + t13*beta[2]*t8)*t6 - 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t1*t4)*q[0] + 2.0*t9*t4))*p[1])*q[0] - (1.4142135623730951*p[1] - t11)*beta[2]*t1*prm->L*prm->L*prm->L*prm->L)*q[0] + (((t10*p[1] + t9*p[0])*t6 - 1.4142135623730951*(t10*p[0]*t4 + t9*p[1]))*t4 + t12*p[0]*prm->kv)*t4 - 2.0*p[1]*p[1]*prm->kv*t6)/((((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + pow(q[0], 6))*t6);
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
  * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant). */
 void ball_and_beam_plant_dynamics(const double* q, const double* q_dot, const double* beta, const ball_and_beam_params* prm, double* mass, double* force, double* G) {
-  const double t0 = sin(q[1]);
-  const double t1 = cos(q[1]);
+  const double t0 = beta[2] + prm->g;
   mass[0] = 1.0;
   mass[2] = 0.0;
   mass[1] = 0.0;
   mass[3] = beta[3] + prm->L*prm->L + q[0]*q[0];
-  force[0] = q[0]*q_dot[1]*q_dot[1] - beta[0]*q_dot[0] - beta[2]*t0 - prm->g*t0;
-  force[1] = -2.0*q[0]*q_dot[0]*q_dot[1] - beta[1]*q_dot[1] - beta[2]*t1*q[0] - beta[3]*q_dot[1] - t1*prm->g*q[0];
+  force[0] = q[0]*q_dot[1]*q_dot[1] - t0*sin(q[1]) - beta[0]*q_dot[0];
+  force[1] = -(t0*cos(q[1]) + 2.0*q_dot[0]*q_dot[1])*q[0] - (beta[1] + beta[3])*q_dot[1];
   G[0] = 0.0;
   G[1] = 1.0;
 }
@@ -268,5 +267,5 @@ void ball_and_beam_plant_dynamics(const double* q, const double* q_dot, const do
  * Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1). */
 void ball_and_beam_momentum_rate(const double* q, const double* q_dot, const double* q_ddot, const ball_and_beam_params* prm, double* p_dot) {
   p_dot[0] = q_ddot[0];
-  p_dot[1] = 2.0*q[0]*q_dot[0]*q_dot[1] + prm->L*prm->L*q_ddot[1] + q[0]*q[0]*q_ddot[1];
+  p_dot[1] = (2.0*q_dot[0]*q_dot[1] + q[0]*q_ddot[1])*q[0] + prm->L*prm->L*q_ddot[1];
 }

@@ -27,39 +27,35 @@ inertia_wheel_pendulum_params inertia_wheel_pendulum_default_params(void) {
  * Implements p = M(q) q_dot (DESIGN.md 1, momentum convention). */
 void inertia_wheel_pendulum_momentum(const double* q, const double* q_dot, const inertia_wheel_pendulum_params* prm, double* p) {
   (void)q;
-  const double t0 = prm->I2*q_dot[1];
-  p[0] = prm->I1*q_dot[0] + t0;
-  p[1] = prm->I2*q_dot[0] + t0;
+  p[0] = prm->I1*q_dot[0] + prm->I2*q_dot[1];
+  p[1] = prm->I2*(q_dot[0] + q_dot[1]);
 }
 
 /* Energy-shaping control of standard IDA-PBC.
  * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws). */
 void inertia_wheel_pendulum_u_es(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* u_es) {
   (void)p;
-  const double t0 = prm->I2*prm->I2;
-  const double t1 = sin(q[0]);
+  const double t0 = q[0] + q[1];
+  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
   const double t2 = prm->a2*prm->a2;
-  const double t3 = prm->a2*prm->a2*prm->a2;
-  const double t4 = prm->a1*prm->a1;
-  u_es[0] = -(prm->I1*prm->a1*prm->a2*prm->a3*prm->kp*q[0] + t0*prm->a1*prm->a2*prm->m3*t1 + t0*prm->a2*prm->a3*prm->m3*t1 + prm->I2*prm->a1*t2*prm->kp*q[0] + prm->I2*prm->a1*t2*prm->kp*q[1] + prm->I2*prm->a1*prm->a2*prm->a3*prm->kp*q[1] - prm->I1*t3*prm->kp*q[0] - t0*prm->a1*prm->a3*prm->m3*t1 - t0*t2*prm->m3*t1 - prm->I2*t4*prm->a3*prm->kp*q[0] - prm->I2*t4*prm->a3*prm->kp*q[1] - prm->I2*t3*prm->kp*q[1])/(2.0*t0*prm->a1*prm->a2 - t0*t4 - t0*t2);
+  u_es[0] = ((((prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1)*prm->a1 + (t1 + t2*prm->kp*q[1])*prm->a2)*prm->I2 - prm->I1*(prm->a1*prm->a3 - t2)*prm->a2*prm->kp*q[0])/(((2.0*prm->a2 - prm->a1)*prm->a1 - t2)*prm->I2*prm->I2);
 }
 
 /* Damping injection of standard IDA-PBC.
  * Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws). */
 void inertia_wheel_pendulum_u_di(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* u_di) {
   (void)q;
-  u_di[0] = (p[0]*prm->a2*prm->kv - p[1]*prm->a1*prm->kv)/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  u_di[0] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/(prm->a1*prm->a3 - prm->a2*prm->a2);
 }
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
  * Implements u = u_es + u_di (DESIGN.md 1, control laws). */
 void inertia_wheel_pendulum_u_standard(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* u) {
-  const double t0 = prm->a2*prm->a2;
-  const double t1 = prm->I2*prm->I2;
-  const double t2 = sin(q[0]);
-  const double t3 = prm->a2*prm->a2*prm->a2;
-  const double t4 = prm->a1*prm->a1;
-  u[0] = (p[0]*prm->a2*prm->kv - p[1]*prm->a1*prm->kv)/(prm->a1*prm->a3 - t0) - (prm->I1*prm->a1*prm->a2*prm->a3*prm->kp*q[0] + t1*prm->a1*prm->a2*prm->m3*t2 + t1*prm->a2*prm->a3*prm->m3*t2 + prm->I2*prm->a1*t0*prm->kp*q[0] + prm->I2*prm->a1*t0*prm->kp*q[1] + prm->I2*prm->a1*prm->a2*prm->a3*prm->kp*q[1] - prm->I1*t3*prm->kp*q[0] - t1*prm->a1*prm->a3*prm->m3*t2 - t1*t0*prm->m3*t2 - prm->I2*t4*prm->a3*prm->kp*q[0] - prm->I2*t4*prm->a3*prm->kp*q[1] - prm->I2*t3*prm->kp*q[1])/(2.0*t1*prm->a1*prm->a2 - t1*t4 - t1*t0);
+  const double t0 = q[0] + q[1];
+  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
+  const double t2 = prm->a2*prm->a2;
+  const double t3 = prm->a1*prm->a3 - t2;
+  u[0] = ((((prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1)*prm->a1 + (t1 + t2*prm->kp*q[1])*prm->a2)*prm->I2 - prm->I1*t3*prm->a2*prm->kp*q[0])/(((2.0*prm->a2 - prm->a1)*prm->a1 - t2)*prm->I2*prm->I2) + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t3;
 }
 
 /* Adaptive compensation of the matched uncertainty.
@@ -75,23 +71,22 @@ void inertia_wheel_pendulum_compensation(const double* q, const double* q_dot, c
  * Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws). */
 void inertia_wheel_pendulum_u_star(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm, double* u) {
   (void)q_ddot;
-  const double t0 = prm->a2*prm->a2;
-  const double t1 = prm->I2*prm->I2;
-  const double t2 = sin(q[0]);
-  const double t3 = prm->a2*prm->a2*prm->a2;
-  const double t4 = prm->a1*prm->a1;
-  u[0] = (p[0]*prm->a2*prm->kv - p[1]*prm->a1*prm->kv)/(prm->a1*prm->a3 - t0) + beta_hat[1]*q_dot[1] - (prm->I1*prm->a1*prm->a2*prm->a3*prm->kp*q[0] + t1*prm->a1*prm->a2*prm->m3*t2 + t1*prm->a2*prm->a3*prm->m3*t2 + prm->I2*prm->a1*t0*prm->kp*q[0] + prm->I2*prm->a1*t0*prm->kp*q[1] + prm->I2*prm->a1*prm->a2*prm->a3*prm->kp*q[1] - prm->I1*t3*prm->kp*q[0] - t1*prm->a1*prm->a3*prm->m3*t2 - t1*t0*prm->m3*t2 - prm->I2*t4*prm->a3*prm->kp*q[0] - prm->I2*t4*prm->a3*prm->kp*q[1] - prm->I2*t3*prm->kp*q[1])/(2.0*t1*prm->a1*prm->a2 - t1*t4 - t1*t0);
+  const double t0 = q[0] + q[1];
+  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
+  const double t2 = prm->a2*prm->a2;
+  const double t3 = prm->a1*prm->a3 - t2;
+  u[0] = ((((prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1)*prm->a1 + (t1 + t2*prm->kp*q[1])*prm->a2)*prm->I2 - prm->I1*t3*prm->a2*prm->kp*q[0])/(((2.0*prm->a2 - prm->a1)*prm->a1 - t2)*prm->I2*prm->I2) + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t3 + beta_hat[1]*q_dot[1];
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
  * Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law). */
 void inertia_wheel_pendulum_beta_hat_dot_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const inertia_wheel_pendulum_params* prm, double* beta_hat_dot) {
   (void)q_ddot;
-  const double t0 = prm->a1*prm->a3 - prm->a2*prm->a2;
-  const double t1 = sin(q[0]);
-  beta_hat_dot[0] = -(p[0]*prm->a3*prm->gamma[0]*q_dot[0] - p[1]*prm->a2*prm->gamma[0]*q_dot[0])/t0;
-  beta_hat_dot[1] = (p[0]*prm->a2*prm->gamma[1]*q_dot[1] - p[1]*prm->a1*prm->gamma[1]*q_dot[1])/t0;
-  beta_hat_dot[2] = (p[0]*prm->a3*prm->gamma[2]*t1 - p[1]*prm->a2*prm->gamma[2]*t1)/t0;
+  const double t0 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t1 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  beta_hat_dot[0] = -t0*prm->gamma[0]*q_dot[0]*t1;
+  beta_hat_dot[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]*t1;
+  beta_hat_dot[2] = t0*prm->gamma[2]*sin(q[0])*t1;
 }
 
 /* Adaptive law "matched".
@@ -100,29 +95,30 @@ void inertia_wheel_pendulum_beta_hat_dot_matched(const double* q, const double* 
   (void)q;
   (void)q_ddot;
   beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = (p[0]*prm->a2*prm->gamma[1]*q_dot[1] - p[1]*prm->a1*prm->gamma[1]*q_dot[1])/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  beta_hat_dot[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]/(prm->a1*prm->a3 - prm->a2*prm->a2);
   beta_hat_dot[2] = 0.0;
 }
 
 /* u* and the "paper" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
 void inertia_wheel_pendulum_adaptive_paper(const double* q, const double* q_dot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm, double* u0, double* U1, double* b0, double* B1) {
-  const double t0 = prm->I2*prm->I2;
-  const double t1 = prm->a1*prm->a1;
-  const double t2 = prm->a2*prm->a2;
-  const double t3 = prm->a2*prm->a2*prm->a2;
-  const double t4 = prm->a2*prm->a2*prm->a2*prm->a2;
-  const double t5 = prm->a1*prm->a1*prm->a1;
-  const double t6 = prm->a3*prm->a3;
-  const double t7 = sin(q[0]);
-  const double t8 = pow(prm->a2, 5);
-  const double t9 = prm->a1*prm->a3 - t2;
-  u0[0] = (2.0*beta_hat[1]*t0*t1*prm->a2*prm->a3*q_dot[1] + 2.0*p[0]*t0*prm->a1*t2*prm->kv + 2.0*prm->I1*prm->a1*t3*prm->a3*prm->kp*q[0] + 2.0*prm->I2*prm->a1*t3*prm->a3*prm->kp*q[1] + beta_hat[1]*t0*t1*t2*q_dot[1] + beta_hat[1]*t0*t4*q_dot[1] + p[1]*t0*t5*prm->kv + p[1]*t0*prm->a1*t2*prm->kv + t0*t1*t6*prm->m3*t7 + t0*prm->a1*t3*prm->m3*t7 + t0*t3*prm->a3*prm->m3*t7 + prm->I2*t5*t6*prm->kp*q[0] + prm->I2*t5*t6*prm->kp*q[1] + prm->I2*prm->a1*t4*prm->kp*q[0] + prm->I2*prm->a1*t4*prm->kp*q[1] - 2.0*beta_hat[1]*t0*prm->a1*t3*q_dot[1] - 2.0*p[1]*t0*t1*prm->a2*prm->kv - 2.0*prm->I2*t1*t2*prm->a3*prm->kp*q[0] - 2.0*prm->I2*t1*t2*prm->a3*prm->kp*q[1] - beta_hat[1]*t0*t5*prm->a3*q_dot[1] - beta_hat[1]*t0*prm->a1*t2*prm->a3*q_dot[1] - p[0]*t0*t1*prm->a2*prm->kv - p[0]*t0*t3*prm->kv - t8*prm->I1*prm->kp*q[0] - t8*prm->I2*prm->kp*q[1] - prm->I1*t1*prm->a2*t6*prm->kp*q[0] - t0*t1*prm->a2*prm->a3*prm->m3*t7 - t0*prm->a1*prm->a2*t6*prm->m3*t7 - t0*t4*prm->m3*t7 - prm->I2*t1*prm->a2*t6*prm->kp*q[1])/(2.0*t0*t1*prm->a2*prm->a3 + t0*t1*t2 + t0*t4 - 2.0*t0*prm->a1*t3 - t0*t5*prm->a3 - t0*prm->a1*t2*prm->a3);
+  const double t0 = beta_hat[1]*q_dot[1];
+  const double t1 = sin(q[0]);
+  const double t2 = prm->m3*t1;
+  const double t3 = 2.0*prm->a2 + prm->a3 - prm->a1;
+  const double t4 = prm->a3*prm->a3;
+  const double t5 = q[0] + q[1];
+  const double t6 = prm->a2*prm->a2;
+  const double t7 = prm->a1*prm->a3;
+  const double t8 = prm->a2*prm->a2*prm->a2*prm->a2;
+  const double t9 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t10 = 1.0/(t7 - t6);
+  u0[0] = -(((((((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1 + ((2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t3*beta_hat[1]*q_dot[1])*prm->a2 - t4*prm->m3*t1)*prm->I2 + (((2.0*prm->a3*q[1] + prm->a2*t5)*prm->a2 - 2.0*prm->a1*prm->a3*t5)*prm->a2 - prm->a1*t4*q[1])*prm->kp)*prm->a2 - (((beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t5)*prm->a3 - p[1]*prm->I2*prm->kv)*prm->a1 - prm->I2*t4*prm->m3*t1)*prm->a1)*prm->a1 + (((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2 - t6*prm->kp*q[1])*prm->a2*prm->a2*prm->a2)*prm->I2 + ((2.0*t6 - t7)*prm->a1*prm->a3 - t8)*prm->I1*prm->a2*prm->kp*q[0])/((((t3*prm->a2 - 2.0*t7)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t8)*prm->I2*prm->I2);
   U1[0] = 0.0;
   U1[1] = 0.0;
-  b0[0] = -(p[0]*prm->a3*prm->gamma[0]*q_dot[0] - p[1]*prm->a2*prm->gamma[0]*q_dot[0])/t9;
-  b0[1] = (p[0]*prm->a2*prm->gamma[1]*q_dot[1] - p[1]*prm->a1*prm->gamma[1]*q_dot[1])/t9;
-  b0[2] = (p[0]*prm->a3*prm->gamma[2]*t7 - p[1]*prm->a2*prm->gamma[2]*t7)/t9;
+  b0[0] = -t9*prm->gamma[0]*q_dot[0]*t10;
+  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]*t10;
+  b0[2] = t9*prm->gamma[2]*t1*t10;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
@@ -134,20 +130,20 @@ void inertia_wheel_pendulum_adaptive_paper(const double* q, const double* q_dot,
 /* u* and the "matched" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
 void inertia_wheel_pendulum_adaptive_matched(const double* q, const double* q_dot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm, double* u0, double* U1, double* b0, double* B1) {
-  const double t0 = prm->I2*prm->I2;
-  const double t1 = prm->a1*prm->a1;
-  const double t2 = prm->a2*prm->a2;
-  const double t3 = prm->a2*prm->a2*prm->a2;
-  const double t4 = prm->a2*prm->a2*prm->a2*prm->a2;
-  const double t5 = prm->a1*prm->a1*prm->a1;
-  const double t6 = prm->a3*prm->a3;
-  const double t7 = sin(q[0]);
-  const double t8 = pow(prm->a2, 5);
-  u0[0] = (2.0*beta_hat[1]*t0*t1*prm->a2*prm->a3*q_dot[1] + 2.0*p[0]*t0*prm->a1*t2*prm->kv + 2.0*prm->I1*prm->a1*t3*prm->a3*prm->kp*q[0] + 2.0*prm->I2*prm->a1*t3*prm->a3*prm->kp*q[1] + beta_hat[1]*t0*t1*t2*q_dot[1] + beta_hat[1]*t0*t4*q_dot[1] + p[1]*t0*t5*prm->kv + p[1]*t0*prm->a1*t2*prm->kv + t0*t1*t6*prm->m3*t7 + t0*prm->a1*t3*prm->m3*t7 + t0*t3*prm->a3*prm->m3*t7 + prm->I2*t5*t6*prm->kp*q[0] + prm->I2*t5*t6*prm->kp*q[1] + prm->I2*prm->a1*t4*prm->kp*q[0] + prm->I2*prm->a1*t4*prm->kp*q[1] - 2.0*beta_hat[1]*t0*prm->a1*t3*q_dot[1] - 2.0*p[1]*t0*t1*prm->a2*prm->kv - 2.0*prm->I2*t1*t2*prm->a3*prm->kp*q[0] - 2.0*prm->I2*t1*t2*prm->a3*prm->kp*q[1] - beta_hat[1]*t0*t5*prm->a3*q_dot[1] - beta_hat[1]*t0*prm->a1*t2*prm->a3*q_dot[1] - p[0]*t0*t1*prm->a2*prm->kv - p[0]*t0*t3*prm->kv - t8*prm->I1*prm->kp*q[0] - t8*prm->I2*prm->kp*q[1] - prm->I1*t1*prm->a2*t6*prm->kp*q[0] - t0*t1*prm->a2*prm->a3*prm->m3*t7 - t0*prm->a1*prm->a2*t6*prm->m3*t7 - t0*t4*prm->m3*t7 - prm->I2*t1*prm->a2*t6*prm->kp*q[1])/(2.0*t0*t1*prm->a2*prm->a3 + t0*t1*t2 + t0*t4 - 2.0*t0*prm->a1*t3 - t0*t5*prm->a3 - t0*prm->a1*t2*prm->a3);
+  const double t0 = beta_hat[1]*q_dot[1];
+  const double t1 = sin(q[0]);
+  const double t2 = prm->m3*t1;
+  const double t3 = 2.0*prm->a2 + prm->a3 - prm->a1;
+  const double t4 = prm->a3*prm->a3;
+  const double t5 = q[0] + q[1];
+  const double t6 = prm->a2*prm->a2;
+  const double t7 = prm->a1*prm->a3;
+  const double t8 = prm->a2*prm->a2*prm->a2*prm->a2;
+  u0[0] = -(((((((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1 + ((2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t3*beta_hat[1]*q_dot[1])*prm->a2 - t4*prm->m3*t1)*prm->I2 + (((2.0*prm->a3*q[1] + prm->a2*t5)*prm->a2 - 2.0*prm->a1*prm->a3*t5)*prm->a2 - prm->a1*t4*q[1])*prm->kp)*prm->a2 - (((beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t5)*prm->a3 - p[1]*prm->I2*prm->kv)*prm->a1 - prm->I2*t4*prm->m3*t1)*prm->a1)*prm->a1 + (((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2 - t6*prm->kp*q[1])*prm->a2*prm->a2*prm->a2)*prm->I2 + ((2.0*t6 - t7)*prm->a1*prm->a3 - t8)*prm->I1*prm->a2*prm->kp*q[0])/((((t3*prm->a2 - 2.0*t7)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t8)*prm->I2*prm->I2);
   U1[0] = 0.0;
   U1[1] = 0.0;
   b0[0] = 0.0;
-  b0[1] = (p[0]*prm->a2*prm->gamma[1]*q_dot[1] - p[1]*prm->a1*prm->gamma[1]*q_dot[1])/(prm->a1*prm->a3 - t2);
+  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]/(t7 - t6);
   b0[2] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
@@ -162,21 +158,19 @@ void inertia_wheel_pendulum_adaptive_matched(const double* q, const double* q_do
 void inertia_wheel_pendulum_energy(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p) {
   const double t0 = prm->I1 - prm->I2;
   const double t1 = prm->a1 - prm->a2;
-  const double t2 = prm->I1*prm->a2 - prm->I2*prm->a1;
-  const double t3 = prm->I2*t1;
-  const double t4 = t2*q[0]/t3 - q[1];
-  const double t5 = prm->a1*prm->a3 - prm->a2*prm->a2;
-  const double t6 = p[0]*prm->a3/t5 - p[1]*prm->a2/t5;
-  const double t7 = p[0]*prm->a2;
-  const double t8 = t7/t5;
-  const double t9 = p[1]*prm->a1;
-  const double t10 = t9/t5;
-  *H_d = (cos(q[0]) - 1.0)*t0*prm->m3/t1 + 0.5*t4*t4*prm->kp + 0.5*p[0]*t6 - 0.5*(t8 - t10)*p[1];
-  y_d[0] = -(t7 - t9)/t5;
-  grad_q_Hd[0] = t4*t2*prm->kp/t3 - t0*prm->m3*sin(q[0])/t1;
+  const double t2 = 1.0/t1;
+  const double t3 = prm->I1*prm->a2 - prm->I2*prm->a1;
+  const double t4 = t3*q[0]/(prm->I2*t1) - q[1];
+  const double t5 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t6 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  const double t7 = p[0]*prm->a2 - p[1]*prm->a1;
+  const double t8 = t7*t6;
+  *H_d = (cos(q[0]) - 1.0)*t0*prm->m3*t2 + 0.5*t4*t4*prm->kp + 0.5*p[0]*t5*t6 - 0.5*t7*p[1]*t6;
+  y_d[0] = -t8;
+  grad_q_Hd[0] = (t4*t3*prm->kp/prm->I2 - t0*prm->m3*sin(q[0]))*t2;
   grad_q_Hd[1] = -t4*prm->kp;
-  Md_inv_p[0] = t6;
-  Md_inv_p[1] = t10 - t8;
+  Md_inv_p[0] = t5*t6;
+  Md_inv_p[1] = -t8;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
@@ -184,9 +178,9 @@ void inertia_wheel_pendulum_energy(const double* q, const double* p, const inert
 double inertia_wheel_pendulum_dHd_star_dt_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
   const double t0 = prm->a2*prm->a2;
-  const double t1 = prm->a1*prm->a1;
-  const double t2 = sin(q[0]);
-  return -(2.0*p[0]*p[1]*prm->a1*prm->a2*prm->kv - p[0]*p[0]*t0*prm->kv - p[1]*p[1]*t1*prm->kv)/(2.0*prm->a1*t0*prm->a3 - t1*prm->a3*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2) - (beta_hat[0]*p[0]*prm->a3*q_dot[0] + beta_hat[2]*p[1]*prm->a2*t2 - beta_hat[0]*p[1]*prm->a2*q_dot[0] - beta_hat[2]*p[0]*prm->a3*t2)/(prm->a1*prm->a3 - t0);
+  const double t1 = prm->a1*prm->a3;
+  const double t2 = p[0]*prm->a3 - p[1]*prm->a2;
+  return -((2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2 - p[1]*p[1]*prm->a1*prm->a1)*prm->kv/((2.0*t0 - t1)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2) - (beta_hat[0]*t2*q_dot[0] - beta_hat[2]*t2*sin(q[0]))/(t1 - t0);
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -194,32 +188,29 @@ double inertia_wheel_pendulum_dHd_star_dt_paper(const double* q, const double* q
 double inertia_wheel_pendulum_dHd_star_dt_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
   const double t0 = prm->a2*prm->a2;
-  const double t1 = prm->a1*prm->a1;
-  const double t2 = sin(q[0]);
-  return -(2.0*p[0]*p[1]*prm->a1*prm->a2*prm->kv - p[0]*p[0]*t0*prm->kv - p[1]*p[1]*t1*prm->kv)/(2.0*prm->a1*t0*prm->a3 - t1*prm->a3*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2) - (beta[0]*p[0]*prm->a3*q_dot[0] + beta[2]*p[1]*prm->a2*t2 - beta[0]*p[1]*prm->a2*q_dot[0] - beta[2]*p[0]*prm->a3*t2)/(prm->a1*prm->a3 - t0);
+  const double t1 = prm->a1*prm->a3;
+  const double t2 = p[0]*prm->a3 - p[1]*prm->a2;
+  return -((2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2 - p[1]*p[1]*prm->a1*prm->a1)*prm->kv/((2.0*t0 - t1)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2) - (beta[0]*t2*q_dot[0] - beta[2]*t2*sin(q[0]))/(t1 - t0);
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1). */
 double inertia_wheel_pendulum_dHd_dt_standard(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
-  const double t0 = prm->a2*prm->a2;
-  const double t1 = prm->a3*prm->a3;
-  const double t2 = sin(q[0]);
-  const double t3 = prm->a2*prm->a2*prm->a2;
-  const double t4 = prm->a1*prm->a1;
-  return -(2.0*p[0]*p[1]*prm->a1*prm->a2*prm->kv + beta[0]*p[0]*t0*prm->a3*q_dot[0] + beta[0]*p[1]*prm->a1*prm->a2*prm->a3*q_dot[0] + beta[1]*p[0]*prm->a1*prm->a2*prm->a3*q_dot[1] + beta[1]*p[1]*prm->a1*t0*q_dot[1] + beta[2]*p[0]*prm->a1*t1*t2 + beta[2]*p[1]*t3*t2 - beta[0]*p[0]*prm->a1*t1*q_dot[0] - beta[0]*p[1]*t3*q_dot[0] - beta[1]*p[0]*t3*q_dot[1] - beta[1]*p[1]*t4*prm->a3*q_dot[1] - beta[2]*p[0]*t0*prm->a3*t2 - beta[2]*p[1]*prm->a1*prm->a2*prm->a3*t2 - p[0]*p[0]*t0*prm->kv - p[1]*p[1]*t4*prm->kv)/(2.0*prm->a1*t0*prm->a3 - t4*t1 - prm->a2*prm->a2*prm->a2*prm->a2);
+  const double t0 = beta[0]*q_dot[0] - beta[2]*sin(q[0]);
+  const double t1 = t0*prm->a3;
+  const double t2 = p[0]*prm->kv;
+  return ((((t0*prm->a2 - beta[1]*prm->a1*q_dot[1])*p[1] - (t1 - beta[1]*prm->a2*q_dot[1] - t2)*p[0])*prm->a2 - ((t1 + 2.0*t2)*p[1] + beta[1]*p[0]*prm->a3*q_dot[1])*prm->a1)*prm->a2 + ((t0*p[0]*prm->a3 + beta[1]*p[1]*prm->a1*q_dot[1])*prm->a3 + p[1]*p[1]*prm->a1*prm->kv)*prm->a1)/((2.0*prm->a2*prm->a2 - prm->a1*prm->a3)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2);
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
  * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant). */
 void inertia_wheel_pendulum_plant_dynamics(const double* q, const double* q_dot, const double* beta, const inertia_wheel_pendulum_params* prm, double* mass, double* force, double* G) {
-  const double t0 = sin(q[0]);
   mass[0] = prm->I1;
   mass[2] = prm->I2;
   mass[1] = prm->I2;
   mass[3] = prm->I2;
-  force[0] = beta[2]*t0 + prm->m3*t0 - beta[0]*q_dot[0];
+  force[0] = (beta[2] + prm->m3)*sin(q[0]) - beta[0]*q_dot[0];
   force[1] = -beta[1]*q_dot[1];
   G[0] = 0.0;
   G[1] = 1.0;
@@ -230,7 +221,6 @@ void inertia_wheel_pendulum_plant_dynamics(const double* q, const double* q_dot,
 void inertia_wheel_pendulum_momentum_rate(const double* q, const double* q_dot, const double* q_ddot, const inertia_wheel_pendulum_params* prm, double* p_dot) {
   (void)q;
   (void)q_dot;
-  const double t0 = prm->I2*q_ddot[1];
-  p_dot[0] = prm->I1*q_ddot[0] + t0;
-  p_dot[1] = prm->I2*q_ddot[0] + t0;
+  p_dot[0] = prm->I1*q_ddot[0] + prm->I2*q_ddot[1];
+  p_dot[1] = prm->I2*(q_ddot[0] + q_ddot[1]);
 }
