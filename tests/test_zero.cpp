@@ -686,3 +686,11 @@ TEST_CASE("certificates on radicals and asinh are deterministic for a fixed seed
   REQUIRE(a.counterexample.at(0).second != b.counterexample.at(0).second);
   REQUIRE(wide_tester(other).test(residuals[0]).is_zero);
 }
+
+TEST_CASE("missing boxes are named in alphabetical order, on every run", "[zero][errors]") {
+  // Regression: the names came in GiNaC's ex_is_less order, which follows a
+  // hash seeded by an address and so changed between runs ("p2, p1").
+  const realsymbol zz("zz"), mm("mm"), aa("aa");
+  const ZeroTester zero({{q1, -1, 1}});
+  REQUIRE_THROWS_WITH(zero.test(zz * q1 + mm + aa * aa), "zero test: no sample box for aa, mm, zz");
+}

@@ -100,13 +100,16 @@ bool has_box(const std::vector<SampleBox>& boxes, const ex& symbol) {
 }
 
 void require_boxes(const std::vector<SampleBox>& boxes, const ex& residual) {
-  std::set<ex, GiNaC::ex_is_less> missing;
+  // Sorted by name: GiNaC's ex_is_less orders symbols by a hash that mixes
+  // in an address, so its order (and a message built from it) changes
+  // from run to run.
+  std::set<std::string> missing;
   for (auto it = residual.preorder_begin(); it != residual.preorder_end(); ++it) {
-    if (GiNaC::is_a<GiNaC::symbol>(*it) && !has_box(boxes, *it)) missing.insert(*it);
+    if (GiNaC::is_a<GiNaC::symbol>(*it) && !has_box(boxes, *it)) missing.insert(to_text(*it));
   }
   if (missing.empty()) return;
   std::string names;
-  for (const ex& symbol : missing) names += (names.empty() ? "" : ", ") + to_text(symbol);
+  for (const std::string& name : missing) names += (names.empty() ? "" : ", ") + name;
   throw std::invalid_argument(fmt::format("zero test: no sample box for {}", names));
 }
 
