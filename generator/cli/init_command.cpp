@@ -46,22 +46,28 @@ std::string toml_matrix(const std::string& key, const Rows& rows) {
   return out + "]\n";
 }
 
-std::string toml_strings(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", \"" : "\"") + items[i] + "\"";
-  return out + "]";
-}
-
 std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
   return out;
 }
 
+/// ["a", "b"]
+std::string toml_strings(std::vector<std::string> items) {
+  for (std::string& item : items) item = "\"" + item + "\"";
+  return "[" + join(items) + "]";
+}
+
+/// [value, value, ...], `count` times.
 std::string toml_numbers(std::size_t count, const std::string& value) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < count; ++i) out += (i ? ", " : "") + value;
-  return out + "]";
+  return "[" + join(std::vector<std::string>(count, value)) + "]";
+}
+
+/// `code` with `# comment` after it, the comments of a block lined up.
+std::string commented(const std::string& code, const std::string& comment) {
+  constexpr std::size_t kColumn = 28;
+  const std::size_t pad = code.size() < kColumn ? kColumn - code.size() : 1;
+  return code + std::string(pad, ' ') + "# " + comment + "\n";
 }
 
 /// The n x n identity, or `diag` on the diagonal.
@@ -133,12 +139,13 @@ std::string spec_skeleton(const std::string& name, int dof, int inputs) {
       "# log sqrt abs pow. Decimal numbers are exact (0.1 is 1/10).\n"
       "\n"
       "name = \"{0}\"\n"
-      "title = \"{0}\"                # shown in reports and plots\n"
+      "{4}"
       "description = \"New system from idapbc init: model and design still to be written\"\n"
       "\n"
       "# One momentum name per coordinate, in the same order: p = M(q) q_dot.\n"
       "momenta = {3}\n",
-      name, n, m, toml_strings(p));
+      name, n, m, toml_strings(p),
+      commented("title = \"" + name + "\"", "shown in reports and plots"));
 
   s += "\n# The generalized coordinates q, in order. Each also declares <name>_dot and\n"
        "# <name>_ddot. `domain` is the open box the numeric checks sample (numbers or\n"
@@ -147,10 +154,11 @@ std::string spec_skeleton(const std::string& name, int dof, int inputs) {
     s += fmt::format(
         "[[coordinates]]\n"
         "name = \"{0}\"\n"
-        "label = \"coordinate {1}\"     # for plots\n"
-        "unit = \"\"                  # e.g. \"m\" or \"rad\"\n"
+        "{2}"
+        "{3}"
         "domain = [-1, 1]\n\n",
-        q[i], i + 1);
+        q[i], i + 1, commented(fmt::format("label = \"coordinate {}\"", i + 1), "for plots"),
+        commented("unit = \"\"", "e.g. \"m\" or \"rad\""));
 
   s += "# Physical parameters with nominal values, one [[parameters]] block each.\n"
        "# `positive = true` lets the simplifier use it (sqrt(L^2) = L). Example:\n"
@@ -221,10 +229,8 @@ std::string spec_skeleton(const std::string& name, int dof, int inputs) {
   s += fmt::format("parameters = {}\n", toml_strings(beta));
   s += fmt::format("labels = {}\n", toml_strings(beta_labels));
   s += toml_matrix("Phi", diagonal(n, velocities));
-  s += fmt::format(
-      "gamma = {}          # adaptation gains: Gamma = diag(gamma) > 0\n"
-      "law = \"matched\"       # or \"paper\" (DESIGN.md section 1)\n",
-      toml_numbers(n, "0.1"));
+  s += commented("gamma = " + toml_numbers(n, "0.1"), "adaptation gains: Gamma = diag(gamma) > 0");
+  s += commented("law = \"matched\"", "or \"paper\" (DESIGN.md section 1)");
 
   std::vector<std::string> q0(n, "0");
   q0[0] = "0.1";
