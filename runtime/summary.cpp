@@ -226,6 +226,23 @@ std::string run_summary_line(const idapbc_system& system, const ScenarioRuns& ru
                           with_unit(m.inputs[j].peak_abs, system.inputs[j].unit));
     line += fmt::format("; |q(T) - q*| {}; max dH_d*/dt {}", number(m.final_error),
                         number(m.max_dHd_star_dt));
+    // The rest of the summary on a second line, so the first stays scannable.
+    std::vector<std::string> more;
+    for (int j = 0; j < system.m; ++j)
+      more.push_back(fmt::format("integral {}^2 dt {}", system.inputs[j].name,
+                                 number(m.inputs[j].integral_square)));
+    for (int i = 0; i < system.n; ++i)
+      if (!std::isnan(m.coordinates[i].overshoot))
+        more.push_back(fmt::format("overshoot {} {} ({}%)", system.coordinates[i].name,
+                                   with_unit(m.coordinates[i].overshoot, system.coordinates[i].unit),
+                                   number(m.coordinates[i].overshoot_percent)));
+    if (run.controller == Controller::Adaptive && system.k > 0) {
+      std::vector<std::string> estimates;
+      for (int i = 0; i < system.k; ++i)
+        estimates.push_back(fmt::format("{} {}", system.uncertain[i].name, number(m.final_beta_hat[i])));
+      more.push_back("final estimates " + join(estimates, ", "));
+    }
+    line += "\n  " + join(more, "; ");
   }
   if (integration.failed) line += fmt::format("\n  stopped: {}", integration.failure);
   return line;
