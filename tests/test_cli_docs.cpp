@@ -4,8 +4,10 @@
 // accepts in that section.
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <regex>
 #include <set>
+#include <tuple>
 
 #include "spec/spec_loader.hpp"
 #include "test_cli_run.hpp"
@@ -133,4 +135,103 @@ TEST_CASE("every documented key is one the loader accepts there", "[docs]") {
   }
   // Keys the reference does not use were really tried (q_dot0, gain units, ...).
   CHECK(inserted >= 3);
+}
+
+namespace {
+
+/// The rows of the "which names each field may use" table: field ->
+/// allowed kinds, in the loader's words ("coordinates", "momenta", ...).
+std::map<std::string, std::set<std::string>> documented_symbol_rules(const std::string& doc) {
+  const std::vector<std::string> kinds = {"coordinates", "velocities", "accelerations",
+                                          "momenta",     "parameters", "gains"};
+  std::map<std::string, std::set<std::string>> rules;
+  bool in_table = false;
+  for (const std::string& line : lines_of(doc)) {
+    if (starts_with(line, "| Field | q | q_dot | q_ddot | p | parameters | gains |")) {
+      in_table = true;
+      continue;
+    }
+    if (!in_table) continue;
+    if (!starts_with(line, "|")) break;
+    if (starts_with(line, "|---")) continue;
+    std::vector<std::string> cells;
+    std::size_t at = 1;
+    for (std::size_t bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1)
+      cells.push_back(line.substr(at, bar - at));
+    REQUIRE(cells.size() == 7);
+    std::set<std::string> allowed;
+    for (std::size_t i = 0; i < kinds.size(); ++i)
+      if (cells[i + 1].find("yes") != std::string::npos) allowed.insert(kinds[i]);
+    // `model.M`, `model.V`: every backticked field of the first cell.
+    for (std::size_t b = cells[0].find('`'); b != std::string::npos; b = cells[0].find('`', b + 1)) {
+      const std::size_t e = cells[0].find('`', b + 1);
+      rules[cells[0].substr(b + 1, e - b - 1)] = allowed;
+      b = e;
+    }
+  }
+  return rules;
+}
+
+}  // namespace
+
+TEST_CASE("the table of which names each field may use is the loader's", "[docs]") {
+  const auto rules = documented_symbol_rules(read_file(kDoc));
+  // Where to put a name into each field of the reference spec: {from, to with
+  // X for the name, the field's name in messages}.
+  const std::map<std::string, std::tuple<std::string, std::string, std::string>> fields = {
+      {"model.M", {"M = [[\"1\", \"0\"],", "M = [[\"1 + X\", \"0\"],", "M"}},
+      {"model.V", {"V = \"g*q1*sin(q2)\"", "V = \"g*q1*sin(q2) + X\"", "V"}},
+      {"model.G", {"G = [[\"0\"],", "G = [[\"X\"],", "G"}},
+      {"design.M_d", {"M_d = [[\"sqrt(2)", "M_d = [[\"X + sqrt(2)", "M_d"}},
+      {"design.V_d", {"V_d = \"g*(1", "V_d = \"X + g*(1", "V_d"}},
+      {"design.J2", {"J2 = \"solve\"", "J2 = [[\"0\", \"X\"], [\"-(X)\", \"0\"]]", "J2"}},
+      {"design.Kv", {"Kv = [[\"kv\"]]", "Kv = [[\"kv + X\"]]", "Kv"}},
+      {"design.q_star", {"q_star = [\"0\", \"0\"]", "q_star = [\"X\", \"0\"]", "q_star"}},
+      {"uncertainty.Phi", {"Phi = [[\"q1_dot\",", "Phi = [[\"q1_dot + X\",", "Phi"}},
+  };
+  const std::vector<std::pair<std::string, std::string>> names_by_kind = {
+      {"coordinates", "q1"}, {"velocities", "q1_dot"}, {"accelerations", "q1_ddot"},
+      {"momenta", "p1"},     {"parameters", "L"},      {"gains", "kv"}};
+  std::set<std::string> documented;
+  for (const auto& [field, allowed] : rules) documented.insert(field);
+  std::set<std::string> tested;
+  for (const auto& [field, where] : fields) tested.insert(field);
+  REQUIRE(documented == tested);
+
+  const std::string reference = read_file(reference_spec_path());
+  for (const auto& [field, where] : fields) {
+    const auto& [from, to, message_name] = where;
+    const std::set<std::string>& allowed = rules.at(field);
+    INFO(field);
+    // A name of the first kind the page says the field may not use.
+    std::string name;
+    for (const auto& [kind, n] : names_by_kind)
+      if (!allowed.count(kind)) {
+        name = n;
+        break;
+      }
+    REQUIRE_FALSE(name.empty());
+    std::string text = reference;
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    std::string replacement = to;
+    for (std::size_t x; (x = replacement.find('X')) != std::string::npos;) replacement.replace(x, 1, name);
+    text.replace(at, from.size(), replacement);
+    std::string message;
+    try {
+      idapbc::load_spec_text(text, "t.toml");
+    } catch (const idapbc::InputError& e) {
+      message = e.message();
+    }
+    INFO(message);
+    // "<field> may depend on coordinates, parameters and gains only; ..."
+    const std::string prefix = message_name + " may depend on ";
+    REQUIRE(starts_with(message, prefix));
+    const std::string list = message.substr(prefix.size(), message.find(" only") - prefix.size());
+    std::set<std::string> loader;
+    const std::regex word("[a-z]+");
+    for (std::sregex_iterator it(list.begin(), list.end(), word), end; it != end; ++it)
+      if (it->str() != "and") loader.insert(it->str());
+    CHECK(loader == allowed);
+  }
 }
