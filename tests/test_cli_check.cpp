@@ -141,6 +141,10 @@ const std::vector<Mistake> kMistakes = {
      "value = 9.81\npositive = \"yes\"", "\"yes\"", "'positive' must be true or false"},
     {"wrong type: a table for M", "M = [[\"1\", \"0\"],\n     [\"0\", \"L^2 + q1^2\"]]",
      "M = { a = 1 }", "{", "'M' must be an array of rows, each an array of strings or numbers"},
+    {"a name taken twice", "name = \"L\"", "name = \"q1_dot\"", "\"q1_dot\"",
+     "name 'q1_dot' of a parameter is already used by the velocity of coordinate 'q1'"},
+    {"a reserved name", "name = \"g\"", "name = \"gamma\"", "\"gamma\"",
+     "invalid name 'gamma' for a parameter: 'gamma' is reserved for the generated code"},
     {"an unknown key, with a did-you-mean hint", "J2 = \"solve\"", "J_2 = \"solve\"", "J_2",
      "unknown key 'J_2' in [design]; did you mean 'J2'?"},
 };
