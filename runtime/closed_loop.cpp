@@ -47,21 +47,23 @@ const LoopEvaluation& ClosedLoop::evaluate(double t, const double* x) {
     system_.adaptive(setup_.law, x, x + n, e.p.data(), x + 2 * n, prm, u0_.data(), U1_.data(),
                      b0_.data(), B1_.data());
     loop_matrix_ = mass_;
-    loop_matrix_.noalias() -= G_ * U1_;
+    // lazyProduct: these are a few flops on matrices of size 1-4, where Eigen's
+    // blocked GEMM/GEMV dispatch costs more than the arithmetic.
+    loop_matrix_.noalias() -= G_.lazyProduct(U1_);
     rhs_ = f_;
-    rhs_.noalias() += G_ * u0_;
+    rhs_.noalias() += G_.lazyProduct(u0_);
     solve_acceleration(t, x, "loop matrix M + A - G U1");
     e.action.u = u0_;
-    e.action.u.noalias() += U1_ * e.q_ddot;
+    e.action.u.noalias() += U1_.lazyProduct(e.q_ddot);
     e.action.beta_hat_dot = b0_;
-    e.action.beta_hat_dot.noalias() += B1_ * e.q_ddot;
+    e.action.beta_hat_dot.noalias() += B1_.lazyProduct(e.q_ddot);
   } else {
     system_.standard(x, e.p.data(), prm, u_es_.data(), u_di_.data());
     e.action.u = u_es_ + u_di_;
     e.action.beta_hat_dot.setZero();
     loop_matrix_ = mass_;
     rhs_ = f_;
-    rhs_.noalias() += G_ * e.action.u;
+    rhs_.noalias() += G_.lazyProduct(e.action.u);
     solve_acceleration(t, x, "mass matrix M + A");
   }
   if (!e.action.u.allFinite() || !e.action.beta_hat_dot.allFinite())
@@ -80,7 +82,7 @@ const LoopEvaluation& ClosedLoop::evaluate_held(double t, const double* x,
   e.action.beta_hat_dot = held.beta_hat_dot;
   loop_matrix_ = mass_;
   rhs_ = f_;
-  rhs_.noalias() += G_ * e.action.u;
+  rhs_.noalias() += G_.lazyProduct(e.action.u);
   solve_acceleration(t, x, "mass matrix M + A");
   return e;
 }
