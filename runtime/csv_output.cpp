@@ -3,10 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <stdexcept>
+
+#include "output_file.hpp"
 
 namespace idapbc::runtime {
 
@@ -23,12 +22,7 @@ void write_csv(const std::filesystem::path& path, const std::vector<std::string>
     const double* row = trajectory.row(r);
     fmt::format_to(std::back_inserter(text), "{}\n", fmt::join(row, row + width, ","));
   }
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  const bool written = file && std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  const bool closed = file && std::fclose(file) == 0;
-  if (!written || !closed)
-    throw std::runtime_error(
-        fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
+  write_output_file(path, std::string_view(text.data(), text.size()));
 }
 
 std::filesystem::path write_run_csv(const std::filesystem::path& dir, const idapbc_system& system,

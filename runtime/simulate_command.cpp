@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "csv_output.hpp"
+#include "output_file.hpp"
 #include "overrides.hpp"
 #include "plots.hpp"
 #include "run_setup.hpp"
@@ -54,11 +55,7 @@ RunSetup prepared_setup(const idapbc_system& system, int index, const SimulateOp
   return setup;
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  if (!(file << text) || !file.flush())
-    throw std::runtime_error(fmt::format("cannot write {}", path.string()));
-}
+void write_text(const fs::path& path, const std::string& text) { write_output_file(path, text); }
 
 }  // namespace
 
