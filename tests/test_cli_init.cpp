@@ -112,6 +112,8 @@ TEST_CASE("init rejects bad names, sizes and directories, writing nothing", "[cl
        "idapbc init: error: invalid NAME 'sin': 'sin' is a GiNaC function or constant\n"},
       {{"init", "a__b"},
        "idapbc init: error: invalid NAME 'a__b': names containing '__' are reserved in C++\n"},
+      {{"init", "bad\nname"},
+       "idapbc init: error: invalid NAME 'bad\\x0aname': a name must match [A-Za-z][A-Za-z0-9_]*\n"},
       {{"init", "q1"},
        "idapbc init: error: invalid NAME 'q1': the skeleton uses that name for one of its "
        "symbols\n"},

@@ -91,11 +91,25 @@ std::set<std::string> skeleton_names(std::size_t n, std::size_t m) {
   return names;
 }
 
+/// `name` with control characters escaped, so that the one-line error about
+/// a hostile NAME stays one line.
+std::string printable(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f)
+      out += fmt::format("\\x{:02x}", byte);
+    else
+      out += c;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string spec_skeleton(const std::string& name, int dof, int inputs) {
   if (const std::string problem = name_problem(name); !problem.empty())
-    throw std::invalid_argument(fmt::format("invalid NAME '{}': {}", name, problem));
+    throw std::invalid_argument(fmt::format("invalid NAME '{}': {}", printable(name), problem));
   if (dof < 1) throw std::invalid_argument(fmt::format("--dof must be at least 1, got {}", dof));
   if (inputs < 1 || inputs > dof)
     throw std::invalid_argument(
