@@ -217,11 +217,11 @@ inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, const VecN& q_d
   const double t3 = prm.lp*prm.lp;
   const double t4 = prm.mp*prm.mp;
   const double t5 = (3.0*prm.Jp*t0 - t3*t4*t1*t1)*p[0] - 2.0*p[1]*prm.Jp*prm.lp*prm.mp*t1;
-  const double t6 = prm.Jp*prm.lp*prm.md*prm.mp*t1;
+  const double t6 = 1.0/(prm.Jp*prm.lp*prm.md*prm.mp*t1);
   VecK out;
   out[0] = 0.25*((((2.0*(((3.0*p[0]*t0 - p[1]*prm.lp*prm.mp*t1)*prm.lp*t1 + 3.0*p[1]*prm.Jp)*prm.mp + 3.0*p[1]*prm.Jp*prm.mc)*prm.lp*t1 - 9.0*(2.0*prm.mc + prm.mp)*p[0]*prm.Jp)*prm.mp - 9.0*p[0]*prm.Jp*prm.mc*prm.mc)*prm.kd*t1 - 12.0*p[0]*t2*prm.md)*prm.Jp - p[0]*prm.kd*prm.lp*prm.lp*prm.lp*prm.lp*prm.mp*prm.mp*prm.mp*prm.mp*std::pow(t1, 5))*prm.gamma[0]*q_dot[0]/(t2*prm.kd*t3*prm.md*t4*t1*t1*t1);
-  out[1] = 0.5*t5*prm.gamma[1]*q_dot[1]/t6;
-  out[2] = 0.5*t5*prm.gamma[2]*q_ddot[1]/t6;
+  out[1] = 0.5*t5*prm.gamma[1]*q_dot[1]*t6;
+  out[2] = 0.5*t5*prm.gamma[2]*q_ddot[1]*t6;
   return out;
 }
 
@@ -230,11 +230,11 @@ inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, const VecN& q_d
 inline VecK beta_hat_dot_matched(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const Params& prm) {
   const double t0 = std::cos(q[0]);
   const double t1 = (3.0*prm.Jp*(prm.mc + prm.mp) - prm.lp*prm.lp*prm.mp*prm.mp*t0*t0)*p[0] - 2.0*p[1]*prm.Jp*prm.lp*prm.mp*t0;
-  const double t2 = prm.Jp*prm.lp*prm.md*prm.mp*t0;
+  const double t2 = 1.0/(prm.Jp*prm.lp*prm.md*prm.mp*t0);
   VecK out;
   out[0] = 0.0;
-  out[1] = 0.5*t1*prm.gamma[1]*q_dot[1]/t2;
-  out[2] = 0.5*t1*prm.gamma[2]*q_ddot[1]/t2;
+  out[1] = 0.5*t1*prm.gamma[1]*q_dot[1]*t2;
+  out[2] = 0.5*t1*prm.gamma[2]*q_ddot[1]*t2;
   return out;
 }
 
@@ -284,20 +284,20 @@ inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN&
   const double t40 = prm.lp*prm.lp*prm.lp*prm.lp;
   const double t41 = prm.mp*prm.mp*prm.mp*prm.mp;
   const double t42 = (3.0*prm.Jp*t13 - t9*t35*t10)*p[0] - 2.0*p[1]*prm.Jp*prm.lp*prm.mp*t2;
-  const double t43 = prm.Jp*prm.lp*prm.md*prm.mp*t2;
+  const double t43 = 1.0/(prm.Jp*prm.lp*prm.md*prm.mp*t2);
   AdaptiveStep out;
   out.u0[0] = 0.25*(((((((((((((((((((((((((3.0*t7 - 5.0*t8)*prm.kd*prm.kp - 2.0*(5.0*prm.Jp*t3 - t9*prm.mp*t10*t3)*prm.g*t0)*prm.mp - 5.0*t12*prm.mc)*t2 + 5.0*prm.kd*prm.kp*t13*q[1])*prm.lp - 15.0*prm.Jp*prm.kd*prm.kp*t1*t6)*t2 - 4.0*beta_hat[1]*prm.Jp*prm.lp*q_dot[1])*prm.lp + 7.0*t12*prm.Jp)*prm.mp + ((14.0*t8 - 15.0*t7)*prm.kd*prm.kp + 28.0*t11)*prm.Jp*prm.mc)*t2 - 4.0*p[0]*p[1]*t9*prm.mp*t14 - 7.0*t15*prm.Jp*prm.kd*prm.kp*q[1])*prm.mp + (12.0*prm.Jp*prm.kp*prm.md*q[1]*t4 + 7.0*(t12*t2 - prm.kd*prm.kp*q[1])*t16)*prm.Jp)*t2 + 2.0*(2.0*(2.0*beta_hat[1]*t13*q_dot[1] - t17)*prm.Jp + t18*prm.lp*prm.mp*t14)*prm.Jp + 4.0*t19*prm.lp*t13*prm.mp*t14)*prm.lp + 21.0*(2.0*t20 + t21)*t22*prm.kd*prm.kp*t1*t2)*prm.lp - 3.0*((3.0*prm.mc + prm.mp)*prm.kd*prm.kp*q[1]*t4 + 2.0*(3.0*t23 + t24)*prm.Jp*prm.g*t0)*t22)*prm.mp + 3.0*((((12.0*t25 + 7.0*t26)*t2 - t27)*prm.lp*t1 - 3.0*prm.kd*t16*q[1]*t4)*prm.kp - 6.0*prm.Jp*prm.g*t16*t0*t3)*t22)*prm.md + 2.0*((((2.0*t28 - 5.0*t29)*prm.lp*t2 - 4.0*t30)*prm.mp - 4.0*t31)*prm.Jp + p[0]*prm.lp*prm.lp*prm.lp*t32*t33)*prm.kv*t9*prm.mp)*t2 + (14.0*t36*p[0]*prm.kv*prm.lp + 3.0*((3.0*prm.mc*t13 + t35)*prm.kd - t37)*prm.kp*prm.md*q[1])*t22)*t2 - 2.0*((t36*t19*prm.lp*t14 + (2.0*(t15*beta_hat[1]*q_dot[1] - t17)*prm.Jp + 3.0*t18*prm.lp*t13*t14)*prm.Jp)*prm.md - 2.0*t15*p[1]*t22*prm.kv)*prm.Jp)*prm.mp - ((2.0*((2.0*beta_hat[1]*q_dot[1] + 3.0*prm.g*prm.mc*t10*t0*t3)*prm.mc + 2.0*(3.0*t5 - 1.0)*prm.kp*prm.md*q[1])*prm.Jp + 3.0*prm.kd*prm.kp*t16*q[1]*t2*t6)*prm.md - 4.0*p[1]*prm.Jp*prm.kv*prm.mc)*t22*prm.mc)*prm.lp - 3.0*(3.0*((3.0*prm.mc*(t20 + t21) + t35*t6)*prm.kd + t37)*t2 - t27)*t38*prm.kp*prm.md*t1)*t2 + 6.0*((2.0*t34*p[1]*prm.lp*prm.md*t14 - 3.0*prm.Jp*prm.kv*t13)*prm.mc + (2.0*p[1]*prm.lp*prm.md*t14 - prm.Jp*prm.kv)*t35)*p[0]*t22)*prm.kd - 24.0*(prm.Jp*(t23 + t24) - t9*t35*t10*t3)*t38*prm.g*prm.lp*t39*t10*t0)*prm.mp - 3.0*((3.0*(t37 + t26)*t2 - t27)*prm.kp*prm.md*t1*t2 + 2.0*p[0]*prm.kv*t16)*t38*prm.kd*prm.mc)*t2 - 6.0*((((3.0*prm.mp + prm.mc)*prm.mc + 3.0*t35)*prm.mc + t32)*p[0]*prm.kd - 2.0*p[1]*prm.Jp*prm.lp*prm.md*prm.mp)*p[0]*t22*prm.md*t14)*t2 - 12.0*t19*t38*t13*t39*t14)*prm.Jp + prm.kd*prm.kd*prm.kp*prm.md*q[1]*t6*std::pow(prm.lp, 7)*std::pow(prm.mp, 7)*std::pow(t2, 10))/(((((2.0*t9*t13*t10 - prm.Jp)*prm.mp - 2.0*prm.Jp*prm.mc)*prm.mp - prm.Jp*t16)*prm.Jp - t40*t41*t2*t2*t2*t2)*t22*prm.kd*prm.lp*prm.md*prm.mp*t33);
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[2];
   out.b0[0] = 0.25*((((2.0*(((3.0*t29 - t28)*prm.lp*t2 + 3.0*t30)*prm.mp + 3.0*t31)*prm.lp*t2 - 9.0*t15*p[0]*prm.Jp)*prm.mp - 9.0*p[0]*prm.Jp*t16)*prm.kd*t2 - 12.0*p[0]*t22*prm.md)*prm.Jp - p[0]*prm.kd*t40*t41*std::pow(t2, 5))*prm.gamma[0]*q_dot[0]/(t22*prm.kd*t9*prm.md*t35*t33);
-  out.b0[1] = 0.5*t42*prm.gamma[1]*q_dot[1]/t43;
+  out.b0[1] = 0.5*t42*prm.gamma[1]*q_dot[1]*t43;
   out.b0[2] = 0.0;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
   out.B1(1, 1) = 0.0;
   out.B1(2, 0) = 0.0;
-  out.B1(2, 1) = 0.5*t42*prm.gamma[2]/t43;
+  out.B1(2, 1) = 0.5*t42*prm.gamma[2]*t43;
   return out;
 }
 
@@ -341,20 +341,20 @@ inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const Vec
   const double t34 = prm.Jp*prm.Jp*prm.Jp;
   const double t35 = prm.md*prm.md;
   const double t36 = (3.0*prm.Jp*t13 - t9*t31*t10)*p[0] - 2.0*p[1]*prm.Jp*prm.lp*prm.mp*t2;
-  const double t37 = prm.Jp*prm.lp*prm.md*prm.mp*t2;
+  const double t37 = 1.0/(prm.Jp*prm.lp*prm.md*prm.mp*t2);
   AdaptiveStep out;
   out.u0[0] = 0.25*(((((((((((((((((((((((((3.0*t7 - 5.0*t8)*prm.kd*prm.kp - 2.0*(5.0*prm.Jp*t3 - t9*prm.mp*t10*t3)*prm.g*t0)*prm.mp - 5.0*t12*prm.mc)*t2 + 5.0*prm.kd*prm.kp*t13*q[1])*prm.lp - 15.0*prm.Jp*prm.kd*prm.kp*t1*t6)*t2 - 4.0*beta_hat[1]*prm.Jp*prm.lp*q_dot[1])*prm.lp + 7.0*t12*prm.Jp)*prm.mp + ((14.0*t8 - 15.0*t7)*prm.kd*prm.kp + 28.0*t11)*prm.Jp*prm.mc)*t2 - 4.0*p[0]*p[1]*t9*prm.mp*t14 - 7.0*t15*prm.Jp*prm.kd*prm.kp*q[1])*prm.mp + (12.0*prm.Jp*prm.kp*prm.md*q[1]*t4 + 7.0*(t12*t2 - prm.kd*prm.kp*q[1])*t16)*prm.Jp)*t2 + 2.0*(2.0*(2.0*beta_hat[1]*t13*q_dot[1] - t17)*prm.Jp + t18*prm.lp*prm.mp*t14)*prm.Jp + 4.0*t19*prm.lp*t13*prm.mp*t14)*prm.lp + 21.0*(2.0*t20 + t21)*t22*prm.kd*prm.kp*t1*t2)*prm.lp - 3.0*((3.0*prm.mc + prm.mp)*prm.kd*prm.kp*q[1]*t4 + 2.0*(3.0*t23 + t24)*prm.Jp*prm.g*t0)*t22)*prm.mp + 3.0*((((12.0*t25 + 7.0*t26)*t2 - t27)*prm.lp*t1 - 3.0*prm.kd*t16*q[1]*t4)*prm.kp - 6.0*prm.Jp*prm.g*t16*t0*t3)*t22)*prm.md + 2.0*((((2.0*p[1]*prm.lp*prm.mp*t2 - 5.0*p[0]*t13)*prm.lp*t2 - 4.0*p[1]*prm.Jp)*prm.mp - 4.0*p[1]*prm.Jp*prm.mc)*prm.Jp + p[0]*prm.lp*prm.lp*prm.lp*t28*t29)*prm.kv*t9*prm.mp)*t2 + (14.0*t32*p[0]*prm.kv*prm.lp + 3.0*((3.0*prm.mc*t13 + t31)*prm.kd - t33)*prm.kp*prm.md*q[1])*t22)*t2 - 2.0*((t32*t19*prm.lp*t14 + (2.0*(t15*beta_hat[1]*q_dot[1] - t17)*prm.Jp + 3.0*t18*prm.lp*t13*t14)*prm.Jp)*prm.md - 2.0*t15*p[1]*t22*prm.kv)*prm.Jp)*prm.mp - ((2.0*((2.0*beta_hat[1]*q_dot[1] + 3.0*prm.g*prm.mc*t10*t0*t3)*prm.mc + 2.0*(3.0*t5 - 1.0)*prm.kp*prm.md*q[1])*prm.Jp + 3.0*prm.kd*prm.kp*t16*q[1]*t2*t6)*prm.md - 4.0*p[1]*prm.Jp*prm.kv*prm.mc)*t22*prm.mc)*prm.lp - 3.0*(3.0*((3.0*prm.mc*(t20 + t21) + t31*t6)*prm.kd + t33)*t2 - t27)*t34*prm.kp*prm.md*t1)*t2 + 6.0*((2.0*t30*p[1]*prm.lp*prm.md*t14 - 3.0*prm.Jp*prm.kv*t13)*prm.mc + (2.0*p[1]*prm.lp*prm.md*t14 - prm.Jp*prm.kv)*t31)*p[0]*t22)*prm.kd - 24.0*(prm.Jp*(t23 + t24) - t9*t31*t10*t3)*t34*prm.g*prm.lp*t35*t10*t0)*prm.mp - 3.0*((3.0*(t33 + t26)*t2 - t27)*prm.kp*prm.md*t1*t2 + 2.0*p[0]*prm.kv*t16)*t34*prm.kd*prm.mc)*t2 - 6.0*((((3.0*prm.mp + prm.mc)*prm.mc + 3.0*t31)*prm.mc + t28)*p[0]*prm.kd - 2.0*p[1]*prm.Jp*prm.lp*prm.md*prm.mp)*p[0]*t22*prm.md*t14)*t2 - 12.0*t19*t34*t13*t35*t14)*prm.Jp + prm.kd*prm.kd*prm.kp*prm.md*q[1]*t6*std::pow(prm.lp, 7)*std::pow(prm.mp, 7)*std::pow(t2, 10))/(((((2.0*t9*t13*t10 - prm.Jp)*prm.mp - 2.0*prm.Jp*prm.mc)*prm.mp - prm.Jp*t16)*prm.Jp - prm.lp*prm.lp*prm.lp*prm.lp*prm.mp*prm.mp*prm.mp*prm.mp*t2*t2*t2*t2)*t22*prm.kd*prm.lp*prm.md*prm.mp*t29);
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[2];
   out.b0[0] = 0.0;
-  out.b0[1] = 0.5*t36*prm.gamma[1]*q_dot[1]/t37;
+  out.b0[1] = 0.5*t36*prm.gamma[1]*q_dot[1]*t37;
   out.b0[2] = 0.0;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
   out.B1(1, 1) = 0.0;
   out.B1(2, 0) = 0.0;
-  out.B1(2, 1) = 0.5*t36*prm.gamma[2]/t37;
+  out.B1(2, 1) = 0.5*t36*prm.gamma[2]*t37;
   return out;
 }
 
@@ -363,37 +363,39 @@ inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const Vec
 inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = std::tan(q[0]);
   const double t1 = prm.lp*prm.mp;
-  const double t2 = 3.0*prm.Jp*std::asinh(t0)/t1 + q[1];
-  const double t3 = prm.Jp*prm.Jp;
-  const double t4 = t0*t0;
-  const double t5 = prm.lp*prm.lp;
-  const double t6 = prm.mc + prm.mp;
-  const double t7 = std::cos(q[0]);
-  const double t8 = t7*t7;
-  const double t9 = 2.0*t5*t6*t8;
-  const double t10 = prm.Jp*prm.mc;
-  const double t11 = prm.Jp*prm.mc*prm.mc;
-  const double t12 = prm.lp*prm.lp*prm.lp*prm.lp;
-  const double t13 = prm.mp*prm.mp*prm.mp*prm.mp;
-  const double t14 = (3.0*((((t9 - 3.0*prm.Jp)*prm.mp - 6.0*t10)*prm.mp - 3.0*t11)*prm.kd*t7 - 4.0*t3*prm.md)*prm.Jp - prm.kd*t12*t13*std::pow(t7, 5))*p[0];
-  const double t15 = prm.mp*prm.mp;
-  const double t16 = t7*t7*t7;
-  const double t17 = 3.0*prm.Jp*t6 - t5*t15*t8;
-  const double t18 = prm.Jp*prm.lp*prm.mp*t7;
-  const double t19 = t14/(t3*prm.kd*t5*t15*t16) + 2.0*t17*p[1]/t18;
-  const double t20 = t17*p[0];
-  const double t21 = t20/t18 - 2.0*p[1];
-  const double t22 = t4 + 1.0;
-  const double t23 = t17/(prm.lp*prm.mp*t8) + 2.0*t1;
-  const double t24 = t7*t7*t7*t7;
-  const double t25 = std::sin(q[0]);
+  const double t2 = 1.0/t1;
+  const double t3 = 3.0*prm.Jp*std::asinh(t0)*t2 + q[1];
+  const double t4 = prm.Jp*prm.Jp;
+  const double t5 = t0*t0;
+  const double t6 = prm.lp*prm.lp;
+  const double t7 = prm.mc + prm.mp;
+  const double t8 = std::cos(q[0]);
+  const double t9 = t8*t8;
+  const double t10 = 2.0*t6*t7*t9;
+  const double t11 = prm.Jp*prm.mc;
+  const double t12 = prm.Jp*prm.mc*prm.mc;
+  const double t13 = prm.lp*prm.lp*prm.lp*prm.lp;
+  const double t14 = prm.mp*prm.mp*prm.mp*prm.mp;
+  const double t15 = (3.0*((((t10 - 3.0*prm.Jp)*prm.mp - 6.0*t11)*prm.mp - 3.0*t12)*prm.kd*t8 - 4.0*t4*prm.md)*prm.Jp - prm.kd*t13*t14*std::pow(t8, 5))*p[0];
+  const double t16 = prm.mp*prm.mp;
+  const double t17 = t8*t8*t8;
+  const double t18 = 3.0*prm.Jp*t7 - t6*t16*t9;
+  const double t19 = 1.0/(prm.Jp*prm.lp*prm.mp*t8);
+  const double t20 = t15/(t4*prm.kd*t6*t16*t17) + 2.0*t18*p[1]*t19;
+  const double t21 = 1.0/prm.md;
+  const double t22 = t18*p[0];
+  const double t23 = t22*t19 - 2.0*p[1];
+  const double t24 = t5 + 1.0;
+  const double t25 = t18/(prm.lp*prm.mp*t9) + 2.0*t1;
+  const double t26 = t8*t8*t8*t8;
+  const double t27 = std::sin(q[0]);
   Energy out;
-  out.H_d = 0.5*t2*t2*prm.kp + 3.0*t3*prm.g*t4/(prm.kd*prm.lp*prm.mp) - 0.125*t19*p[0]/prm.md - 0.25*t21*p[1]/prm.md;
-  out.y_d[0] = -0.5*(t20 - 2.0*p[1]*prm.Jp*prm.lp*prm.mp*t7)/(prm.Jp*prm.lp*prm.md*prm.mp*t7);
-  out.grad_q_Hd[0] = 3.0*(t2*prm.kp*std::sqrt(t22) + 2.0*prm.Jp*prm.g*t0*t22/prm.kd)*prm.Jp/t1 - 0.125*((2.0*t23*p[1]/prm.Jp + 3.0*t14/(t3*prm.kd*t5*t15*t24))*t25 + (5.0*t12*t13*t24 - 9.0*(((t9 - prm.Jp)*prm.mp - 2.0*t10)*prm.mp - t11)*prm.Jp)*p[0]*t25/(t3*t5*t15*t16))*p[0]/prm.md - 0.25*t23*p[0]*p[1]*t25/(prm.Jp*prm.md);
-  out.grad_q_Hd[1] = t2*prm.kp;
-  out.Md_inv_p[0] = -0.25*t19/prm.md;
-  out.Md_inv_p[1] = -0.5*t21/prm.md;
+  out.H_d = 0.5*t3*t3*prm.kp + 3.0*t4*prm.g*t5/(prm.kd*prm.lp*prm.mp) - 0.125*t20*p[0]*t21 - 0.25*t23*p[1]*t21;
+  out.y_d[0] = -0.5*(t22 - 2.0*p[1]*prm.Jp*prm.lp*prm.mp*t8)/(prm.Jp*prm.lp*prm.md*prm.mp*t8);
+  out.grad_q_Hd[0] = 3.0*(t3*prm.kp*std::sqrt(t24) + 2.0*prm.Jp*prm.g*t0*t24/prm.kd)*prm.Jp*t2 - 0.125*((2.0*t25*p[1]/prm.Jp + 3.0*t15/(t4*prm.kd*t6*t16*t26))*t27 + (5.0*t13*t14*t26 - 9.0*(((t10 - prm.Jp)*prm.mp - 2.0*t11)*prm.mp - t12)*prm.Jp)*p[0]*t27/(t4*t6*t16*t17))*p[0]*t21 - 0.25*t25*p[0]*p[1]*t27/(prm.Jp*prm.md);
+  out.grad_q_Hd[1] = t3*prm.kp;
+  out.Md_inv_p[0] = -0.25*t20*t21;
+  out.Md_inv_p[1] = -0.5*t23*t21;
   return out;
 }
 

@@ -45,12 +45,15 @@ std::string fmt_point(const ZeroVerdict& v) {
 }
 
 /// One line for a zero-test verdict.
-void describe_zero(CheckResult& r, const ZeroVerdict& v, const std::string& what) {
+void describe_zero(CheckResult& r, const ZeroVerdict& v, const std::string& what, double tolerance) {
   r.method = describe(v);
   if (v.is_zero) {
     r.figure = v.method == ZeroMethod::Symbolic
                    ? what + " = 0"
-                   : fmt::format("{}: max relative residual {:.2g}", what, v.max_relative_residual);
+                   // The measured residual is rounding noise at 50 digits whose
+                   // last digits change with GiNaC's term order from run to run;
+                   // the bound it passed is what is certain (and reproducible).
+                   : fmt::format("{} < {:g} relative at every point", what, tolerance);
   } else {
     r.figure = fmt::format("{} != 0", what);
     r.details.push_back("simplified residual: " + str(v.simplified));
@@ -226,7 +229,8 @@ class Checker {
     for (unsigned row = 0; row < residual.rows(); ++row) {
       const ZeroVerdict v = tester_.test(residual(row, 0));
       CheckResult line;
-      describe_zero(line, v, residual.rows() > 1 ? fmt::format("row {}", row + 1) : "residual");
+      describe_zero(line, v, residual.rows() > 1 ? fmt::format("row {}", row + 1) : "residual",
+                    options_.zero.tolerance);
       if (row == 0 || !v.is_zero) {
         r.figure = line.figure;
         r.method = line.method;
@@ -250,7 +254,7 @@ class Checker {
       g.method = describe(v);
       if (!v.is_zero) {
         g.status = CheckStatus::Fail;
-        describe_zero(g, v, fmt::format("dV_d/d{} at q*", str(model_.q[i])));
+        describe_zero(g, v, fmt::format("dV_d/d{} at q*", str(model_.q[i])), options_.zero.tolerance);
         return;
       }
     }

@@ -160,10 +160,10 @@ void cart_pole_beta_hat_dot_paper(const double* q, const double* q_dot, const do
   const double t2 = prm->lp*prm->lp;
   const double t3 = prm->mp*prm->mp;
   const double t4 = (3.0*prm->Jp*t0 - t1*t1*t2*t3)*p[0] - 2.0*t1*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t5 = t1*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t5 = 1.0/(t1*prm->Jp*prm->lp*prm->md*prm->mp);
   beta_hat_dot[0] = 0.25*((((2.0*(((3.0*p[0]*t0 - t1*p[1]*prm->lp*prm->mp)*t1*prm->lp + 3.0*p[1]*prm->Jp)*prm->mp + 3.0*p[1]*prm->Jp*prm->mc)*t1*prm->lp - 9.0*(2.0*prm->mc + prm->mp)*p[0]*prm->Jp)*prm->mp - 9.0*p[0]*prm->Jp*prm->mc*prm->mc)*prm->Jp - t1*t1*t1*t1*p[0]*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t1*prm->kd - 12.0*p[0]*prm->Jp*prm->Jp*prm->Jp*prm->md)*prm->gamma[0]*q_dot[0]/(t1*t1*t1*prm->Jp*prm->Jp*prm->kd*t2*prm->md*t3);
-  beta_hat_dot[1] = 0.5*t4*prm->gamma[1]*q_dot[1]/t5;
-  beta_hat_dot[2] = 0.5*t4*prm->gamma[2]*q_ddot[1]/t5;
+  beta_hat_dot[1] = 0.5*t4*prm->gamma[1]*q_dot[1]*t5;
+  beta_hat_dot[2] = 0.5*t4*prm->gamma[2]*q_ddot[1]*t5;
 }
 
 /* Adaptive law "matched".
@@ -171,10 +171,10 @@ void cart_pole_beta_hat_dot_paper(const double* q, const double* q_dot, const do
 void cart_pole_beta_hat_dot_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const cart_pole_params* prm, double* beta_hat_dot) {
   const double t0 = cos(q[0]);
   const double t1 = (3.0*prm->Jp*(prm->mc + prm->mp) - t0*t0*prm->lp*prm->lp*prm->mp*prm->mp)*p[0] - 2.0*t0*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t2 = t0*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t2 = 1.0/(t0*prm->Jp*prm->lp*prm->md*prm->mp);
   beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = 0.5*t1*prm->gamma[1]*q_dot[1]/t2;
-  beta_hat_dot[2] = 0.5*t1*prm->gamma[2]*q_ddot[1]/t2;
+  beta_hat_dot[1] = 0.5*t1*prm->gamma[1]*q_dot[1]*t2;
+  beta_hat_dot[2] = 0.5*t1*prm->gamma[2]*q_ddot[1]*t2;
 }
 
 /* u* and the "paper" law, split affinely in the acceleration.
@@ -222,19 +222,19 @@ void cart_pole_adaptive_paper(const double* q, const double* q_dot, const double
   const double t39 = prm->lp*prm->lp*prm->lp*prm->lp;
   const double t40 = prm->mp*prm->mp*prm->mp*prm->mp;
   const double t41 = (3.0*prm->Jp*t8 - t36*t16*t14)*p[0] - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t42 = t4*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t42 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
   u0[0] = 0.25*((((((((((((((((((((((((((2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4 - 3.0*t2*prm->kd*prm->kp)*t4*prm->lp - 10.0*t5 - 5.0*t6)*prm->mp - 5.0*t7*prm->mc)*t4 + 5.0*prm->kd*prm->kp*t8*q[1])*prm->lp - 15.0*t2*t9*prm->Jp*prm->kd*prm->kp)*t4 - 4.0*beta_hat[1]*prm->Jp*prm->lp*q_dot[1])*prm->lp + 7.0*t7*prm->Jp)*prm->mp + ((14.0*q[1]*t3 - 15.0*t2*t4*t9*prm->lp)*prm->kd*prm->kp + 28.0*t5)*prm->Jp*prm->mc)*prm->mp + 7.0*t7*prm->Jp*t10)*t4 + (t12 - 7.0*t15*prm->kd)*prm->Jp*prm->kp*q[1] - 4.0*p[0]*p[1]*t16*t14*t17)*t4 + 2.0*(2.0*(2.0*beta_hat[1]*t8*q_dot[1] - t18)*prm->Jp + t19*prm->lp*prm->mp*t17)*prm->Jp + 4.0*t20*prm->lp*t8*prm->mp*t17)*prm->lp + 21.0*(t22*t4*t3 - t21 - prm->mp)*t2*t4*t23*prm->kd*prm->kp)*prm->lp - 3.0*((3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3 + 2.0*(3.0*t24 + t25)*prm->Jp*prm->g*t0)*t23)*prm->mp + 3.0*((((t12 + 7.0*t26)*t4 - t27)*t2*prm->lp - 3.0*prm->kd*t10*q[1]*t3)*prm->kp - 6.0*prm->Jp*prm->g*t10*t0*t1)*t23)*prm->md + 2.0*((((2.0*t28 - 5.0*t29)*t4*prm->lp - 4.0*t30)*prm->mp - 4.0*t31)*prm->Jp + t32*p[0]*prm->lp*prm->lp*prm->lp*t33)*prm->kv*t16*prm->mp)*t4 + (14.0*t15*p[0]*prm->kv*prm->lp + 3.0*((3.0*prm->mc*t8 + t14)*prm->kd - t34)*prm->kp*prm->md*q[1])*t23)*t4 - 2.0*((t15*t20*prm->lp*t17 + (2.0*(t22*beta_hat[1]*q_dot[1] - t18)*prm->Jp + 3.0*t19*prm->lp*t8*t17)*prm->Jp)*prm->md - 2.0*t22*p[1]*t23*prm->kv)*prm->Jp)*prm->mp - ((3.0*((t7*t4 - prm->kd*prm->kp*q[1])*t10 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3)*t4 + 4.0*(beta_hat[1]*prm->mc*q_dot[1] - t18)*prm->Jp)*prm->md - 4.0*p[1]*prm->Jp*prm->kv*prm->mc)*t23*prm->mc)*prm->lp - 3.0*(3.0*((t9*t14 + 3.0*(t4*t8*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t34)*t4 - t27)*t2*t35*prm->kp*prm->md)*prm->kd + 24.0*t4*(t36*t16*t14*t1 - prm->Jp*(t24 + t25))*t35*prm->g*prm->lp*t37*t0)*t4 + 6.0*((2.0*t13*p[1]*prm->lp*prm->md*t17 - 3.0*prm->Jp*prm->kv*t8)*prm->mc + (2.0*p[1]*prm->lp*prm->md*t17 - prm->Jp*prm->kv)*t14)*p[0]*t23*prm->kd)*prm->mp - 3.0*((3.0*(t26 + t34)*t4 - t27)*t2*t4*prm->kp*prm->md + 2.0*p[0]*prm->kv*t10)*t35*prm->kd*prm->mc)*t4 - 6.0*((((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t14)*prm->mc + t33)*p[0]*prm->kd - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp)*p[0]*t23*prm->md*t17)*prm->Jp + t9*pow(t4, 9)*pow(prm->lp, 7)*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*prm->md*q[1])*t4 - 12.0*t20*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t8*t37*t17)/(((((2.0*t36*t16*t8 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp - prm->Jp*t10)*prm->Jp - t38*t39*t40)*t32*t23*prm->kd*prm->lp*prm->md*prm->mp);
   U1[0] = 0.0;
   U1[1] = beta_hat[2];
   b0[0] = 0.25*((((2.0*(((3.0*t29 - t28)*t4*prm->lp + 3.0*t30)*prm->mp + 3.0*t31)*t4*prm->lp - 9.0*t22*p[0]*prm->Jp)*prm->mp - 9.0*p[0]*prm->Jp*t10)*prm->Jp - t38*p[0]*t39*t40)*t4*prm->kd - 12.0*p[0]*t35*prm->md)*prm->gamma[0]*q_dot[0]/(t32*t23*prm->kd*t16*prm->md*t14);
-  b0[1] = 0.5*t41*prm->gamma[1]*q_dot[1]/t42;
+  b0[1] = 0.5*t41*prm->gamma[1]*q_dot[1]*t42;
   b0[2] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
   B1[4] = 0.0;
   B1[2] = 0.0;
-  B1[5] = 0.5*t41*prm->gamma[2]/t42;
+  B1[5] = 0.5*t41*prm->gamma[2]*t42;
 }
 
 /* u* and the "matched" law, split affinely in the acceleration.
@@ -275,19 +275,19 @@ void cart_pole_adaptive_matched(const double* q, const double* q_dot, const doub
   const double t32 = t4*t4;
   const double t33 = prm->md*prm->md;
   const double t34 = (3.0*prm->Jp*t8 - t32*t16*t14)*p[0] - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t35 = t4*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t35 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
   u0[0] = 0.25*((((((((((((((((((((((((((2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4 - 3.0*t2*prm->kd*prm->kp)*t4*prm->lp - 10.0*t5 - 5.0*t6)*prm->mp - 5.0*t7*prm->mc)*t4 + 5.0*prm->kd*prm->kp*t8*q[1])*prm->lp - 15.0*t2*t9*prm->Jp*prm->kd*prm->kp)*t4 - 4.0*beta_hat[1]*prm->Jp*prm->lp*q_dot[1])*prm->lp + 7.0*t7*prm->Jp)*prm->mp + ((14.0*q[1]*t3 - 15.0*t2*t4*t9*prm->lp)*prm->kd*prm->kp + 28.0*t5)*prm->Jp*prm->mc)*prm->mp + 7.0*t7*prm->Jp*t10)*t4 + (t12 - 7.0*t15*prm->kd)*prm->Jp*prm->kp*q[1] - 4.0*p[0]*p[1]*t16*t14*t17)*t4 + 2.0*(2.0*(2.0*beta_hat[1]*t8*q_dot[1] - t18)*prm->Jp + t19*prm->lp*prm->mp*t17)*prm->Jp + 4.0*t20*prm->lp*t8*prm->mp*t17)*prm->lp + 21.0*(t22*t4*t3 - t21 - prm->mp)*t2*t4*t23*prm->kd*prm->kp)*prm->lp - 3.0*((3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3 + 2.0*(3.0*t24 + t25)*prm->Jp*prm->g*t0)*t23)*prm->mp + 3.0*((((t12 + 7.0*t26)*t4 - t27)*t2*prm->lp - 3.0*prm->kd*t10*q[1]*t3)*prm->kp - 6.0*prm->Jp*prm->g*t10*t0*t1)*t23)*prm->md + 2.0*((((2.0*t4*p[1]*prm->lp*prm->mp - 5.0*p[0]*t8)*t4*prm->lp - 4.0*p[1]*prm->Jp)*prm->mp - 4.0*p[1]*prm->Jp*prm->mc)*prm->Jp + t28*p[0]*prm->lp*prm->lp*prm->lp*t29)*prm->kv*t16*prm->mp)*t4 + (14.0*t15*p[0]*prm->kv*prm->lp + 3.0*((3.0*prm->mc*t8 + t14)*prm->kd - t30)*prm->kp*prm->md*q[1])*t23)*t4 - 2.0*((t15*t20*prm->lp*t17 + (2.0*(t22*beta_hat[1]*q_dot[1] - t18)*prm->Jp + 3.0*t19*prm->lp*t8*t17)*prm->Jp)*prm->md - 2.0*t22*p[1]*t23*prm->kv)*prm->Jp)*prm->mp - ((3.0*((t7*t4 - prm->kd*prm->kp*q[1])*t10 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3)*t4 + 4.0*(beta_hat[1]*prm->mc*q_dot[1] - t18)*prm->Jp)*prm->md - 4.0*p[1]*prm->Jp*prm->kv*prm->mc)*t23*prm->mc)*prm->lp - 3.0*(3.0*((t9*t14 + 3.0*(t4*t8*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t30)*t4 - t27)*t2*t31*prm->kp*prm->md)*prm->kd + 24.0*t4*(t32*t16*t14*t1 - prm->Jp*(t24 + t25))*t31*prm->g*prm->lp*t33*t0)*t4 + 6.0*((2.0*t13*p[1]*prm->lp*prm->md*t17 - 3.0*prm->Jp*prm->kv*t8)*prm->mc + (2.0*p[1]*prm->lp*prm->md*t17 - prm->Jp*prm->kv)*t14)*p[0]*t23*prm->kd)*prm->mp - 3.0*((3.0*(t26 + t30)*t4 - t27)*t2*t4*prm->kp*prm->md + 2.0*p[0]*prm->kv*t10)*t31*prm->kd*prm->mc)*t4 - 6.0*((((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t14)*prm->mc + t29)*p[0]*prm->kd - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp)*p[0]*t23*prm->md*t17)*prm->Jp + t9*pow(t4, 9)*pow(prm->lp, 7)*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*prm->md*q[1])*t4 - 12.0*t20*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t8*t33*t17)/(((((2.0*t32*t16*t8 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp - prm->Jp*t10)*prm->Jp - t4*t4*t4*t4*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t28*t23*prm->kd*prm->lp*prm->md*prm->mp);
   U1[0] = 0.0;
   U1[1] = beta_hat[2];
   b0[0] = 0.0;
-  b0[1] = 0.5*t34*prm->gamma[1]*q_dot[1]/t35;
+  b0[1] = 0.5*t34*prm->gamma[1]*q_dot[1]*t35;
   b0[2] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
   B1[4] = 0.0;
   B1[2] = 0.0;
-  B1[5] = 0.5*t34*prm->gamma[2]/t35;
+  B1[5] = 0.5*t34*prm->gamma[2]*t35;
 }
 
 /* Desired energy and its derivatives.
@@ -295,35 +295,37 @@ void cart_pole_adaptive_matched(const double* q, const double* q_dot, const doub
 void cart_pole_energy(const double* q, const double* p, const cart_pole_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p) {
   const double t0 = tan(q[0]);
   const double t1 = prm->lp*prm->mp;
-  const double t2 = 3.0*asinh(t0)*prm->Jp/t1 + q[1];
-  const double t3 = prm->Jp*prm->Jp;
-  const double t4 = t0*t0;
-  const double t5 = cos(q[0]);
-  const double t6 = t5*t5;
-  const double t7 = prm->lp*prm->lp;
-  const double t8 = prm->mc + prm->mp;
-  const double t9 = 2.0*t6*t7*t8;
-  const double t10 = prm->Jp*prm->mc;
-  const double t11 = prm->Jp*prm->mc*prm->mc;
-  const double t12 = t5*t5*t5*t5;
-  const double t13 = t12*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp;
-  const double t14 = ((3.0*(((t9 - 3.0*prm->Jp)*prm->mp - 6.0*t10)*prm->mp - 3.0*t11)*prm->Jp - t13)*t5*prm->kd - 12.0*prm->Jp*prm->Jp*prm->Jp*prm->md)*p[0];
-  const double t15 = t5*t5*t5;
-  const double t16 = prm->mp*prm->mp;
-  const double t17 = 3.0*prm->Jp*t8 - t6*t7*t16;
-  const double t18 = t5*prm->Jp*prm->lp*prm->mp;
-  const double t19 = t14/(t15*t3*prm->kd*t7*t16) + 2.0*t17*p[1]/t18;
-  const double t20 = t17*p[0];
-  const double t21 = t20/t18 - 2.0*p[1];
-  const double t22 = t4 + 1.0;
-  const double t23 = t17/(t6*prm->lp*prm->mp) + 2.0*t1;
-  const double t24 = sin(q[0]);
-  *H_d = 0.5*t2*t2*prm->kp + 3.0*t3*prm->g*t4/(prm->kd*prm->lp*prm->mp) - 0.125*t19*p[0]/prm->md - 0.25*t21*p[1]/prm->md;
-  y_d[0] = -0.5*(t20 - 2.0*t5*p[1]*prm->Jp*prm->lp*prm->mp)/(t5*prm->Jp*prm->lp*prm->md*prm->mp);
-  grad_q_Hd[0] = 3.0*(t2*prm->kp*sqrt(t22) + 2.0*prm->Jp*prm->g*t0*t22/prm->kd)*prm->Jp/t1 - 0.125*((2.0*t23*p[1]/prm->Jp + 3.0*t14/(t12*t3*prm->kd*t7*t16))*t24 + (5.0*t13 - 9.0*(((t9 - prm->Jp)*prm->mp - 2.0*t10)*prm->mp - t11)*prm->Jp)*p[0]*t24/(t15*t3*t7*t16))*p[0]/prm->md - 0.25*t23*p[0]*p[1]*t24/(prm->Jp*prm->md);
-  grad_q_Hd[1] = t2*prm->kp;
-  Md_inv_p[0] = -0.25*t19/prm->md;
-  Md_inv_p[1] = -0.5*t21/prm->md;
+  const double t2 = 1.0/t1;
+  const double t3 = 3.0*asinh(t0)*prm->Jp*t2 + q[1];
+  const double t4 = prm->Jp*prm->Jp;
+  const double t5 = t0*t0;
+  const double t6 = cos(q[0]);
+  const double t7 = t6*t6;
+  const double t8 = prm->lp*prm->lp;
+  const double t9 = prm->mc + prm->mp;
+  const double t10 = 2.0*t7*t8*t9;
+  const double t11 = prm->Jp*prm->mc;
+  const double t12 = prm->Jp*prm->mc*prm->mc;
+  const double t13 = t6*t6*t6*t6;
+  const double t14 = t13*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t15 = ((3.0*(((t10 - 3.0*prm->Jp)*prm->mp - 6.0*t11)*prm->mp - 3.0*t12)*prm->Jp - t14)*t6*prm->kd - 12.0*prm->Jp*prm->Jp*prm->Jp*prm->md)*p[0];
+  const double t16 = t6*t6*t6;
+  const double t17 = prm->mp*prm->mp;
+  const double t18 = 3.0*prm->Jp*t9 - t7*t8*t17;
+  const double t19 = 1.0/(t6*prm->Jp*prm->lp*prm->mp);
+  const double t20 = t15/(t16*t4*prm->kd*t8*t17) + 2.0*t18*p[1]*t19;
+  const double t21 = 1.0/prm->md;
+  const double t22 = t18*p[0];
+  const double t23 = t22*t19 - 2.0*p[1];
+  const double t24 = t5 + 1.0;
+  const double t25 = t18/(t7*prm->lp*prm->mp) + 2.0*t1;
+  const double t26 = sin(q[0]);
+  *H_d = 0.5*t3*t3*prm->kp + 3.0*t4*prm->g*t5/(prm->kd*prm->lp*prm->mp) - 0.125*t20*p[0]*t21 - 0.25*t23*p[1]*t21;
+  y_d[0] = -0.5*(t22 - 2.0*t6*p[1]*prm->Jp*prm->lp*prm->mp)/(t6*prm->Jp*prm->lp*prm->md*prm->mp);
+  grad_q_Hd[0] = 3.0*(t3*prm->kp*sqrt(t24) + 2.0*prm->Jp*prm->g*t0*t24/prm->kd)*prm->Jp*t2 - 0.125*((2.0*t25*p[1]/prm->Jp + 3.0*t15/(t13*t4*prm->kd*t8*t17))*t26 + (5.0*t14 - 9.0*(((t10 - prm->Jp)*prm->mp - 2.0*t11)*prm->mp - t12)*prm->Jp)*p[0]*t26/(t16*t4*t8*t17))*p[0]*t21 - 0.25*t25*p[0]*p[1]*t26/(prm->Jp*prm->md);
+  grad_q_Hd[1] = t3*prm->kp;
+  Md_inv_p[0] = -0.25*t20*t21;
+  Md_inv_p[1] = -0.5*t23*t21;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
