@@ -8,3 +8,4 @@ cd "$(dirname "$0")/.."
 ./scripts/build.sh
 ./build/idapbc check systems/ball_and_beam.toml
 ./build/idapbc simulate systems/ball_and_beam.toml --scenario case1 "$@"
+echo "paper-case: results in results/ball_and_beam/case1/ (adaptive.csv, standard.csv, summary.json, *.png)"
