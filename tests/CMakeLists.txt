@@ -70,6 +70,12 @@ foreach(spec IN LISTS shipped_specs)
   if(IS_DIRECTORY ${dir})
     add_test(NAME golden_${system}_cpp COMMAND $<TARGET_FILE:idapbc> diff ${spec} ${dir})
     add_test(NAME golden_${system}_c COMMAND $<TARGET_FILE:idapbc> diff ${spec} ${dir}/c --target c)
+    # Two runs in separate processes write the same bytes (tests/golden_repeatable.cmake).
+    add_test(NAME golden_${system}_repeatable
+             COMMAND ${CMAKE_COMMAND} -DIDAPBC_EXECUTABLE=$<TARGET_FILE:idapbc>
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=${system}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/golden_${system}_repeatable
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_repeatable.cmake)
   endif()
 endforeach()
 # Command-line behaviour checked by CMake scripts (tests/<name>.cmake), each in

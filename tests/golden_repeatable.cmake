@@ -1,0 +1,50 @@
+# Determinism: `idapbc generate` run RUNS times (separate processes) on the
+# shipped spec systems/<SYSTEM>.toml writes byte-identical files, C++ and C
+# (TARGETS, default "cpp c"). The golden tests compare one run with the committed
+# files; this catches output that changes from run to run (such as the
+# rounding noise of a numeric certificate) even before it is committed.
+#   cmake -DIDAPBC_EXECUTABLE=... -DSOURCE_DIR=<repo> -DSYSTEM=<s> -DWORK_DIR=<scratch>
+#         [-DRUNS=2] [-DTARGETS=cpp;c] -P golden_repeatable.cmake
+foreach(var IDAPBC_EXECUTABLE SOURCE_DIR SYSTEM WORK_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "golden_repeatable.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+if(NOT RUNS)
+  set(RUNS 2)
+endif()
+if(NOT TARGETS)
+  set(TARGETS cpp c)
+endif()
+file(REMOVE_RECURSE ${WORK_DIR})
+set(spec ${SOURCE_DIR}/systems/${SYSTEM}.toml)
+set(system ${SYSTEM})
+foreach(target IN LISTS TARGETS)
+  set(first "")
+  foreach(run RANGE 1 ${RUNS})
+    set(dir ${WORK_DIR}/${system}_${target}_${run})
+    execute_process(COMMAND ${IDAPBC_EXECUTABLE} generate ${spec} -o ${dir} --target ${target}
+                    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "idapbc generate ${spec} --target ${target}: exit ${rc}\n${err}")
+    endif()
+    file(GLOB files RELATIVE ${dir} ${dir}/*)
+    if(run EQUAL 1)
+      set(first ${dir})
+      set(first_files "${files}")
+      continue()
+    endif()
+    if(NOT files STREQUAL first_files)
+      message(FATAL_ERROR "${system} (${target}): run ${run} wrote ${files}, run 1 ${first_files}")
+    endif()
+    foreach(file IN LISTS files)
+      file(SHA256 ${first}/${file} a)
+      file(SHA256 ${dir}/${file} b)
+      if(NOT a STREQUAL b)
+        message(FATAL_ERROR "${system} (${target}): ${file} differs between run 1 and run ${run}; "
+                            "compare ${first}/${file} and ${dir}/${file}")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+file(REMOVE_RECURSE ${WORK_DIR})
