@@ -135,7 +135,7 @@ TEST_CASE("the reference spec loads with the right sizes and values") {
   CHECK(s.coordinates[0].name == "q1");
   CHECK(s.coordinates[0].label == "ball position");
   CHECK(s.coordinates[1].unit == "rad");
-  CHECK(s.coordinates[0].lo == -20);
+  CHECK(s.coordinates[0].lo == -200);
   CHECK(s.coordinates[1].hi == Approx(M_PI));
   CHECK(s.coordinates[1].q_ddot.get_name() == "q2_ddot");
   CHECK(s.momentum_names == std::vector<std::string>{"p1", "p2"});
@@ -417,7 +417,7 @@ TEST_CASE("G must have full column rank") {
                                     R"~(G = [["0"], ["sin(q2)^2 + cos(q2)^2 - 1"]])~"));
   CHECK(f.headline ==
         "t.toml:27:5: error: G must have full column rank 1 (m), but its numeric rank is 0 at "
-        "q1 = -1.64953, q2 = -0.509197 (nominal parameters)");
+        "q1 = 1.26501, q2 = 0.203426 (nominal parameters)");  // the first probe point
 }
 
 TEST_CASE("Phi must be affine in the accelerations") {

@@ -262,7 +262,7 @@ TEST_CASE("simplify_radicals preserves values", "[zero][symbolic][random]") {
 // ---------------------------------------------------------------- numeric
 
 TEST_CASE("known zeros are decided by the certificate", "[zero][numeric]") {
-  require_numeric_zero(pow(sin(q2), 2) + pow(cos(q2), 2) - 1);
+  require_numeric_zero(sin(2 * q2) - 2 * sin(q2) * cos(q2));
   require_numeric_zero(asinh(x) - log(x + half(1 + x * x)));
   require_numeric_zero(atanh(x) - log((1 + x) / (1 - x)) / 2);
   require_numeric_zero(sinh(2 * x) - 2 * sinh(x) * cosh(x));
@@ -270,7 +270,7 @@ TEST_CASE("known zeros are decided by the certificate", "[zero][numeric]") {
 
 TEST_CASE("points where the residual is complex are redrawn", "[zero][numeric]") {
   // Real for q1 > 0 only; zero there.
-  require_numeric_zero(half(q1) * (pow(sin(q2), 2) + pow(cos(q2), 2) - 1));
+  require_numeric_zero(half(q1) * (sin(2 * q2) - 2 * sin(q2) * cos(q2)));
 }
 
 TEST_CASE("known nonzeros are rejected with a counterexample", "[zero][numeric]") {
@@ -323,7 +323,7 @@ TEST_CASE("a residual complex everywhere is not decided, and not zero", "[zero][
 TEST_CASE("the certificate restores GiNaC::Digits", "[zero][numeric]") {
   const long saved = Digits;
   Digits = 23;
-  const ZeroVerdict zero = tester().test(pow(sin(q2), 2) + pow(cos(q2), 2) - 1);
+  const ZeroVerdict zero = tester().test(sin(2 * q2) - 2 * sin(q2) * cos(q2));
   const ZeroVerdict nonzero = tester().test(q1);
   const long after = Digits;
   Digits = saved;
@@ -333,7 +333,7 @@ TEST_CASE("the certificate restores GiNaC::Digits", "[zero][numeric]") {
 }
 
 TEST_CASE("tolerance and point count are honoured", "[zero][numeric]") {
-  const ex tiny = pow(sin(q2), 2) + pow(cos(q2), 2) - 1 + pow(numeric(10), -45);
+  const ex tiny = sin(2 * q2) - 2 * sin(q2) * cos(q2) + pow(numeric(10), -45);
   SECTION("below the default tolerance counts as zero") {
     const ZeroVerdict v = tester().test(tiny);
     REQUIRE(v.is_zero);
@@ -352,7 +352,7 @@ TEST_CASE("tolerance and point count are honoured", "[zero][numeric]") {
   SECTION("the number of points") {
     idapbc::ZeroOptions options;
     options.points = 7;
-    const ZeroVerdict v = tester(options).test(pow(sin(q2), 2) + pow(cos(q2), 2) - 1);
+    const ZeroVerdict v = tester(options).test(sin(2 * q2) - 2 * sin(q2) * cos(q2));
     REQUIRE(v.is_zero);
     REQUIRE(v.points == 7);
     REQUIRE(idapbc::describe(v) == "numeric certificate (7 points, 50 digits)");
@@ -388,7 +388,7 @@ TEST_CASE("the same seed gives the same points and verdicts", "[zero][determinis
     }
   }
   SECTION("verdicts") {
-    const ex zero = pow(sin(q2), 2) + pow(cos(q2), 2) - 1;
+    const ex zero = sin(2 * q2) - 2 * sin(q2) * cos(q2);
     const ex nonzero = half(pow(q1, 2)) - q1 + q2 / 1000;
     for (const ex& residual : {zero, nonzero}) {
       const ZeroVerdict a = tester().test(residual), b = tester().test(residual);
@@ -693,4 +693,23 @@ TEST_CASE("missing boxes are named in alphabetical order, on every run", "[zero]
   const realsymbol zz("zz"), mm("mm"), aa("aa");
   const ZeroTester zero({{q1, -1, 1}});
   REQUIRE_THROWS_WITH(zero.test(zz * q1 + mm + aa * aa), "zero test: no sample box for aa, mm, zz");
+}
+
+TEST_CASE("sin^2 + cos^2 = 1 is used symbolically", "[zero][symbolic][trig]") {
+  const ZeroTester t = tester();
+  const ex s = sin(q2), c = cos(q2);
+  for (const ex& zero : {pow(s, 2) + pow(c, 2) - 1, pow(s, 4) - pow(c, 4) - pow(s, 2) + pow(c, 2),
+                         (s * s + c * c) / (1 + q1 * q1) - 1 / (1 + q1 * q1),
+                         pow(s, 3) * c + s * pow(c, 3) - s * c,
+                         // G = (-sin, cos)^T: G^T G = 1 must reach the projector.
+                         (pow(s, 2) + pow(c, 2)) * p1 / (c * c * (s * s + c * c)) - p1 / (c * c)}) {
+    INFO(zero);
+    const ZeroVerdict v = t.test(zero);
+    CHECK(v.is_zero);
+    CHECK(v.method == ZeroMethod::Symbolic);
+  }
+  // Not an identity: the rewriting must not manufacture zeros.
+  const ZeroVerdict wrong = t.test(pow(s, 2) - pow(c, 2));
+  CHECK_FALSE(wrong.is_zero);
+  CHECK_FALSE(t.test(pow(s, 3) + pow(c, 3) - 1).is_zero);
 }

@@ -1,5 +1,7 @@
 #include "model/calculus.hpp"
 
+#include "zero/pythagorean.hpp"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -71,8 +73,10 @@ Symbols entries(const matrix& c) {
 matrix symbolic_inverse(const matrix& a) {
   if (a.rows() == 0) return a;
   // GiNaC's inverse() keeps the symbolic structure; normal() tames the
-  // denominators so that later derivatives stay small.
-  return map_entries(a.inverse(), [](const ex& e) { return GiNaC::normal(e); });
+  // denominators so that later derivatives stay small. Folding sin^2 first
+  // turns determinants such as sin^2 + cos^2 into 1 before they spread.
+  const matrix folded = map_entries(a, [](const ex& e) { return GiNaC::normal(fold_sin_squares(e)); });
+  return map_entries(folded.inverse(), [](const ex& e) { return GiNaC::normal(fold_sin_squares(e)); });
 }
 
 double to_double(const ex& e, const GiNaC::exmap& values) {

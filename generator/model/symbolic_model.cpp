@@ -1,5 +1,7 @@
 #include "model/symbolic_model.hpp"
 
+#include "zero/pythagorean.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -40,7 +42,7 @@ matrix left_annihilator(const matrix& G, const GiNaC::exmap& sample_point) {
   const matrix CBinv = C.mul(symbolic_inverse(B));
   matrix G_perp(n - m, n);
   for (unsigned i = 0; i < n - m; ++i) {
-    for (unsigned j = 0; j < m; ++j) G_perp(i, pivot[j]) = GiNaC::normal(-CBinv(i, j));
+    for (unsigned j = 0; j < m; ++j) G_perp(i, pivot[j]) = GiNaC::normal(fold_sin_squares(-CBinv(i, j)));
     G_perp(i, rest[i]) = 1;
   }
   return G_perp;

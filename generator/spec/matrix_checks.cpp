@@ -1,5 +1,8 @@
 #include "spec/matrix_checks.hpp"
 
+#include <Eigen/SVD>
+#include <algorithm>
+
 #include <Eigen/LU>
 #include <fmt/format.h>
 
@@ -65,13 +68,18 @@ void check_full_column_rank(const Spec& spec, const ParsedMatrix& G, const Numer
                               entry(i, j), probe.describe(point)));
         values(i, j) = v->real();
       }
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(values);
-    lu.setThreshold(1e-10);
-    if (lu.rank() < values.cols())
+    // Singular values against a floor that is absolute below 1: an entry
+    // that is zero up to rounding (sin^2 + cos^2 - 1 evaluates to 0 or to
+    // 1e-17 depending on GiNaC's term order) must count as zero, which a
+    // threshold relative to the largest pivot does not do.
+    const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(values).singularValues();
+    const double floor = 1e-10 * std::max(1.0, sigma.size() ? sigma[0] : 0.0);
+    const auto rank = static_cast<Eigen::Index>((sigma.array() > floor).count());
+    if (rank < values.cols())
       spec.fail(G.matrix.loc,
                 fmt::format("G must have full column rank {} (m), but its numeric rank is {} at "
                             "{} (nominal parameters)",
-                            values.cols(), lu.rank(), probe.describe(point)));
+                            values.cols(), rank, probe.describe(point)));
   }
 }
 

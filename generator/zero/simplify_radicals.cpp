@@ -3,16 +3,19 @@
 #include <stdexcept>
 
 #include "zero/function_atoms.hpp"
+#include "zero/pythagorean.hpp"
 #include "zero/radical_split.hpp"
 #include "zero/radical_symbols.hpp"
 
 namespace idapbc {
 
-GiNaC::ex simplify_radicals(const GiNaC::ex& e) {
+namespace {
+
+GiNaC::ex simplify_once(const GiNaC::ex& e) {
   using GiNaC::ex;
   try {
     FunctionAtoms atoms(simplify_radicals);
-    const ex split = split_radical_bases(atoms.atomize(e));
+    const ex split = split_radical_bases(atoms.atomize(fold_sin_squares(e)));
     const RadicalSymbols radicals(split);
     const ex fraction = GiNaC::normal(radicals.substitute(split)).numer_denom();
     const ex numerator = radicals.reduce(fraction.op(0));
@@ -23,6 +26,20 @@ GiNaC::ex simplify_radicals(const GiNaC::ex& e) {
   } catch (const std::exception&) {
     return e;  // keep the input; the numeric certificate will decide
   }
+}
+
+}  // namespace
+
+GiNaC::ex simplify_radicals(const GiNaC::ex& e) {
+  // normal() multiplies sines together again after fold_sin_squares, so a
+  // result with sines gets another pass (rarely more than one is needed).
+  GiNaC::ex result = simplify_once(e);
+  for (int pass = 0; pass < 3 && !result.is_zero() && result.has(GiNaC::sin(GiNaC::wild())); ++pass) {
+    const GiNaC::ex again = simplify_once(result);
+    if (again.is_equal(result)) break;
+    result = again;
+  }
+  return result;
 }
 
 }  // namespace idapbc

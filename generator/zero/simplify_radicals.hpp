@@ -6,7 +6,8 @@
 namespace idapbc {
 
 /// Simplifies radicals and rational functions using the signs the symbols
-/// declare. Steps: function calls become atoms (their arguments simplified
+/// declare. Steps: even powers of sines become cosines (fold_sin_squares);
+/// function calls become atoms (their arguments simplified
 /// the same way); radicals are split over provably positive factors of
 /// their bases (split_radical_bases); each radical base b becomes a symbol
 /// s_b = b^(1/D) (RadicalSymbols); normal() brings the rational function to
