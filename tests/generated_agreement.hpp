@@ -5,7 +5,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <functional>
 #include <map>
 #include <random>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "codegen/function_table.hpp"
+#include "model/calculus.hpp"
 #include "zero/magnitude.hpp"
 
 namespace agreement {
@@ -99,6 +100,42 @@ inline void require_agreement(const std::vector<idapbc::FunctionSpec>& table,
           }
       REQUIRE(at == got.size());
     }
+  }
+}
+
+/// The nominal plant (beta = 0) driven by the standard controller u_es + u_di
+/// follows the target port-Hamiltonian dynamics of DESIGN.md,
+///   p_dot = -M_d M^-1 grad_q H_d + (J2 - G Kv G^T) M_d^-1 p,
+/// with M_d, J2 and Kv evaluated by GiNaC; q_dot = M^-1 M_d (M_d^-1 p); and
+/// d/dt H_d = -y_d^T Kv y_d. Checked at `points` seeded points. The
+/// arguments are the generated functions of one system namespace.
+template <class VecN, class VecK, class VecM, class Params, class Dynamics, class Energy>
+void require_target_dynamics(const idapbc::SymbolicModel& s, const Params& prm,
+                             Dynamics (*dynamics)(const VecN&, const VecN&, const VecK&, const Params&),
+                             VecN (*momentum_rate)(const VecN&, const VecN&, const VecN&, const Params&),
+                             VecM (*u_standard)(const VecN&, const VecN&, const Params&),
+                             Energy (*energy)(const VecN&, const VecN&, const Params&),
+                             int points = 100) {
+  std::mt19937_64 rng(7);
+  const VecK no_beta = VecK::Zero();
+  for (int n = 0; n < points; ++n) {
+    const Point x = random_point(s, rng);
+    const VecN q = vec<VecN>(x.q), p = vec<VecN>(x.p);
+    const VecN q_dot = dynamics(q, VecN::Zero(), no_beta, prm).mass.lu().solve(p);
+    const Dynamics d = dynamics(q, q_dot, no_beta, prm);
+    const VecN q_ddot = d.mass.lu().solve(d.G * u_standard(q, p, prm) + d.force);
+    const VecN p_dot = momentum_rate(q, q_dot, q_ddot, prm);
+    const Energy e = energy(q, p, prm);
+    const Eigen::MatrixXd Md = idapbc::to_eigen(s.M_d, x.values);
+    const Eigen::MatrixXd J2 = idapbc::to_eigen(s.J2, x.values);
+    const Eigen::MatrixXd Kv = idapbc::to_eigen(s.Kv, x.values);
+    const Eigen::VectorXd target =
+        -Md * d.mass.lu().solve(e.grad_q_Hd) + (J2 - d.G * Kv * d.G.transpose()) * e.Md_inv_p;
+    INFO("q = " << q.transpose() << ", p = " << p.transpose());
+    CHECK((p_dot - target).norm() <= 1e-9 * (1 + target.norm()));
+    CHECK((q_dot - d.mass.lu().solve(Md * e.Md_inv_p)).norm() <= 1e-12 * (1 + q_dot.norm()));
+    const double dHd = e.grad_q_Hd.dot(q_dot) + e.Md_inv_p.dot(p_dot);
+    CHECK(dHd == Approx(-e.y_d.dot(Kv * e.y_d)).epsilon(1e-9).margin(1e-12));
   }
 }
 

@@ -38,31 +38,8 @@ TEST_CASE("ball and beam C99 target agrees with GiNaC at 100 points", "[generate
 
 TEST_CASE("nominal closed loop equals the target port-Hamiltonian dynamics", "[generated][physics]") {
   const Verification& v = verified();
-  const SymbolicModel& s = v.model;
-  std::mt19937_64 rng(7);
-  const bb::Params prm;
-  const bb::VecK no_beta = bb::VecK::Zero();
-  for (int n = 0; n < 100; ++n) {
-    const agreement::Point x = agreement::random_point(s, rng);
-    const bb::VecN q = agreement::vec<bb::VecN>(x.q), p = agreement::vec<bb::VecN>(x.p);
-    // The nominal plant driven by u = u_es + u_di.
-    const bb::plant::Dynamics nominal = bb::plant::dynamics(q, bb::VecN::Zero(), no_beta, prm);
-    const bb::VecN q_dot = nominal.mass.lu().solve(p);
-    const bb::plant::Dynamics d = bb::plant::dynamics(q, q_dot, no_beta, prm);
-    const bb::VecN q_ddot = d.mass.lu().solve(d.G * bb::u_standard(q, p, prm) + d.force);
-    const bb::VecN p_dot = bb::plant::momentum_rate(q, q_dot, q_ddot, prm);
-    // Target: p_dot = -M_d M^-1 grad_q H_d + (J2 - G Kv G^T) M_d^-1 p, with M_d
-    // and J2 evaluated by GiNaC.
-    const bb::Energy e = bb::energy(q, p, prm);
-    const Eigen::MatrixXd Md = to_eigen(s.M_d, x.values);
-    const Eigen::MatrixXd J2 = to_eigen(s.J2, x.values);
-    const Eigen::MatrixXd Kv = to_eigen(s.Kv, x.values);
-    const Eigen::VectorXd target =
-        -Md * d.mass.lu().solve(e.grad_q_Hd) + (J2 - d.G * Kv * d.G.transpose()) * e.Md_inv_p;
-    INFO("q = " << q.transpose() << ", p = " << p.transpose());
-    CHECK((p_dot - target).norm() <= 1e-9 * (1 + target.norm()));
-    CHECK((q_dot - d.mass.lu().solve(Md * e.Md_inv_p)).norm() <= 1e-12 * (1 + q_dot.norm()));
-  }
+  agreement::require_target_dynamics(v.model, bb::Params{}, &bb::plant::dynamics,
+                                     &bb::plant::momentum_rate, &bb::u_standard, &bb::energy);
 }
 
 TEST_CASE("the affine split reproduces u* and beta_hat_dot for random q_ddot",

@@ -200,30 +200,8 @@ TEST_CASE("cart-pole J2 is not zero: dropping it breaks the controller", "[gener
 
 TEST_CASE("cart-pole: nominal closed loop equals the target dynamics", "[generated][physics]") {
   const Verification& v = verified();
-  const SymbolicModel& s = v.model;
-  std::mt19937_64 rng(7);
-  const cp::Params prm;
-  const cp::VecK no_beta = cp::VecK::Zero();
-  for (int n = 0; n < 100; ++n) {
-    const agreement::Point x = agreement::random_point(s, rng);
-    const cp::VecN q = agreement::vec<cp::VecN>(x.q), p = agreement::vec<cp::VecN>(x.p);
-    const cp::plant::Dynamics nominal = cp::plant::dynamics(q, cp::VecN::Zero(), no_beta, prm);
-    const cp::VecN q_dot = nominal.mass.lu().solve(p);
-    const cp::plant::Dynamics d = cp::plant::dynamics(q, q_dot, no_beta, prm);
-    const cp::VecN q_ddot = d.mass.lu().solve(d.G * cp::u_standard(q, p, prm) + d.force);
-    const cp::VecN p_dot = cp::plant::momentum_rate(q, q_dot, q_ddot, prm);
-    // Target: p_dot = -M_d M^-1 grad_q H_d + (J2 - G Kv G^T) M_d^-1 p.
-    const cp::Energy e = cp::energy(q, p, prm);
-    const Eigen::MatrixXd Md = to_eigen(s.M_d, x.values);
-    const Eigen::MatrixXd J2 = to_eigen(s.J2, x.values);
-    const Eigen::MatrixXd Kv = to_eigen(s.Kv, x.values);
-    const Eigen::VectorXd target =
-        -Md * d.mass.lu().solve(e.grad_q_Hd) + (J2 - d.G * Kv * d.G.transpose()) * e.Md_inv_p;
-    INFO("q = " << q.transpose() << ", p = " << p.transpose());
-    CHECK((p_dot - target).norm() <= 1e-9 * (1 + target.norm()));
-    const double dHd = e.grad_q_Hd.dot(q_dot) + e.Md_inv_p.dot(p_dot);
-    CHECK(dHd == Approx(-prm.kv * e.y_d[0] * e.y_d[0]).epsilon(1e-8).margin(1e-10));
-  }
+  agreement::require_target_dynamics(v.model, cp::Params{}, &cp::plant::dynamics,
+                                     &cp::plant::momentum_rate, &cp::u_standard, &cp::energy);
 }
 
 TEST_CASE("cart-pole: H_d has its strict minimum at q* on the domain", "[generated][physics]") {

@@ -108,32 +108,10 @@ TEST_CASE("u_es and u_di equal the paper's controller, written by hand", "[gener
 TEST_CASE("inertia wheel pendulum: nominal closed loop equals the target dynamics",
           "[generated][physics]") {
   const Verification& v = verified();
-  const SymbolicModel& s = v.model;
-  std::mt19937_64 rng(7);
-  const iwp::Params prm;
-  const iwp::VecK no_beta = iwp::VecK::Zero();
-  for (int n = 0; n < 100; ++n) {
-    const agreement::Point x = agreement::random_point(s, rng);
-    const iwp::VecN q = agreement::vec<iwp::VecN>(x.q), p = agreement::vec<iwp::VecN>(x.p);
-    const iwp::plant::Dynamics nominal = iwp::plant::dynamics(q, iwp::VecN::Zero(), no_beta, prm);
-    const iwp::VecN q_dot = nominal.mass.lu().solve(p);
-    const iwp::plant::Dynamics d = iwp::plant::dynamics(q, q_dot, no_beta, prm);
-    const iwp::VecN q_ddot = d.mass.lu().solve(d.G * iwp::u_standard(q, p, prm) + d.force);
-    const iwp::VecN p_dot = iwp::plant::momentum_rate(q, q_dot, q_ddot, prm);
-    // Target: p_dot = -M_d M^-1 grad_q H_d + (J2 - G Kv G^T) M_d^-1 p.
-    const iwp::Energy e = iwp::energy(q, p, prm);
-    const Eigen::MatrixXd Md = to_eigen(s.M_d, x.values);
-    const Eigen::MatrixXd J2 = to_eigen(s.J2, x.values);
-    const Eigen::MatrixXd Kv = to_eigen(s.Kv, x.values);
-    CHECK(J2.norm() == 0);  // constant M and M_d: the kinetic PDE needs no J2
-    const Eigen::VectorXd target =
-        -Md * d.mass.lu().solve(e.grad_q_Hd) + (J2 - d.G * Kv * d.G.transpose()) * e.Md_inv_p;
-    INFO("q = " << q.transpose() << ", p = " << p.transpose());
-    CHECK((p_dot - target).norm() <= 1e-9 * (1 + target.norm()));
-    // Along the nominal loop, d/dt H_d = -kv y_d^2 (the passivity the design buys).
-    const double dHd = e.grad_q_Hd.dot(q_dot) + e.Md_inv_p.dot(p_dot);
-    CHECK(dHd == Approx(-prm.kv * e.y_d[0] * e.y_d[0]).epsilon(1e-9).margin(1e-12));
-  }
+  // Constant M and M_d: the kinetic PDE needs no J2.
+  CHECK(v.model.J2.is_zero_matrix());
+  agreement::require_target_dynamics(v.model, iwp::Params{}, &iwp::plant::dynamics,
+                                     &iwp::plant::momentum_rate, &iwp::u_standard, &iwp::energy);
 }
 
 TEST_CASE("inertia wheel pendulum: H_d has its strict minimum at q* = 0", "[generated][physics]") {

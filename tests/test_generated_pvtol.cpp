@@ -173,26 +173,6 @@ TEST_CASE("PVTOL hovers: u = (g, 0) at the target", "[generated][physics]") {
 
 TEST_CASE("PVTOL: nominal closed loop equals the target dynamics", "[generated][physics]") {
   const Verification& v = verified();
-  const SymbolicModel& s = v.model;
-  std::mt19937_64 rng(7);
-  const pv::Params prm;
-  const pv::VecK no_beta = pv::VecK::Zero();
-  for (int n = 0; n < 100; ++n) {
-    const agreement::Point x = agreement::random_point(s, rng);
-    const pv::VecN q = agreement::vec<pv::VecN>(x.q), p = agreement::vec<pv::VecN>(x.p);
-    const pv::VecN q_dot = p;  // M = I
-    const pv::plant::Dynamics d = pv::plant::dynamics(q, q_dot, no_beta, prm);
-    const pv::VecN q_ddot = d.mass.lu().solve(d.G * pv::u_standard(q, p, prm) + d.force);
-    const pv::VecN p_dot = pv::plant::momentum_rate(q, q_dot, q_ddot, prm);
-    const pv::Energy e = pv::energy(q, p, prm);
-    const Eigen::MatrixXd Md = to_eigen(s.M_d, x.values);
-    const Eigen::MatrixXd J2 = to_eigen(s.J2, x.values);
-    const Eigen::MatrixXd Kv = to_eigen(s.Kv, x.values);
-    const Eigen::VectorXd target =
-        -Md * d.mass.lu().solve(e.grad_q_Hd) + (J2 - d.G * Kv * d.G.transpose()) * e.Md_inv_p;
-    INFO("q = " << q.transpose() << ", p = " << p.transpose());
-    CHECK((p_dot - target).norm() <= 1e-9 * (1 + target.norm()));
-    const double dHd = e.grad_q_Hd.dot(q_dot) + e.Md_inv_p.dot(p_dot);
-    CHECK(dHd == Approx(-e.y_d.dot(Kv * e.y_d)).epsilon(1e-8).margin(1e-10));
-  }
+  agreement::require_target_dynamics(v.model, pv::Params{}, &pv::plant::dynamics,
+                                     &pv::plant::momentum_rate, &pv::u_standard, &pv::energy);
 }
