@@ -16,6 +16,13 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 get_target_property(eigen_include_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET eigen_include_dirs 0 IDAPBC_EIGEN_INCLUDE_DIR)
 set(IDAPBC_CXX_COMPILER "${CMAKE_CXX_COMPILER}")
-set(IDAPBC_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${CMAKE_CXX17_STANDARD_COMPILE_OPTION}")
+# The flags as separate arguments (the compiler is run without a shell), each
+# a C++ raw string literal of build_config.hpp.
+separate_arguments(cxx_flags UNIX_COMMAND
+  "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} ${CMAKE_CXX17_STANDARD_COMPILE_OPTION}")
+set(IDAPBC_CXX_FLAGS "")
+foreach(flag IN LISTS cxx_flags)
+  string(APPEND IDAPBC_CXX_FLAGS "R\"idapbc(${flag})idapbc\", ")
+endforeach()
 set(IDAPBC_RUNTIME_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 configure_file(build_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/runtime_build_config.hpp @ONLY)

@@ -4,9 +4,10 @@
 
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "csv_output.hpp"
-#include "shell.hpp"
+#include "process.hpp"
 
 namespace idapbc::runtime {
 
@@ -69,7 +70,8 @@ class ScriptWriter {
         "set ylabel {}\n"
         "set grid\n"
         "set key below\n",
-        quantity, system_.name, runs_.setup.scenario, name, gnuplot_string(name + ".png"),
+        gnuplot_comment(quantity), system_.name, runs_.setup.scenario, name,
+        gnuplot_string(name + ".png"),
         gnuplot_string(title), gnuplot_string(xlabel), gnuplot_string(ylabel));
     return f;
   }
@@ -101,16 +103,33 @@ std::string constant_line(double value, const std::string& color, const std::str
 }  // namespace
 
 std::string gnuplot_string(const std::string& text) {
+  // gnuplot substitutes `command` output and @macros into a line before it
+  // parses its strings, and double-quoted strings are no exception. Every
+  // byte that is not plainly inert is written as an octal escape, which the
+  // string parser decodes only after substitution: the text shows as typed
+  // and nothing in it is run or expanded.
+  static constexpr std::string_view inert =
+      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789 .,:+-*/=()[]<>_#";
   std::string quoted = "\"";
   for (char c : text) {
-    if (c == '\n') {
-      quoted += "\\n";
-      continue;
-    }
-    if (c == '\\' || c == '"') quoted += '\\';
-    quoted += c;
+    const auto byte = static_cast<unsigned char>(c);
+    if (inert.find(c) != std::string_view::npos || byte >= 0x80)  // UTF-8 passes as bytes
+      quoted += c;
+    else
+      quoted += fmt::format("\\{:03o}", byte);
   }
   return quoted + "\"";
+}
+
+std::string gnuplot_comment(const std::string& text) {
+  // A comment ends at a newline (or a \ continuation of it); neither may
+  // reach the script from a title.
+  std::string safe;
+  for (char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    safe += byte < 0x20 || byte == 0x7f || c == '\\' ? ' ' : c;
+  }
+  return safe;
 }
 
 std::vector<Figure> scenario_figures(const idapbc_system& system, const ScenarioRuns& runs) {
@@ -212,7 +231,7 @@ std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
                         runs.setup.scenario);
     return {};
   }
-  if (!program_available(gnuplot)) {
+  if (!find_program(gnuplot)) {
     warn << fmt::format("warning: {} not found on PATH; figures skipped (--no-plot silences this)\n",
                         gnuplot);
     return {};
@@ -225,16 +244,17 @@ std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
       warn << fmt::format("warning: cannot write {}; figure skipped\n", script.string());
       continue;
     }
-    const int status = run_shell(fmt::format("cd {} && {} {} > {} 2>&1", shell_quote(dir.string()),
-                                             shell_quote(gnuplot), shell_quote(script.filename().string()),
-                                             shell_quote(log.filename().string())));
+    // No shell: gnuplot gets the script's name as its one argument.
+    const ProcessResult run = run_program({gnuplot, script.filename().string()}, dir, log);
     std::stringstream output;
     output << std::ifstream(log).rdbuf();
     std::error_code ignored;
     std::filesystem::remove(log, ignored);
-    if (status != 0) {
-      warn << fmt::format("warning: gnuplot failed on {} (exit status {}):\n{}", script.string(),
-                          status, output.str());
+    if (!run.ok()) {
+      warn << fmt::format("warning: gnuplot failed on {} ({}):\n{}", script.string(),
+                          run.failure.empty() ? fmt::format("exit status {}", run.status)
+                                              : run.failure,
+                          output.str());
       continue;
     }
     if (!output.str().empty())  // gnuplot's own warnings, e.g. about empty data

@@ -37,7 +37,14 @@ std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
                                                  std::ostream& warn,
                                                  const std::string& gnuplot = "gnuplot");
 
-/// `text` as a gnuplot double-quoted string (backslash, quote and newline escaped).
+/// `text` as a gnuplot double-quoted string in which nothing is substituted:
+/// letters, digits, space and . , : + - * / = ( ) [ ] < > _ # and UTF-8 bytes
+/// stay, every other byte (backquote, $, @, quotes, backslash, %, ;, control
+/// characters) is an octal escape \ooo. gnuplot prints it back as `text`.
 std::string gnuplot_string(const std::string& text);
+
+/// `text` made safe for a `#` comment line: control characters and
+/// backslashes become spaces, so the comment cannot end early.
+std::string gnuplot_comment(const std::string& text);
 
 }  // namespace idapbc::runtime

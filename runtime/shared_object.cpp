@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "runtime_build_config.hpp"
-#include "shell.hpp"
+#include "process.hpp"
 
 namespace idapbc::runtime {
 
@@ -50,16 +50,18 @@ fs::path shared_object_path(const fs::path& entry, const std::string& system) {
   return entry / fmt::format("lib{}.so", system);
 }
 
-std::string compile_command(const fs::path& entry, const std::string& system,
-                            const fs::path& output) {
-  // cxx_flags is CMake's space-separated flag string: left unquoted on purpose
-  // so that the shell splits it the way CMake's own rules do.
-  return fmt::format("{} {} -fPIC -shared -DIDAPBC_SHARED_ENTRY -I{} -I{} -I{} {} -o {}",
-                     shell_quote(build_config::cxx_compiler), build_config::cxx_flags,
-                     shell_quote(build_config::eigen_include_dir),
-                     shell_quote(build_config::runtime_include_dir), shell_quote(entry.string()),
-                     shell_quote((entry / (system + "_system.cpp")).string()),
-                     shell_quote(output.string()));
+std::vector<std::string> compile_command(const fs::path& entry, const std::string& system,
+                                         const fs::path& output) {
+  std::vector<std::string> argv = {build_config::cxx_compiler};
+  for (const char* flag : build_config::cxx_flags) argv.emplace_back(flag);
+  for (const char* arg : {"-fPIC", "-shared", "-DIDAPBC_SHARED_ENTRY"}) argv.emplace_back(arg);
+  for (const fs::path& dir : {fs::path(build_config::eigen_include_dir),
+                              fs::path(build_config::runtime_include_dir), entry})
+    argv.push_back("-I" + dir.string());
+  argv.push_back((entry / (system + "_system.cpp")).string());
+  argv.push_back("-o");
+  argv.push_back(output.string());
+  return argv;
 }
 
 fs::path compile_system(const fs::path& entry, const std::string& system) {
@@ -68,17 +70,18 @@ fs::path compile_system(const fs::path& entry, const std::string& system) {
   // last rename wins, and both objects are identical.
   const fs::path temp = entry / fmt::format(".lib{}.so.tmp-{}", system, ::getpid());
   const fs::path log = entry / fmt::format(".compile.log.tmp-{}", ::getpid());
-  const std::string command = compile_command(entry, system, temp);
-  const int status =
-      run_shell(fmt::format("{} > {} 2>&1", command, shell_quote(log.string())));
+  const std::vector<std::string> command = compile_command(entry, system, temp);
+  const ProcessResult run = run_program(command, {}, log);
   const std::string output = read_text(log);
   std::error_code ignored;
   fs::remove(log, ignored);
-  if (status != 0) {
+  if (!run.ok()) {
     fs::remove(temp, ignored);
     throw CompileError(fmt::format(
-        "compiling the generated {} failed (exit status {}).\ncommand: {}\n{}",
-        (entry / (system + "_system.cpp")).string(), status, command, output));
+        "compiling the generated {} failed ({}).\ncommand: {}\n{}",
+        (entry / (system + "_system.cpp")).string(),
+        run.failure.empty() ? fmt::format("exit status {}", run.status) : run.failure,
+        command_line(command), output));
   }
   std::error_code ec;
   fs::rename(temp, target, ec);

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "system_abi.h"
 
@@ -39,10 +40,11 @@ std::filesystem::path cache_entry(const std::filesystem::path& root, const std::
 std::filesystem::path shared_object_path(const std::filesystem::path& entry,
                                          const std::string& system);
 
-/// The shell command that compiles <entry>/<system>_system.cpp into `output`:
-/// the project's compiler and flags (build_config.hpp), -fPIC -shared,
-/// -DIDAPBC_SHARED_ENTRY, and the include paths of Eigen, runtime/ and `entry`.
-std::string compile_command(const std::filesystem::path& entry, const std::string& system,
+/// The compiler's argv that compiles <entry>/<system>_system.cpp into
+/// `output`: the project's compiler and flags (build_config.hpp), -fPIC
+/// -shared, -DIDAPBC_SHARED_ENTRY, and the include paths of Eigen, runtime/
+/// and `entry`. It is run without a shell (process.hpp).
+std::vector<std::string> compile_command(const std::filesystem::path& entry, const std::string& system,
                             const std::filesystem::path& output);
 
 /// Compiles the generated files in `entry` into shared_object_path(entry,

@@ -4,10 +4,16 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "fixtures/hand_ball_and_beam.hpp"
+#include "csv_output.hpp"
 #include "plots.hpp"
+#include "process.hpp"
 #include "simulate_command.hpp"
 
 namespace {
@@ -71,6 +77,100 @@ TEST_CASE("a failed run is plotted up to where it stopped and says so; no rows, 
                      [](const Figure& f) { return f.name == "estimates"; }));
 }
 
-TEST_CASE("gnuplot strings escape quotes, backslashes and newlines") {
-  CHECK(gnuplot_string("a \"b\" \\c\nd") == "\"a \\\"b\\\" \\\\c\\nd\"");
+namespace {
+
+// Text that gnuplot would run or expand if it reached a script as typed.
+const std::vector<std::string> kHostile = {
+    "Ball `touch owned-backquote` beam",
+    "$(touch owned-dollar) and ${HOME}",
+    "a; system(\"touch owned-system\"); b",
+    "eval 'system(\"touch owned-eval\")'",
+    "quotes \" ' and \\ backslash",
+    "100% sure %s %d",
+    "@macro and @@ at",
+    "line\nsystem(\"touch owned-newline\")",
+    "tab\tand \x7f delete",
+    "h\xc3\xa9llo \xe2\x80\x94 utf-8",
+};
+
+std::filesystem::path scratch_dir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(IDAPBC_BINARY_DIR) / "tests" /
+                                    "scratch" / ("plots_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+bool owned(const std::filesystem::path& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().filename().string().rfind("owned", 0) == 0) return true;
+  return false;
+}
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+TEST_CASE("gnuplot strings: the text comes back as typed, and nothing in it runs") {
+  REQUIRE(find_program("gnuplot"));
+  const std::filesystem::path dir = scratch_dir("strings");
+  std::string script = "set print \"printed.txt\"\n";
+  std::string expected;
+  for (const std::string& text : kHostile) {
+    script += "print " + gnuplot_string(text) + "\n";
+    expected += text + "\n";
+    CHECK(gnuplot_string(text).find('`') == std::string::npos);
+  }
+  std::ofstream(dir / "strings.gp") << script;
+  const ProcessResult run = run_program({"gnuplot", "strings.gp"}, dir, dir / "gnuplot.log");
+  INFO(read(dir / "gnuplot.log"));
+  REQUIRE(run.ok());
+  CHECK(read(dir / "printed.txt") == expected);
+  CHECK_FALSE(owned(dir));
+  CHECK(gnuplot_string("plain text (m) = 1.5") == "\"plain text (m) = 1.5\"");
+}
+
+TEST_CASE("gnuplot comments cannot end early") {
+  REQUIRE(find_program("gnuplot"));
+  const std::filesystem::path dir = scratch_dir("comments");
+  std::string script;
+  for (const std::string& text : kHostile) script += "# " + gnuplot_comment(text) + "\n";
+  script += "# trailing \\\n" + std::string("# ") + gnuplot_comment("x \\") + "\n";
+  CHECK(gnuplot_comment("a\nb\\").find_first_of("\n\\") == std::string::npos);
+  std::ofstream(dir / "comments.gp") << script;
+  REQUIRE(run_program({"gnuplot", "comments.gp"}, dir, dir / "gnuplot.log").ok());
+  CHECK_FALSE(owned(dir));
+}
+
+TEST_CASE("every scenario figure is drawn from hostile names, labels and titles without running them") {
+  REQUIRE(find_program("gnuplot"));
+  // The table's free text, as a spec would give it (hand-written fixture,
+  // copied so that its strings can be replaced).
+  idapbc_system hostile = sys();
+  std::vector<idapbc_named> coordinates(sys().coordinates, sys().coordinates + sys().n);
+  std::vector<idapbc_named> inputs(sys().inputs, sys().inputs + sys().m);
+  std::vector<idapbc_named> uncertain(sys().uncertain, sys().uncertain + sys().k);
+  for (auto* list : {&coordinates, &inputs, &uncertain})
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      (*list)[i].label = kHostile[i % kHostile.size()].c_str();
+      (*list)[i].unit = kHostile[(i + 3) % kHostile.size()].c_str();
+    }
+  hostile.coordinates = coordinates.data();
+  hostile.inputs = inputs.data();
+  hostile.uncertain = uncertain.data();
+  hostile.title = kHostile[0].c_str();
+  ScenarioRuns runs = short_case1();
+  runs.setup.title = kHostile[7];
+  const std::filesystem::path dir = scratch_dir("figures");
+  for (const RunResult& run : runs.runs) write_run_csv(dir, hostile, run);
+  std::ostringstream warnings;
+  const auto pngs = plot_scenario(hostile, runs, dir, warnings);
+  INFO(warnings.str());
+  CHECK(pngs.size() == scenario_figures(hostile, runs).size());
+  CHECK_FALSE(owned(dir));
 }

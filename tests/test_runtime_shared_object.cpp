@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -88,9 +89,11 @@ TEST_CASE("the cache lives in $IDAPBC_CACHE_DIR, else $XDG_CACHE_HOME/idapbc, el
 TEST_CASE("a generated system is compiled into a shared object and loaded") {
   const fs::path entry = scratch("tiny");
   std::ofstream(entry / "tiny_system.cpp") << tiny_system(IDAPBC_ABI_VERSION);
-  const std::string command = compile_command(entry, "tiny", entry / "libtiny.so");
-  CHECK_THAT(command, Catch::Contains("-shared") && Catch::Contains("-fPIC") &&
-                          Catch::Contains("-DIDAPBC_SHARED_ENTRY") && Catch::Contains("-std=c++17"));
+  const std::vector<std::string> command = compile_command(entry, "tiny", entry / "libtiny.so");
+  // One argument each (no shell splits them): the flags are whole words.
+  for (const char* flag : {"-shared", "-fPIC", "-DIDAPBC_SHARED_ENTRY", "-std=c++17"})
+    CHECK(std::count(command.begin(), command.end(), flag) == 1);
+  CHECK(command.back() == (entry / "libtiny.so").string());
   const fs::path so = compile_system(entry, "tiny");
   CHECK(so == entry / "libtiny.so");
   // Only the object is left: no temporary or log files.

@@ -210,3 +210,49 @@ TEST_CASE("exit codes: 1 for a failed run or a failing design, 2 for bad input")
     CHECK(missing.status == 2);
   }
 }
+
+TEST_CASE("no free text of a spec reaches a shell or gnuplot's command substitution") {
+  // Every label, unit and title of the test copy of ball and beam replaced
+  // by text that a shell or gnuplot would run; simulate must compile the
+  // generated code, draw every figure and create none of the marker files.
+  const fs::path dir = scratch() / "hostile";
+  fs::create_directories(dir);
+  const std::string marker = (dir / "owned").string();
+  const std::vector<std::string> payloads = {
+      "`touch " + marker + "-backquote`",
+      "$(touch " + marker + "-dollar); touch " + marker + "-semicolon",
+      "system(\\\"touch " + marker + "-system\\\") eval \\\"! touch " + marker + "-bang\\\"",
+      "100% 'single' \\\"double\\\" @macro %s",
+  };
+  std::istringstream in(read(std::string(IDAPBC_TEST_DATA) + "/cached_ball_and_beam.toml"));
+  std::string text, line;
+  int next = 0;
+  auto payload = [&] { return payloads[static_cast<std::size_t>(next++) % payloads.size()]; };
+  while (std::getline(in, line)) {
+    for (const char* key : {"title = ", "label = ", "unit = "})
+      if (line.rfind(key, 0) == 0) line = key + ("\"x " + payload() + "\"");
+    if (line.rfind("labels = ", 0) == 0)
+      line = "labels = [\"" + payload() + "\", \"" + payload() + "\", \"" + payload() + "\", \"" +
+             payload() + "\"]";
+    if (line.rfind("name = \"cached_ball_and_beam\"", 0) == 0) line = "name = \"hostile_text\"";
+    text += line + "\n";
+  }
+  REQUIRE(next > 12);
+  const fs::path spec_file = scratch() / "hostile_text.toml";
+  std::ofstream(spec_file) << text;
+  const Run r = idapbc("simulate " + quote(spec_file.string()) + " --out " +
+                       quote((dir / "results").string()));
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("gnuplot failed") == std::string::npos);
+  int scripts = 0;  // every figure drawn
+  for (const auto& f : fs::directory_iterator(dir / "results"))
+    if (f.path().extension() == ".gp") {
+      ++scripts;
+      CHECK(fs::exists(fs::path(f.path()).replace_extension(".png")));
+    }
+  CHECK(scripts >= 7);
+  for (const auto& f : fs::recursive_directory_iterator(scratch()))
+    CHECK(f.path().filename().string().rfind("owned", 0) != 0);
+  CHECK_FALSE(fs::exists("owned-backquote"));
+}
