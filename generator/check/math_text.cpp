@@ -1,5 +1,7 @@
 #include "check/math_text.hpp"
 
+#include "zero/expression_size.hpp"
+
 #include <sstream>
 #include <vector>
 
@@ -35,6 +37,8 @@ std::string math_text(const GiNaC::ex& e) {
 }
 
 GiNaC::ex readable(const GiNaC::ex& e) {
+  // factor() and normal() can grow without bound on large expressions.
+  if (!within_budget(e, kSimplifyBudget)) return e;
   std::vector<GiNaC::ex> forms{e};
   // Each rewriting is an identity; GiNaC may decline one (throwing) on
   // expressions it cannot treat as polynomials, and then that form is skipped.

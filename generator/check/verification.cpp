@@ -65,8 +65,9 @@ void describe_zero(CheckResult& r, const ZeroVerdict& v, const std::string& what
 class Checker {
  public:
   Checker(const Spec& spec, const CheckOptions& options)
-      : spec_(spec), options_(options), model_(build_model(spec)),
-        tester_(model_.sample_boxes({true, true, true, true}), options.zero) {}
+      : spec_(spec), options_(options), model_(build_model(spec, options.derivation)),
+        tester_(model_.sample_boxes({true, true, true, true}), options.zero,
+                model_.dependent_symbols()) {}
 
   Verification run() {
     const auto start = std::chrono::steady_clock::now();
@@ -170,6 +171,11 @@ class Checker {
     r.figure = fmt::format("min eigenvalue {:.6g} at q*, {:.6g} over {} sampled points", at_star,
                            worst, options_.positivity_samples);
     r.method = "symmetry on load; eigenvalues at nominal parameters";
+    if (model_.M_d_singular) {
+      r.status = CheckStatus::Fail;
+      r.figure = "M_d is singular (det M_d = 0 identically)";
+      return;
+    }
     if (!(worst > 0)) {
       r.status = CheckStatus::Fail;
       std::string where;
@@ -284,7 +290,14 @@ class Checker {
       f(i, 0) = q_dot(i, 0);
       f(model_.n + i, 0) = p_dot(i, 0);
     }
-    const Eigen::MatrixXd A = to_eigen(jacobian(f, state), equilibrium());
+    matrix jac(2 * model_.n, 2 * model_.n);
+    const matrix by_q = model_.jacobian_q(f), by_p = jacobian(f, model_.p);
+    for (unsigned i = 0; i < 2 * model_.n; ++i)
+      for (unsigned j = 0; j < model_.n; ++j) {
+        jac(i, j) = by_q(i, j);
+        jac(i, model_.n + j) = by_p(i, j);
+      }
+    const Eigen::MatrixXd A = to_eigen(jac, equilibrium());
     const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
     r.figure = "eigenvalues " + fmt_eigenvalues(ev);
     r.method = "Jacobian of the nominal closed loop, nominal parameters, default gains";

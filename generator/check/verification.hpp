@@ -39,6 +39,7 @@ struct CheckReport {
 struct CheckOptions {
   ZeroOptions zero;        ///< numeric certificate settings
   int positivity_samples = 200;  ///< points of the domain where M_d > 0 is checked
+  Derivation derivation = Derivation::Auto;  ///< symbolic or structured inverses
 };
 
 /// The model, the derived design and the report. `design` is only meaningful

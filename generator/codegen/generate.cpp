@@ -226,6 +226,7 @@ std::vector<GeneratedFile> generate_files(const Spec& spec, const Verification& 
   }
 
   mustache::data d = common_data(spec);
+  d.set("structured", v.model.structured);
   std::vector<GeneratedFile> files;
   if (target == Target::C) {
     d.set("functions", all_functions);

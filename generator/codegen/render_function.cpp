@@ -4,6 +4,8 @@
 
 #include "emit/horner.hpp"
 
+#include <algorithm>
+
 namespace idapbc {
 
 using GiNaC::ex;
@@ -88,7 +90,66 @@ NameTable name_table(const SymbolicModel& s, Target target) {
   for (const Constant& c : s.spec->gains) names[c.symbol] = member + c.name;
   for (std::size_t i = 0; i < s.gamma.size(); ++i)
     names[s.gamma[i]] = fmt::format("{}gamma[{}]", member, i);
+  // The structured derivation's inverses: locals filled by inverse_prelude().
+  for (const InverseSymbols& inv : s.inverses)
+    for (std::size_t k = 0; k < inv.symbols().size(); ++k) {
+      const auto [i, j] = inv.position(k);
+      const std::string var = inverse_variable(s, inv);
+      names[inv.symbols()[k]] = target == Target::C ? fmt::format("{}[{}]", var, i + j * s.n)
+                                                    : fmt::format("{}({}, {})", var, i, j);
+    }
   return names;
+}
+
+std::string inverse_variable(const SymbolicModel& s, const InverseSymbols& inv) {
+  return &inv == &s.inverses.front() ? "M_inv" : "M_d_inv";
+}
+
+std::vector<std::string> inverse_prelude(const SymbolicModel& s, const std::vector<ex>& values,
+                                         const std::string& system, Target target, bool cse) {
+  std::vector<std::string> lines;
+  const Language lang = target == Target::Cpp ? Language::Cpp : Language::C;
+  const NameTable names = name_table(s, target);
+  for (const InverseSymbols& inv : s.inverses) {
+    const bool used = std::any_of(values.begin(), values.end(), [&](const ex& v) {
+      return depends_on(v, inv.symbols());
+    });
+    if (!used) continue;
+    const std::string var = inverse_variable(s, inv);
+    const std::string matrix = var.substr(0, var.size() - 4);  // "M" or "M_d"
+    std::vector<ex> upper;
+    for (std::size_t k = 0; k < inv.symbols().size(); ++k) {
+      const auto [i, j] = inv.position(k);
+      upper.push_back(inv.of()(i, j));
+    }
+    const StraightLine code = straight_line(horner_form(upper, lang, names), lang, names,
+                                            CseOptions{cse, matrix == "M" ? "m" : "d"});
+    lines.push_back(fmt::format("// {0}(q), then {0}^-1 by Cholesky ({0} = {0}^T > 0 on the domain):",
+                                matrix));
+    lines.push_back("// the inverse is numeric, never symbolic (docs/codegen.md).");
+    for (const auto& [name, value] : code.temps)
+      lines.push_back(fmt::format("const double {} = {};", name, value));
+    const std::size_t n = s.n;
+    lines.push_back(target == Target::Cpp ? fmt::format("MatNN {};", matrix)
+                                          : fmt::format("double {}[{}];", matrix, n * n));
+    for (std::size_t k = 0; k < upper.size(); ++k) {
+      const auto [i, j] = inv.position(k);
+      if (target == Target::Cpp) {
+        lines.push_back(fmt::format("{}({}, {}) = {};", matrix, i, j, code.outputs[k]));
+        if (i != j) lines.push_back(fmt::format("{0}({1}, {2}) = {0}({2}, {1});", matrix, j, i));
+      } else {
+        lines.push_back(fmt::format("{}[{}] = {};", matrix, i + j * n, code.outputs[k]));
+        if (i != j) lines.push_back(fmt::format("{0}[{1}] = {0}[{2}];", matrix, j + i * n, i + j * n));
+      }
+    }
+    if (target == Target::Cpp) {
+      lines.push_back(fmt::format("const MatNN {} = {}.llt().solve(MatNN::Identity());", var, matrix));
+    } else {
+      lines.push_back(fmt::format("double {}[{}];", var, n * n));
+      lines.push_back(fmt::format("{}_spd_inverse({}, {});", system, matrix, var));
+    }
+  }
+  return lines;
 }
 
 RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
@@ -143,6 +204,8 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
 
   if (target == Target::C)
     for (const std::string& u : unused) r.statements.push_back(fmt::format("(void){};", u));
+  for (std::string& line : inverse_prelude(s, values, system, target, cse))
+    r.statements.push_back(std::move(line));
   for (const auto& [name, value] : code.temps)
     r.statements.push_back(fmt::format("const double {} = {};", name, value));
   if (returns_scalar) {

@@ -29,6 +29,17 @@ struct RenderedStruct {
 /// Symbol -> code text for one target (q1 -> "q[0]", L -> "prm.L" / "prm->L").
 NameTable name_table(const SymbolicModel& model, Target target);
 
+/// The local that holds an inverse of the structured derivation: "M_inv"
+/// (M's) or "M_d_inv".
+std::string inverse_variable(const SymbolicModel& model, const InverseSymbols& inverse);
+
+/// Statements that compute every inverse `values` use (structured
+/// derivation): the matrix's entries with CSE, then a Cholesky solve
+/// (C++: Eigen's fixed-size LLT; C: <system>_spd_inverse of the .c file).
+std::vector<std::string> inverse_prelude(const SymbolicModel& model,
+                                         const std::vector<GiNaC::ex>& values,
+                                         const std::string& system, Target target, bool cse);
+
 RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& model,
                                  const std::string& system, Target target, bool cse);
 RenderedStruct render_struct(const FunctionSpec& f);

@@ -1,5 +1,7 @@
 #include "model/control_laws.hpp"
 
+#include "zero/expression_size.hpp"
+
 namespace idapbc {
 
 using GiNaC::ex;
@@ -7,8 +9,21 @@ using GiNaC::matrix;
 
 namespace {
 
-matrix simplified(const matrix& a) {
-  return map_entries(a, [](const ex& e) { return simplify_radicals(e); });
+// The symbolic derivation simplifies every law into its shortest rational
+// form; the structured one keeps the expression graph as built (its sums of
+// products over the inverse's symbols are what the code should compute, and
+// simplifying them is what does not scale).
+// (Expressions free of the inverse's symbols and small, such as the plant's,
+// are still simplified.)
+ex simplified(const SymbolicModel& s, const ex& e) {
+  if (s.structured && (depends_on(e, s.dependent_symbols().symbols) ||
+                       !within_budget(e, kSimplifyBudget)))
+    return e;
+  return simplify_radicals(e);
+}
+
+matrix simplified(const SymbolicModel& s, const matrix& a) {
+  return map_entries(a, [&](const ex& e) { return simplified(s, e); });
 }
 
 matrix at_zero_acceleration(const SymbolicModel& s, const matrix& a) {
@@ -26,10 +41,10 @@ matrix left_inverse(const matrix& G) {
 AdaptiveLawDesign make_law(const SymbolicModel& s, const matrix& beta_hat_dot,
                            const ex& remainder) {
   AdaptiveLawDesign law;
-  law.beta_hat_dot = simplified(beta_hat_dot);
-  law.B1 = simplified(jacobian(law.beta_hat_dot, s.q_ddot));
-  law.b0 = simplified(at_zero_acceleration(s, law.beta_hat_dot));
-  law.remainder = simplify_radicals(remainder);
+  law.beta_hat_dot = simplified(s, beta_hat_dot);
+  law.B1 = simplified(s, jacobian(law.beta_hat_dot, s.q_ddot));
+  law.b0 = simplified(s, at_zero_acceleration(s, law.beta_hat_dot));
+  law.remainder = simplified(s, remainder);
   return law;
 }
 
@@ -47,32 +62,32 @@ ControlDesign derive_control(const SymbolicModel& s) {
 
   d.H = ex(1) / 2 * dot(p, s.M_inv.mul(p)) + s.V;
   d.H_d = ex(1) / 2 * dot(p, s.M_d_inv.mul(p)) + s.V_d;
-  d.grad_q_H = gradient(d.H, s.q);
-  d.grad_q_Hd = gradient(d.H_d, s.q);
+  d.grad_q_H = s.gradient_q(d.H);
+  d.grad_q_Hd = s.gradient_q(d.H_d);
   d.Md_inv_p = s.M_d_inv.mul(p);
-  d.y_d = simplified(Gt.mul(d.Md_inv_p));
-  d.damping = simplify_radicals(dot(d.y_d, s.Kv.mul(d.y_d)));
+  d.y_d = simplified(s, Gt.mul(d.Md_inv_p));
+  d.damping = simplified(s, dot(d.y_d, s.Kv.mul(d.y_d)));
 
   // Energy shaping and damping injection (DESIGN.md, control laws).
-  const matrix shaped = d.grad_q_H.sub(s.M_d.mul(s.M_inv).mul(d.grad_q_Hd))
+  const matrix shaped = d.grad_q_H.sub(s.Md_Minv.mul(d.grad_q_Hd))
                             .add(s.J2.mul(d.Md_inv_p));
-  d.u_es = simplified(G_left.mul(shaped));
-  d.u_di = simplified(s.Kv.mul(Gt).mul(d.Md_inv_p).mul_scalar(-1));
+  d.u_es = simplified(s, G_left.mul(shaped));
+  d.u_di = simplified(s, s.Kv.mul(Gt).mul(d.Md_inv_p).mul_scalar(-1));
 
   // Adaptive compensation of the matched part of Phi^T beta_hat.
   d.Pi_G = map_entries(s.G.mul(G_left), [](const ex& e) { return GiNaC::normal(e); });
   const matrix Phi_T = s.Phi.transpose();
   d.Phi_T_beta_hat = Phi_T.mul(beta_hat);
-  d.compensation = simplified(G_left.mul(d.Phi_T_beta_hat));
+  d.compensation = simplified(s, G_left.mul(d.Phi_T_beta_hat));
   d.u_di_star = d.u_di.add(d.compensation);
   d.u_star = d.u_es.add(d.u_di_star);
-  d.U1 = simplified(jacobian(d.u_star, s.q_ddot));
-  d.u0 = simplified(at_zero_acceleration(s, d.u_star));
+  d.U1 = simplified(s, jacobian(d.u_star, s.q_ddot));
+  d.u0 = simplified(s, at_zero_acceleration(s, d.u_star));
 
   const matrix unmatched_projector = identity(s.n).sub(d.Pi_G);
   const matrix Phi_T_beta = Phi_T.mul(beta);
-  d.matched_part = simplified(d.Pi_G.mul(Phi_T_beta));
-  d.unmatched_part = simplified(unmatched_projector.mul(Phi_T_beta));
+  d.matched_part = simplified(s, d.Pi_G.mul(Phi_T_beta));
+  d.unmatched_part = simplified(s, unmatched_projector.mul(Phi_T_beta));
 
   // The two candidate laws and their predicted remainders of d/dt H_d*.
   const matrix w_t = d.Md_inv_p.transpose();
@@ -80,7 +95,7 @@ ControlDesign derive_control(const SymbolicModel& s) {
                      -w_t.mul(unmatched_projector).mul(d.Phi_T_beta_hat)(0, 0));
   d.matched = make_law(s, s.Gamma.mul(s.Phi).mul(d.Pi_G).mul(d.Md_inv_p).mul_scalar(-1),
                        -w_t.mul(unmatched_projector).mul(Phi_T_beta)(0, 0));
-  d.dHd_dt_standard = simplify_radicals(-d.damping - dot(d.Md_inv_p, Phi_T_beta));
+  d.dHd_dt_standard = simplified(s, -d.damping - dot(d.Md_inv_p, Phi_T_beta));
   d.needs_acceleration = depends_on(d.u_star, s.q_ddot) ||
                          depends_on(d.paper.beta_hat_dot, s.q_ddot) ||
                          depends_on(d.matched.beta_hat_dot, s.q_ddot);
@@ -93,11 +108,11 @@ ControlDesign derive_control(const SymbolicModel& s) {
     M_dot = M_dot.add(map_entries(s.M, [&](const ex& e) {
       return e.diff(GiNaC::ex_to<GiNaC::symbol>(s.q[c])) * s.q_dot[c];
     }));
-  d.momentum_rate = simplified(s.M.mul(q_ddot).add(M_dot.mul(q_dot)));
+  d.momentum_rate = simplified(s, s.M.mul(q_ddot).add(M_dot.mul(q_dot)));
   const matrix A = jacobian(Phi_T_beta, s.q_ddot);
   const matrix b = at_zero_acceleration(s, Phi_T_beta);
-  d.plant_mass = simplified(s.M.add(A));
-  d.plant_force = simplified(M_dot.mul(q_dot).mul_scalar(-1)
+  d.plant_mass = simplified(s, s.M.add(A));
+  d.plant_force = simplified(s, M_dot.mul(q_dot).mul_scalar(-1)
                                  .add(gradient(dot(q_dot, s.M.mul(q_dot)), s.q).mul_scalar(ex(1) / 2))
                                  .sub(gradient(s.V, s.q))
                                  .sub(b));

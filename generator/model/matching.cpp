@@ -24,18 +24,19 @@ matrix kinetic_residual(const SymbolicModel& s, const matrix& J2) {
   const matrix p = column(s.p);
   const matrix Minv_p = s.M_inv.mul(p);
   const matrix Mdinv_p = s.M_d_inv.mul(p);
-  const matrix term1 = gradient(dot(p, Minv_p), s.q);
-  const matrix term2 = s.M_d.mul(s.M_inv).mul(gradient(dot(p, Mdinv_p), s.q));
+  const matrix term1 = s.gradient_q(dot(p, Minv_p));
+  const matrix term2 = s.Md_Minv.mul(s.gradient_q(dot(p, Mdinv_p)));
   const matrix term3 = J2.mul(Mdinv_p).mul_scalar(2);
   return s.G_perp.mul(term1.sub(term2).add(term3));
 }
 
 matrix potential_residual(const SymbolicModel& s) {
-  const matrix inner = gradient(s.V, s.q).sub(s.M_d.mul(s.M_inv).mul(gradient(s.V_d, s.q)));
+  const matrix inner = gradient(s.V, s.q).sub(s.Md_Minv.mul(gradient(s.V_d, s.q)));
   return s.G_perp.mul(inner);
 }
 
 J2Solution solve_J2(const SymbolicModel& s, const ZeroTester& tester) {
+  if (s.structured) return solve_J2_structured(s, tester);
   const std::size_t n = s.n;
   J2Solution out;
   out.J2 = matrix(n, n);

@@ -35,4 +35,16 @@ struct J2Solution {
 /// are the consistency conditions). `tester` samples q and the parameters.
 J2Solution solve_J2(const SymbolicModel& model, const ZeroTester& tester);
 
+/// The structured derivation's solver (model.structured; solve_J2 calls it):
+/// with z = M_d^-1 p and J2_ij = beta_ij(q)^T z, the kinetic PDE reads
+///   z^T Q_r z + 2 (G_perp J2(z) z)_r = 0 for every z, row r, where
+///   Q_r = -sum_i (G_perp)_ri N^T (dM/dq_i) N + sum_i (G_perp M_d M^-1)_ri dM_d/dq_i,
+///   N = M^-1 M_d,
+/// so the coefficient matrix of the unknowns beta holds entries of G_perp
+/// only, and M^-1 never has to be solved for symbolically. Pivots are chosen
+/// by exact elimination (numbers first, then entries free of q, then the
+/// entry farthest from zero over a fixed grid of the domain), never at one
+/// sample point; free unknowns are set to zero.
+J2Solution solve_J2_structured(const SymbolicModel& model, const ZeroTester& tester);
+
 }  // namespace idapbc

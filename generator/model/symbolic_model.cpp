@@ -17,9 +17,32 @@ double upper_of(const Constant& c) { return c.value > 0 ? 2.0 * c.value : c.valu
 
 }  // namespace
 
-matrix left_annihilator(const matrix& G, const GiNaC::exmap& sample_point) {
+namespace {
+
+/// (-1)^j det(G without row j): G_perp G = 0 by Laplace expansion of
+/// det[g_c | G] = 0, and |G_perp|^2 = det(G^T G) (Cauchy-Binet).
+matrix cross_product_annihilator(const matrix& G) {
+  const unsigned n = G.rows(), m = G.cols();
+  matrix G_perp(1, n);
+  for (unsigned j = 0; j < n; ++j) {
+    matrix minor(m, m);
+    for (unsigned r = 0, row = 0; r < n; ++r) {
+      if (r == j) continue;
+      for (unsigned c = 0; c < m; ++c) minor(row, c) = G(r, c);
+      ++row;
+    }
+    const ex det = m == 0 ? ex(1) : minor.determinant();
+    G_perp(0, j) = GiNaC::normal(fold_sin_squares(j % 2 ? -det : det));
+  }
+  return G_perp;
+}
+
+}  // namespace
+
+matrix left_annihilator(const matrix& G, const Symbols& q, const GiNaC::exmap& sample_point) {
   const unsigned n = G.rows(), m = G.cols();
   if (m == n) return matrix(0, n);
+  if (n - m == 1 && depends_on(G, q)) return cross_product_annihilator(G);
   const Eigen::MatrixXd Gn = to_eigen(G, sample_point);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(Gn);
   if (lu.rank() < static_cast<Eigen::Index>(m))
@@ -48,7 +71,18 @@ matrix left_annihilator(const matrix& G, const GiNaC::exmap& sample_point) {
   return G_perp;
 }
 
-SymbolicModel build_model(const Spec& spec) {
+namespace {
+
+bool same_matrix(const matrix& a, const matrix& b) {
+  for (unsigned i = 0; i < a.rows(); ++i)
+    for (unsigned j = 0; j < a.cols(); ++j)
+      if (!(a(i, j) - b(i, j)).is_zero()) return false;
+  return true;
+}
+
+}  // namespace
+
+SymbolicModel build_model(const Spec& spec, Derivation derivation) {
   SymbolicModel s;
   s.spec = &spec;
   s.n = spec.n();
@@ -69,11 +103,33 @@ SymbolicModel build_model(const Spec& spec) {
   for (const Constant& c : spec.gains) s.gains.push_back(c.symbol);
 
   s.M = spec.M.value;
-  s.M_inv = symbolic_inverse(s.M);
   s.V = spec.V.value;
   s.G = spec.G.value;
   s.M_d = spec.M_d.value;
-  s.M_d_inv = symbolic_inverse(s.M_d);
+  s.M_d_is_M = same_matrix(s.M, s.M_d);
+  s.structured = derivation == Derivation::Structured ||
+                 (derivation == Derivation::Auto && s.n >= 3);
+  if (s.structured) {
+    s.inverses.emplace_back(s.M, "Minv", s.q);
+    s.M_inv = s.inverses.back().inverse();
+    if (s.M_d_is_M) {
+      s.M_d_inv = s.M_inv;
+    } else {
+      s.inverses.emplace_back(s.M_d, "Mdinv", s.q);
+      s.M_d_inv = s.inverses.back().inverse();
+    }
+  } else {
+    s.M_inv = symbolic_inverse(s.M);
+    try {
+      s.M_d_inv = symbolic_inverse(s.M_d);
+    } catch (const std::exception&) {  // GiNaC: "singular matrix"
+      s.M_d_singular = true;
+      s.M_d_inv = matrix(s.n, s.n);
+    }
+  }
+  s.Md_Minv = s.M_d_is_M ? identity(s.n) : s.M_d.mul(s.M_inv);
+  if (!s.structured)
+    s.Md_Minv = map_entries(s.Md_Minv, [](const ex& e) { return GiNaC::normal(e); });
   s.V_d = spec.V_d.value;
   s.Kv = spec.Kv.value;
   s.J2 = spec.solve_J2 ? matrix(s.n, s.n) : spec.J2.value;
@@ -87,8 +143,48 @@ SymbolicModel build_model(const Spec& spec) {
   for (std::size_t i = 0; i < s.n; ++i)
     point[s.q[i]] = 0.5 * (spec.coordinates[i].lo + spec.coordinates[i].hi) +
                     0.1234 * (spec.coordinates[i].hi - spec.coordinates[i].lo);
-  s.G_perp = left_annihilator(s.G, point);
+  s.G_perp = left_annihilator(s.G, s.q, point);
   return s;
+}
+
+ex SymbolicModel::diff_q(const ex& e, std::size_t i) const {
+  const GiNaC::symbol& qi = GiNaC::ex_to<GiNaC::symbol>(q[i]);
+  ex d = e.diff(qi);
+  for (const InverseSymbols& inv : inverses)
+    for (std::size_t k = 0; k < inv.symbols().size(); ++k) {
+      const ex& sym = inv.symbols()[k];
+      if (!e.has(sym)) continue;
+      const auto [a, b] = inv.position(k);
+      d += e.diff(GiNaC::ex_to<GiNaC::symbol>(sym)) * inv.derivative(i)(a, b);
+    }
+  return d;
+}
+
+matrix SymbolicModel::gradient_q(const ex& f) const {
+  matrix g(n, 1);
+  for (std::size_t i = 0; i < n; ++i) g(i, 0) = diff_q(f, i);
+  return g;
+}
+
+matrix SymbolicModel::jacobian_q(const matrix& f) const {
+  matrix j(f.rows(), n);
+  for (unsigned r = 0; r < f.rows(); ++r)
+    for (std::size_t c = 0; c < n; ++c) j(r, c) = diff_q(f(r, 0), c);
+  return j;
+}
+
+bool SymbolicModel::complete(GiNaC::exmap& point) const {
+  for (const InverseSymbols& inv : inverses)
+    if (!inv.complete(point)) return false;
+  return true;
+}
+
+DependentSymbols SymbolicModel::dependent_symbols() const {
+  DependentSymbols d;
+  for (const InverseSymbols& inv : inverses)
+    d.symbols.insert(d.symbols.end(), inv.symbols().begin(), inv.symbols().end());
+  if (!inverses.empty()) d.complete = [this](GiNaC::exmap& point) { return complete(point); };
+  return d;
 }
 
 GiNaC::exmap SymbolicModel::nominal() const {
@@ -108,6 +204,7 @@ GiNaC::exmap SymbolicModel::at_equilibrium() const {
     v[q_dot[i]] = 0;
     v[q_ddot[i]] = 0;
   }
+  complete(v);
   return v;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "zero/expression_size.hpp"
 #include "zero/magnitude.hpp"
 
 namespace idapbc {
@@ -99,13 +100,17 @@ bool has_box(const std::vector<SampleBox>& boxes, const ex& symbol) {
                      [&](const SampleBox& box) { return box.symbol.is_equal(symbol); });
 }
 
-void require_boxes(const std::vector<SampleBox>& boxes, const ex& residual) {
+void require_boxes(const std::vector<SampleBox>& boxes, const DependentSymbols& dependent,
+                   const ex& residual) {
   // Sorted by name: GiNaC's ex_is_less orders symbols by a hash that mixes
   // in an address, so its order (and a message built from it) changes
   // from run to run.
   std::set<std::string> missing;
   for (auto it = residual.preorder_begin(); it != residual.preorder_end(); ++it) {
-    if (GiNaC::is_a<GiNaC::symbol>(*it) && !has_box(boxes, *it)) missing.insert(to_text(*it));
+    if (GiNaC::is_a<GiNaC::symbol>(*it) && !has_box(boxes, *it) &&
+        std::none_of(dependent.symbols.begin(), dependent.symbols.end(),
+                     [&](const ex& d) { return d.is_equal(*it); }))
+      missing.insert(to_text(*it));
   }
   if (missing.empty()) return;
   std::string names;
@@ -115,14 +120,20 @@ void require_boxes(const std::vector<SampleBox>& boxes, const ex& residual) {
 
 }  // namespace
 
-ZeroTester::ZeroTester(std::vector<SampleBox> boxes, ZeroOptions options)
-    : boxes_(std::move(boxes)), options_(options) {
+ZeroTester::ZeroTester(std::vector<SampleBox> boxes, ZeroOptions options,
+                       DependentSymbols dependent)
+    : boxes_(std::move(boxes)), options_(options), dependent_(std::move(dependent)) {
   validate(boxes_, options_);
 }
 
 ZeroVerdict ZeroTester::test(const ex& residual) const {
-  require_boxes(boxes_, residual);
+  require_boxes(boxes_, dependent_, residual);
   ZeroVerdict verdict;
+  if (!within_budget(residual, options_.symbolic_budget)) {
+    verdict.simplified = residual;
+    verdict.over_budget = true;
+    return certify(residual, std::move(verdict));
+  }
   verdict.simplified = simplify_radicals(residual);
   if (verdict.simplified.is_zero()) {
     verdict.is_zero = true;
@@ -137,9 +148,13 @@ ZeroVerdict ZeroTester::certify(const ex& residual, ZeroVerdict verdict) const {
   verdict.method = ZeroMethod::Numeric;
   verdict.digits = options_.digits;
 
+  // A dependent symbol (an entry of M^-1, say) varies with every boxed
+  // symbol, so then every box counts.
+  const bool has_dependent = std::any_of(dependent_.symbols.begin(), dependent_.symbols.end(),
+                                         [&](const ex& d) { return residual.has(d); });
   std::vector<std::size_t> present;  // boxes of the residual's free symbols
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
-    if (residual.has(boxes_[i].symbol)) present.push_back(i);
+    if (has_dependent || residual.has(boxes_[i].symbol)) present.push_back(i);
   }
   // Every point would be the same one.
   const int wanted = present.empty() ? 1 : options_.points;
@@ -150,6 +165,7 @@ ZeroVerdict ZeroTester::certify(const ex& residual, ZeroVerdict verdict) const {
     const std::vector<numeric> coordinates = sampler.next();
     GiNaC::exmap point;
     for (std::size_t i = 0; i < boxes_.size(); ++i) point[boxes_[i].symbol] = coordinates[i];
+    if (dependent_.complete && !dependent_.complete(point)) continue;  // e.g. M singular here
 
     const std::optional<Evaluation> at = evaluate(residual, point);
     if (!at) continue;

@@ -8,6 +8,7 @@
 #include <ginac/ginac.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,17 @@ struct ZeroOptions {
   int digits = 50;                ///< significant digits of every evaluation
   double tolerance = 1e-40;       ///< largest relative residual that counts as zero
   std::uint64_t seed = 0x1da9bc;  ///< seed of the point sequence
+  /// Residuals of more nodes than this skip the symbolic attempt (which can
+  /// grow without bound) and go to the certificate at once.
+  std::size_t symbolic_budget = 4000;
+};
+
+/// Symbols whose values follow from the others at a point (the entries of
+/// M^-1 in the structured derivation): `complete` adds them to a point that
+/// has every boxed symbol, or returns false where they are undefined.
+struct DependentSymbols {
+  std::vector<GiNaC::ex> symbols;
+  std::function<bool(GiNaC::exmap&)> complete;
 };
 
 /// Which method decided a verdict.
@@ -44,6 +56,8 @@ struct ZeroVerdict {
   /// Set when the certificate could not decide because the residual could
   /// not be evaluated at enough points; the verdict is then "not zero".
   std::string note;
+  /// The residual was over ZeroOptions::symbolic_budget nodes: no symbolic attempt.
+  bool over_budget = false;
 };
 
 /// Decides whether residuals vanish identically on a box of the domain.
@@ -53,7 +67,8 @@ class ZeroTester {
   /// Throws std::invalid_argument for a box that is not a finite interval
   /// lo < hi of a symbol, for two boxes of one symbol, and for options out
   /// of range (points < 1, digits < 1, tolerance < 0).
-  explicit ZeroTester(std::vector<SampleBox> boxes, ZeroOptions options = {});
+  explicit ZeroTester(std::vector<SampleBox> boxes, ZeroOptions options = {},
+                      DependentSymbols dependent = {});
 
   /// Simplifies the residual (simplify_radicals); 0 is a symbolic verdict.
   /// Otherwise evaluates the residual as given at `points` points drawn by
@@ -74,6 +89,7 @@ class ZeroTester {
 
   std::vector<SampleBox> boxes_;
   ZeroOptions options_;
+  DependentSymbols dependent_;
 };
 
 /// The method that decided: "symbolic" or
