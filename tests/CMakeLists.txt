@@ -31,6 +31,7 @@ idapbc_test(test_cse LIBS idapbc_emit)
 idapbc_test(test_horner LIBS idapbc_emit)
 idapbc_test(test_model LIBS idapbc_model)
 idapbc_test(test_check LIBS idapbc_check)
+idapbc_test(test_structured LIBS idapbc_check)
 
 # The runtime, developed against a hand-written ball and beam table.
 add_library(idapbc_hand_ball_and_beam STATIC fixtures/hand_ball_and_beam.cpp)

@@ -67,6 +67,8 @@ inline Point random_point(const idapbc::SymbolicModel& s, std::mt19937_64& rng) 
   fill(s.p, x.p, -1, 1, false);
   fill(s.beta_hat, x.beta_hat, -1, 1, false);
   fill(s.beta, x.beta, -1, 1, false);
+  // The structured derivation's M^-1 and M_d^-1 entries, numerically at q.
+  REQUIRE(s.complete(x.values));
   return x;
 }
 

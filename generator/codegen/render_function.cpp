@@ -57,9 +57,13 @@ bool is_vector_shape(const std::string& shape) {
   return shape == "n" || shape == "m" || shape == "k";
 }
 
-bool uses(const FunctionSpec& f, const Symbols& syms) {
-  for (const FunctionOutput& o : f.outputs)
+bool uses(const FunctionSpec& f, const Symbols& syms, const SymbolicModel& s) {
+  for (const FunctionOutput& o : f.outputs) {
     if (depends_on(o.value, syms)) return true;
+    // Through an inverse the prelude computes from M(q) (or M_d(q)).
+    for (const InverseSymbols& inv : s.inverses)
+      if (depends_on(o.value, inv.symbols()) && depends_on(inv.of(), syms)) return true;
+  }
   return false;
 }
 
@@ -102,7 +106,7 @@ NameTable name_table(const SymbolicModel& s, Target target) {
 }
 
 std::string inverse_variable(const SymbolicModel& s, const InverseSymbols& inv) {
-  return &inv == &s.inverses.front() ? "M_inv" : "M_d_inv";
+  return inv.symbols().front().is_equal(s.M_inv(0, 0)) ? "M_inv" : "M_d_inv";
 }
 
 std::vector<std::string> inverse_prelude(const SymbolicModel& s, const std::vector<ex>& values,
@@ -164,7 +168,7 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   std::vector<std::string> params, unused;
   for (Arg a : f.args) {
     const ArgInfo ai = info(a);
-    const bool used = uses(f, symbols_of(a, s));
+    const bool used = uses(f, symbols_of(a, s), s);
     if (!used) unused.push_back(ai.name);
     if (target == Target::Cpp)
       params.push_back(fmt::format("{}const {}& {}", used ? "" : "[[maybe_unused]] ",
@@ -175,7 +179,7 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   Symbols constants = s.parameters;
   constants.insert(constants.end(), s.gains.begin(), s.gains.end());
   constants.insert(constants.end(), s.gamma.begin(), s.gamma.end());
-  const bool prm_used = uses(f, constants);
+  const bool prm_used = uses(f, constants, s);
   if (target == Target::Cpp) {
     params.push_back(fmt::format("{}const Params& prm", prm_used ? "" : "[[maybe_unused]] "));
   } else {

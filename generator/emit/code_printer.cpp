@@ -120,7 +120,15 @@ bool is_primary_expression(const std::string& s) {
   const auto index = [&](char close) {
     const size_t first = ++i;
     while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-    if (i == first || i >= s.size() || s[i] != close) return false;
+    if (i == first) return false;
+    // An Eigen matrix element a(i, j): a second index after ", ".
+    if (close == ')' && s.compare(i, 2, ", ") == 0) {
+      i += 2;
+      const size_t second = i;
+      while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+      if (i == second) return false;
+    }
+    if (i >= s.size() || s[i] != close) return false;
     ++i;
     return true;
   };

@@ -15,10 +15,10 @@ namespace {
 // simplifying them is what does not scale).
 // (Expressions free of the inverse's symbols and small, such as the plant's,
 // are still simplified.)
+// (simplify_radicals treats the inverse's symbols as independent atoms,
+// which is sound: it only ever proves less.)
 ex simplified(const SymbolicModel& s, const ex& e) {
-  if (s.structured && (depends_on(e, s.dependent_symbols().symbols) ||
-                       !within_budget(e, kSimplifyBudget)))
-    return e;
+  if (s.structured && !within_budget(e, kSimplifyBudget)) return e;
   return simplify_radicals(e);
 }
 

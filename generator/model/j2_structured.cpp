@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "model/matching.hpp"
+#include "zero/expression_size.hpp"
 #include "zero/pythagorean.hpp"
 
 namespace idapbc {
@@ -181,7 +182,10 @@ J2Solution solve_J2_structured(const SymbolicModel& s, const ZeroTester& tester)
       ex value = 0;
       for (std::size_t j = 0; j < R; ++j)
         if (!B_inv(i, j).is_zero()) value -= B_inv(i, j) * c[pivot_rows[j]];
-      solution[unknowns[pivot_cols[i]].sym] = value;
+      // Cancellations such as (cos^2 + sin^2 - 1)/cos q3 = 0 are folded while
+      // the entry is small; the inverse's symbols stay atoms.
+      solution[unknowns[pivot_cols[i]].sym] =
+          within_budget(value, kSimplifyBudget) ? simplify_radicals(value) : value;
     }
   }
 

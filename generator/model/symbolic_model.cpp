@@ -109,26 +109,29 @@ SymbolicModel build_model(const Spec& spec, Derivation derivation) {
   s.M_d_is_M = same_matrix(s.M, s.M_d);
   s.structured = derivation == Derivation::Structured ||
                  (derivation == Derivation::Auto && s.n >= 3);
-  if (s.structured) {
-    s.inverses.emplace_back(s.M, "Minv", s.q);
-    s.M_inv = s.inverses.back().inverse();
-    if (s.M_d_is_M) {
-      s.M_d_inv = s.M_inv;
-    } else {
-      s.inverses.emplace_back(s.M_d, "Mdinv", s.q);
-      s.M_d_inv = s.inverses.back().inverse();
+  // Structured: a matrix that depends on q gets symbols for its inverse; a
+  // constant one (PVTOL's M = I) keeps its exact closed-form inverse.
+  const auto invert = [&](const matrix& a, const char* base, matrix& inverse) {
+    if (s.structured && depends_on(a, s.q)) {
+      s.inverses.emplace_back(a, base, s.q);
+      inverse = s.inverses.back().inverse();
+      return;
     }
+    inverse = symbolic_inverse(a);
+  };
+  invert(s.M, "Minv", s.M_inv);
+  if (s.M_d_is_M) {
+    s.M_d_inv = s.M_inv;
   } else {
-    s.M_inv = symbolic_inverse(s.M);
     try {
-      s.M_d_inv = symbolic_inverse(s.M_d);
+      invert(s.M_d, "Mdinv", s.M_d_inv);
     } catch (const std::exception&) {  // GiNaC: "singular matrix"
       s.M_d_singular = true;
       s.M_d_inv = matrix(s.n, s.n);
     }
   }
   s.Md_Minv = s.M_d_is_M ? identity(s.n) : s.M_d.mul(s.M_inv);
-  if (!s.structured)
+  if (s.inverses.empty())
     s.Md_Minv = map_entries(s.Md_Minv, [](const ex& e) { return GiNaC::normal(e); });
   s.V_d = spec.V_d.value;
   s.Kv = spec.Kv.value;
