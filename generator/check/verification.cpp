@@ -221,7 +221,8 @@ class Checker {
                                str(readable(sol.J2(i, j))));
     r.figure = entries;
     for (const std::string& f : sol.free_unknowns)
-      r.details.push_back("free unknown set to zero (pin it in the spec to choose another): " + f);
+      r.details.push_back("free unknown set to zero (for another member of the family, give all of J2 "
+                          "in the spec): " + f);
     return true;
   }
 
