@@ -79,6 +79,19 @@ foreach(spec IN LISTS shipped_specs)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_repeatable.cmake)
   endif()
 endforeach()
+# The same for specs that are not shipped: one whose report printed a
+# different equal form on every run, and a structured (n = 3) one.
+foreach(case iwp_absolute:${CMAKE_CURRENT_SOURCE_DIR}/data/iwp_absolute.toml
+             nlink3:${PROJECT_SOURCE_DIR}/bench/specs/nlink3.toml)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 system)
+  list(GET parts 1 spec)
+  add_test(NAME repeatable_${system}
+           COMMAND ${CMAKE_COMMAND} -DIDAPBC_EXECUTABLE=$<TARGET_FILE:idapbc>
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=${system} -DSPEC=${spec} -DRUNS=4
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/repeatable_${system}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_repeatable.cmake)
+endforeach()
 # Command-line behaviour checked by CMake scripts (tests/<name>.cmake), each in
 # its own scratch directory: diff reports changes, hostile names and failing
 # designs write nothing, a downstream project builds with idapbc_generate().

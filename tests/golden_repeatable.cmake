@@ -3,8 +3,11 @@
 # (TARGETS, default "cpp c"). The golden tests compare one run with the committed
 # files; this catches output that changes from run to run (such as the
 # rounding noise of a numeric certificate) even before it is committed.
+# SPEC overrides the spec (a file that is not shipped). Each run gets an
+# environment of a different size, which moves the stack and the heap as
+# address randomization does, so output that depends on addresses shows.
 #   cmake -DIDAPBC_EXECUTABLE=... -DSOURCE_DIR=<repo> -DSYSTEM=<s> -DWORK_DIR=<scratch>
-#         [-DRUNS=2] [-DTARGETS=cpp;c] -P golden_repeatable.cmake
+#         [-DSPEC=<file>] [-DRUNS=2] [-DTARGETS=cpp;c] -P golden_repeatable.cmake
 foreach(var IDAPBC_EXECUTABLE SOURCE_DIR SYSTEM WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "golden_repeatable.cmake: -D${var}=... is required")
@@ -17,13 +20,19 @@ if(NOT TARGETS)
   set(TARGETS cpp c)
 endif()
 file(REMOVE_RECURSE ${WORK_DIR})
-set(spec ${SOURCE_DIR}/systems/${SYSTEM}.toml)
+if(SPEC)
+  set(spec ${SPEC})
+else()
+  set(spec ${SOURCE_DIR}/systems/${SYSTEM}.toml)
+endif()
 set(system ${SYSTEM})
 foreach(target IN LISTS TARGETS)
   set(first "")
   foreach(run RANGE 1 ${RUNS})
     set(dir ${WORK_DIR}/${system}_${target}_${run})
-    execute_process(COMMAND ${IDAPBC_EXECUTABLE} generate ${spec} -o ${dir} --target ${target}
+    string(REPEAT "x" ${run}${run}${run} padding)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env IDAPBC_TEST_PADDING=${padding}
+                            ${IDAPBC_EXECUTABLE} generate ${spec} -o ${dir} --target ${target}
                     RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "idapbc generate ${spec} --target ${target}: exit ${rc}\n${err}")

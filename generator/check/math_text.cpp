@@ -36,9 +36,38 @@ std::string math_text(const GiNaC::ex& e) {
   }
 }
 
-GiNaC::ex readable(const GiNaC::ex& e) {
+namespace {
+
+/// Each factor of a product (and the base of a power) expanded: factor()
+/// returns its factors collected in an order of its own choosing, which is
+/// GiNaC's run-dependent term order.
+GiNaC::ex expand_factors(const GiNaC::ex& e) {
+  if (GiNaC::is_exactly_a<GiNaC::mul>(e)) {
+    GiNaC::ex out = 1;
+    for (std::size_t i = 0; i < e.nops(); ++i) out *= expand_factors(e.op(i));
+    return out;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::power>(e)) return GiNaC::pow(expand_factors(e.op(0)), e.op(1));
+  return GiNaC::expand(e);
+}
+
+}  // namespace
+
+GiNaC::ex readable(const GiNaC::ex& input) {
   // factor() and normal() can grow without bound on large expressions.
-  if (!within_budget(e, kSimplifyBudget)) return e;
+  if (!within_budget(input, kSimplifyBudget)) return input;
+  // Start from a form that does not depend on how the expression was built:
+  // the expanded numerator over the expanded denominator. The rewritings
+  // below follow GiNaC's internal term order, which changes with memory
+  // addresses from run to run; from the same expanded terms they reach the
+  // same results, and ties are broken by the printed text.
+  GiNaC::ex e = input;
+  try {
+    const GiNaC::ex fraction = GiNaC::numer_denom(GiNaC::normal(input));
+    const GiNaC::ex canonical = GiNaC::expand(fraction.op(0)) / GiNaC::expand(fraction.op(1));
+    if (within_budget(canonical, kSimplifyBudget)) e = canonical;
+  } catch (const std::exception&) {
+  }
   std::vector<GiNaC::ex> forms{e};
   // Each rewriting is an identity; GiNaC may decline one (throwing) on
   // expressions it cannot treat as polynomials, and then that form is skipped.
@@ -53,14 +82,14 @@ GiNaC::ex readable(const GiNaC::ex& e) {
     const GiNaC::ex fraction = GiNaC::numer_denom(e);
     return GiNaC::collect_common_factors(fraction.op(0)) / GiNaC::collect_common_factors(fraction.op(1));
   });
-  attempt([&] { return GiNaC::factor(e); });
+  attempt([&] { return expand_factors(GiNaC::factor(e)); });
   GiNaC::ex best = e;
-  std::size_t best_length = math_text(e).size();
+  std::string best_text = math_text(e);
   for (const GiNaC::ex& form : forms) {
-    const std::size_t length = math_text(form).size();
-    if (length < best_length) {
+    const std::string text = math_text(form);
+    if (text.size() < best_text.size() || (text.size() == best_text.size() && text < best_text)) {
       best = form;
-      best_length = length;
+      best_text = text;
     }
   }
   return best;
