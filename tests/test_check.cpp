@@ -154,3 +154,28 @@ TEST_CASE("the report is deterministic and the JSON names every check", "[check]
   CHECK(json.find("\"pde.kinetic\"") != std::string::npos);
   CHECK(json.find("\"passed\": true") != std::string::npos);
 }
+
+TEST_CASE("a pole of the controller inside the domain fails the check with its location") {
+  // V_d + 1/cos(q1) - 1 keeps the minimum at 0, but u_es then divides by
+  // cos(q1)^2, which vanishes at q1 = pi/2 inside [-pi, pi].
+  std::string text = read(std::string(IDAPBC_TEST_DATA) + "/fully_actuated.toml");
+  const std::string vd = "V_d = \"kp/2*(q1^2 + q2^2)\"";
+  const auto at = text.find(vd);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, vd.size(), "V_d = \"kp/2*(q1^2 + q2^2) + 1/cos(q1) - 1\"");
+  const Verification wide = verify(load_spec_text(text, "pole.toml"));
+  const CheckResult& pole = result(wide.report, "design.poles");
+  CHECK(pole.status == CheckStatus::Fail);
+  CHECK_THAT(pole.figure, Catch::Contains("cos(q1) = 0"));
+  REQUIRE(pole.details.size() == 1);
+  CHECK_THAT(pole.details[0], Catch::Contains("q1 = 1.5708") || Catch::Contains("q1 = -1.5708"));
+  CHECK_FALSE(wide.report.passed());
+
+  // The same design on |q1| < 1.5 has no pole.
+  const std::string domain = "domain = [\"-pi\", \"pi\"]";
+  text.replace(text.find(domain), domain.size(), "domain = [-1.5, 1.5]");
+  const Verification narrow = verify(load_spec_text(text, "no_pole.toml"));
+  INFO(format_report_text(narrow.report));
+  CHECK(result(narrow.report, "design.poles").status == CheckStatus::Pass);
+  CHECK(narrow.report.passed());
+}

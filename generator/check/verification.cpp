@@ -1,6 +1,7 @@
 #include "check/verification.hpp"
 
 #include "check/math_text.hpp"
+#include "check/poles.hpp"
 
 #include <fmt/format.h>
 
@@ -83,6 +84,7 @@ class Checker {
     if (report_.passed()) {
       out.design = derive_control(model_);
       out.design_derived = true;
+      check_poles(out.design);
       check_linearization(out.design);
       audit_adaptive(out.design);
       show(out.design);
@@ -276,6 +278,33 @@ class Checker {
       h.details.push_back("q* is not a strict minimum of V_d: Hess V_d(q*) = " +
                           str(subs(hess, at_star)));
     }
+  }
+
+  void check_poles(const ControlDesign& d) {
+    CheckResult& r = add("design.poles", "no pole of the control laws inside the domain");
+    std::vector<ex> laws;
+    for (const matrix* a : std::initializer_list<const matrix*>{&model_.G_perp, &model_.J2, &d.u_es, &d.u_di, &d.compensation, &d.u0,
+                            &d.U1, &d.paper.b0, &d.paper.B1, &d.matched.b0, &d.matched.B1}) {
+      const Symbols e = entries(*a);
+      laws.insert(laws.end(), e.begin(), e.end());
+    }
+    const std::vector<ex> dens = denominators(laws, model_);
+    r.method = "sign changes and near-zeros on 201-point lines along each coordinate, nominal "
+               "parameters";
+    const std::optional<Pole> pole = find_pole(dens, model_);
+    if (!pole) {
+      r.figure = dens.empty() ? "no denominator depends on q"
+                              : fmt::format("{} denominator{} in q, none vanishes on the domain",
+                                            dens.size(), dens.size() == 1 ? "" : "s");
+      return;
+    }
+    r.status = CheckStatus::Fail;
+    std::string where;
+    for (const auto& [q, value] : pole->location)
+      where += fmt::format("{}{} = {:.6g}", where.empty() ? "" : ", ", str(q), value);
+    r.figure = fmt::format("{} = 0 inside the domain", str(pole->denominator));
+    r.details.push_back("the controller is singular at " + where +
+                        " (narrow the coordinate's domain or change the design)");
   }
 
   void check_linearization(const ControlDesign& d) {
