@@ -44,6 +44,7 @@ endforeach()
 # Generated code of every shipped system, compiled with -Werror in C++ and C99,
 # against GiNaC and against the physics (tests/test_generated_<system>.cpp).
 file(GLOB generated_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_generated_*.cpp)
+list(FILTER generated_tests EXCLUDE REGEX "test_generated_structured.cpp$")  # below
 foreach(test_source IN LISTS generated_tests)
   get_filename_component(test_name ${test_source} NAME_WE)
   string(REGEX REPLACE "^test_generated_" "" system ${test_name})
@@ -61,6 +62,40 @@ foreach(test_source IN LISTS generated_tests)
   target_compile_definitions(${test_name} PRIVATE ${IDAPBC_TEST_DEFS})
   add_test(NAME ${test_name} COMMAND ${test_name})
 endforeach()
+
+# Code of the structured derivation, generated at build time: the ball and
+# beam with --derivation structured and the 3-link chain of bench/specs
+# (tests/test_generated_structured.cpp).
+set(structured_dir ${CMAKE_CURRENT_BINARY_DIR}/structured)
+set(structured_sources "")
+foreach(case ball_and_beam:${PROJECT_SOURCE_DIR}/systems/ball_and_beam.toml
+             nlink3:${PROJECT_SOURCE_DIR}/bench/specs/nlink3.toml)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 system)
+  list(GET parts 1 spec)
+  set(out ${structured_dir}/${system})
+  add_custom_command(
+    OUTPUT ${out}/${system}_controller.hpp ${out}/${system}_plant.hpp
+           ${out}/c/${system}_controller.c ${out}/c/${system}_controller.h
+    COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${out} --derivation structured
+    COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${out}/c --target c --derivation structured
+    DEPENDS ${spec} idapbc
+    COMMENT "idapbc: generating ${system} (structured) for test_generated_structured"
+    VERBATIM)
+  set_source_files_properties(${out}/c/${system}_controller.c PROPERTIES LANGUAGE C
+                              COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-Werror;-pedantic")
+  list(APPEND structured_sources ${out}/c/${system}_controller.c ${out}/${system}_controller.hpp
+       ${out}/${system}_plant.hpp)
+  list(APPEND structured_includes ${out} ${out}/c)
+endforeach()
+add_executable(test_generated_structured test_generated_structured.cpp ${structured_sources})
+target_compile_options(test_generated_structured PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+target_include_directories(test_generated_structured PRIVATE ${structured_includes}
+                           ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_generated_structured PRIVATE idapbc_catch_main idapbc_warnings
+                      idapbc_core m)
+target_compile_definitions(test_generated_structured PRIVATE ${IDAPBC_TEST_DEFS})
+add_test(NAME test_generated_structured COMMAND test_generated_structured)
 
 # Golden: regenerating every shipped spec (systems/<s>.toml with a
 # generated/<s>/) reproduces generated/ byte for byte, C++ and C99.

@@ -82,11 +82,13 @@ class Checker {
     check_equilibrium();
     // The laws are only meaningful for a design that matches.
     if (report_.passed()) {
+      stage("deriving the control laws");
       out.design = derive_control(model_);
       out.design_derived = true;
       check_poles(out.design);
       check_linearization(out.design);
       audit_adaptive(out.design);
+      stage("preparing --show");
       show(out.design);
     }
     report_.system = spec_.name;
@@ -100,7 +102,12 @@ class Checker {
   }
 
  private:
+  void stage(const std::string& title) const {
+    if (options_.on_stage) options_.on_stage(title);
+  }
+
   CheckResult& add(std::string id, std::string title) {
+    stage(title);
     report_.results.push_back({std::move(id), std::move(title), CheckStatus::Pass, "", "", {}});
     return report_.results.back();
   }

@@ -2,6 +2,7 @@
 // collected as one line per check (PASS / FAIL / INFO, the figure, the method).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,9 @@ struct CheckOptions {
   ZeroOptions zero;        ///< numeric certificate settings
   int positivity_samples = 200;  ///< points of the domain where M_d > 0 is checked
   Derivation derivation = Derivation::Auto;  ///< symbolic or structured inverses
+  /// Called with the title of each stage as it starts (the command line
+  /// shows it on a terminal); may be empty.
+  std::function<void(const std::string&)> on_stage;
 };
 
 /// The model, the derived design and the report. `design` is only meaningful

@@ -1,8 +1,10 @@
 #include "cli/commands.hpp"
 
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -28,6 +30,45 @@ std::string default_dir(const Spec& spec, Target target) {
   return target == Target::C ? base + "/c" : base;
 }
 
+Derivation parse_derivation(const std::string& d) {
+  if (d == "auto") return Derivation::Auto;
+  if (d == "symbolic") return Derivation::Symbolic;
+  if (d == "structured") return Derivation::Structured;
+  throw InputError({}, "--derivation must be 'auto', 'symbolic' or 'structured', got '" + d + "'");
+}
+
+/// One status line on stderr, rewritten per stage, when stdout is a
+/// terminal (a person is waiting); silent when piped or redirected.
+class StageProgress {
+ public:
+  StageProgress() : shown_(::isatty(STDOUT_FILENO) && ::isatty(STDERR_FILENO)) {}
+  ~StageProgress() {
+    if (shown_ && stages_ > 0) std::cerr << "\r\033[K" << std::flush;
+  }
+  StageProgress(const StageProgress&) = delete;
+  StageProgress& operator=(const StageProgress&) = delete;
+
+  std::function<void(const std::string&)> callback() {
+    if (!shown_) return {};
+    return [this](const std::string& stage) {
+      ++stages_;
+      std::cerr << fmt::format("\r\033[Kidapbc check: [{}] {} ...", stages_, stage) << std::flush;
+    };
+  }
+
+ private:
+  bool shown_;
+  int stages_ = 0;
+};
+
+Verification verify_with_progress(const Spec& spec, const std::string& derivation) {
+  StageProgress progress;
+  CheckOptions options;
+  options.derivation = parse_derivation(derivation);
+  options.on_stage = progress.callback();
+  return verify(spec, options);
+}
+
 struct Generation {
   std::string dir;
   std::vector<GeneratedFile> files;
@@ -37,8 +78,8 @@ struct Generation {
 /// Loads, verifies and renders; the check report goes to stderr on failure.
 Generation render_all(const GenerateArgs& args) {
   const Spec spec = load_spec(args.spec);
-  const Verification v = verify(spec);
   const Target target = parse_target(args.target);
+  const Verification v = verify_with_progress(spec, args.derivation);
   Generation g;
   if (!v.report.passed() || !v.design_derived) {
     // A design that does not verify is a failed check (exit 1), not bad input.
@@ -64,7 +105,7 @@ std::string read_file_or_empty(const std::filesystem::path& path, bool& exists) 
 
 int check(const CheckArgs& args) {
   const Spec spec = load_spec(args.spec);
-  const Verification v = verify(spec);
+  const Verification v = verify_with_progress(spec, args.derivation);
   if (args.json) {
     std::cout << format_report_json(v.report);
   } else {

@@ -12,6 +12,7 @@ struct CheckArgs {
   bool json = false;
   bool show = false;
   bool latex = false;
+  std::string derivation = "auto";  ///< auto, symbolic or structured
 };
 int check(const CheckArgs& args);
 
@@ -20,6 +21,7 @@ struct GenerateArgs {
   std::string out_dir;       ///< default generated/<system> (C: generated/<system>/c)
   std::string target = "cpp";
   bool no_cse = false;
+  std::string derivation = "auto";  ///< auto, symbolic or structured
 };
 int generate(const GenerateArgs& args);
 

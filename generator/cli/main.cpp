@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
   check_cmd->add_flag("--json", check.json, "Machine-readable report");
   check_cmd->add_flag("--show", check.show, "Also print J2, u_es, u_di, u_di*, the law, the remainder");
   check_cmd->add_flag("--latex", check.latex, "Like --show, in LaTeX");
+  const std::string derivation_help =
+      "How M^-1 and M_d^-1 enter: symbolic (closed forms), structured (symbols, solved "
+      "numerically by the code) or auto (symbolic for n <= 2)";
+  check_cmd->add_option("--derivation", check.derivation, derivation_help)
+      ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
 
   idapbc::cli::GenerateArgs gen;
   CLI::App* gen_cmd = app.add_subcommand(
@@ -31,6 +36,8 @@ int main(int argc, char** argv) {
   gen_cmd->add_option("--target", gen.target, "cpp (C++17, Eigen) or c (C99, no heap)")
       ->check(CLI::IsMember({"cpp", "c"}));
   gen_cmd->add_flag("--no-cse", gen.no_cse, "Turn off common-subexpression elimination");
+  gen_cmd->add_option("--derivation", gen.derivation, derivation_help)
+      ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
 
   idapbc::cli::GenerateArgs diff;
   CLI::App* diff_cmd = app.add_subcommand(
@@ -39,6 +46,8 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("DIR", diff.out_dir, "Directory holding the committed output")->required();
   diff_cmd->add_option("--target", diff.target, "cpp or c")->check(CLI::IsMember({"cpp", "c"}));
   diff_cmd->add_flag("--no-cse", diff.no_cse, "Compare against output made with --no-cse");
+  diff_cmd->add_option("--derivation", diff.derivation, derivation_help)
+      ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
 
   idapbc::cli::InitArgs init;
   CLI::App* init_cmd = idapbc::cli::add_init_command(app, init);
