@@ -125,8 +125,9 @@ void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
 }  // namespace
 
 void validate_integration_options(const IntegrationOptions& options) {
-  if (!(options.rtol > 0) || !(options.atol > 0))
-    throw std::invalid_argument(fmt::format("tolerances must be positive, got rtol = {}, atol = {}",
+  if (!(options.rtol > 0) || !(options.atol > 0) || !std::isfinite(options.rtol) ||
+      !std::isfinite(options.atol))
+    throw std::invalid_argument(fmt::format("tolerances must be positive and finite, got rtol = {}, atol = {}",
                                             options.rtol, options.atol));
   if (!(options.dt > 0) || !std::isfinite(options.dt))
     throw std::invalid_argument(fmt::format("the output step dt must be positive, got {}", options.dt));

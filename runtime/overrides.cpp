@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <stdexcept>
 
 namespace idapbc::runtime {
@@ -26,13 +27,34 @@ std::string trim(const std::string& text) {
   return text.substr(first, last - first + 1);
 }
 
+// A decimal literal: [+-] digits [. digits] [(e|E) [+-] digits], with at least
+// one digit before the exponent. strtod alone would also take "0x10", "inf"
+// and "nan", which a spec never accepts.
+bool is_decimal(const std::string& s) {
+  std::size_t i = 0, digits = 0;
+  const auto is_digit = [&](std::size_t at) { return at < s.size() && s[at] >= '0' && s[at] <= '9'; };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  for (; is_digit(i); ++i) ++digits;
+  if (i < s.size() && s[i] == '.')
+    for (++i; is_digit(i); ++i) ++digits;
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!is_digit(i)) return false;
+    while (is_digit(i)) ++i;
+  }
+  return i == s.size();
+}
+
 double parse_number(const std::string& assignment, const std::string& text) {
   const std::string value = trim(text);
-  char* end = nullptr;
+  if (!is_decimal(value)) fail(assignment, fmt::format("'{}' is not a number", value));
   errno = 0;
-  const double x = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-    fail(assignment, fmt::format("'{}' is not a number", value));
+  const double x = std::strtod(value.c_str(), nullptr);
+  // ERANGE also flags a subnormal result (1e-310), which is a fine double;
+  // only an overflow is out of range.
+  if (!std::isfinite(x)) fail(assignment, fmt::format("'{}' is out of double range", value));
   return x;
 }
 
@@ -84,7 +106,23 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
                                fmt::join(names, ", ")));
 }
 
-void apply_one(const idapbc_system& system, const std::string& assignment, RunSetup& setup) {
+// What each assignment changed, so that a second assignment of the same
+// number (kv twice, or gamma after gamma2) is an error instead of silently
+// winning.
+class Assigned {
+ public:
+  void take(const std::string& assignment, const std::string& target) {
+    const auto [it, inserted] = by_.emplace(target, assignment);
+    if (!inserted)
+      fail(assignment, fmt::format("{} is already set by --set '{}'", target, it->second));
+  }
+
+ private:
+  std::map<std::string, std::string> by_;
+};
+
+void apply_one(const idapbc_system& system, const std::string& assignment, RunSetup& setup,
+               Assigned& assigned) {
   const std::size_t equals = assignment.find('=');
   if (equals == std::string::npos) fail(assignment, "expected NAME=VALUE");
   const std::string name = trim(assignment.substr(0, equals));
@@ -93,6 +131,7 @@ void apply_one(const idapbc_system& system, const std::string& assignment, RunSe
   for (int i = 0; i < system.n_prm; ++i)
     if (name == system.prm_info[i].name) {
       setup.prm[i] = parse_number(assignment, value);
+      assigned.take(assignment, name);
       return;
     }
   if (name == "t_end") {
@@ -108,9 +147,12 @@ void apply_one(const idapbc_system& system, const std::string& assignment, RunSe
   } else if (name == "gamma") {
     const std::vector<double> gamma = parse_vector(assignment, name, value, system.k);
     std::copy(gamma.begin(), gamma.end(), setup.prm.begin() + gamma_index(system, 0));
+    for (int i = 0; i < system.k; ++i) assigned.take(assignment, system.prm_info[gamma_index(system, i)].name);
+    return;
   } else {
     fail_unknown(system, assignment, name);
   }
+  assigned.take(assignment, name);
 }
 
 }  // namespace
@@ -125,7 +167,8 @@ std::vector<std::string> override_names(const idapbc_system& system) {
 
 void apply_overrides(const idapbc_system& system, const std::vector<std::string>& assignments,
                      RunSetup& setup) {
-  for (const std::string& assignment : assignments) apply_one(system, assignment, setup);
+  Assigned assigned;
+  for (const std::string& assignment : assignments) apply_one(system, assignment, setup, assigned);
 }
 
 }  // namespace idapbc::runtime

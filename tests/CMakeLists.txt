@@ -102,11 +102,15 @@ endforeach()
 
 # End-to-end tests of the command line (tests/test_cli_*.cpp): they run the
 # real executable, whose path CMake passes in.
+# The compiler and Eigen let a test compile generated code with extra warnings.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_*.cpp)
+get_target_property(test_eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET test_eigen_dirs 0 test_eigen_dir)
 foreach(test_source IN LISTS cli_tests)
   get_filename_component(test_name ${test_source} NAME_WE)
   idapbc_test(${test_name} LIBS idapbc_spec nlohmann_json::nlohmann_json)
-  target_compile_definitions(${test_name} PRIVATE IDAPBC_EXE="$<TARGET_FILE:idapbc>")
+  target_compile_definitions(${test_name} PRIVATE IDAPBC_EXE="$<TARGET_FILE:idapbc>"
+                             IDAPBC_CXX="${CMAKE_CXX_COMPILER}" IDAPBC_EIGEN_DIR="${test_eigen_dir}")
   add_dependencies(${test_name} idapbc)
 endforeach()
 

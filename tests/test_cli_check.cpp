@@ -147,6 +147,12 @@ const std::vector<Mistake> kMistakes = {
      "invalid name 'gamma' for a parameter: 'gamma' is reserved for the generated code"},
     {"an unknown key, with a did-you-mean hint", "J2 = \"solve\"", "J_2 = \"solve\"", "J_2",
      "unknown key 'J_2' in [design]; did you mean 'J2'?"},
+    // It used to pass check; generate then failed with "File name too long"
+    // and left an empty directory.
+    {"a system name too long for a file name", "name = \"ball_and_beam\"",
+     "name = \"" + std::string(300, 'b') + "\"", "\"bbb",
+     "invalid name '" + std::string(300, 'b') +
+         "' for the system: a name may have at most 64 characters, this one has 300"},
 };
 
 }  // namespace
@@ -213,7 +219,7 @@ TEST_CASE("a spec that cannot be opened", "[cli][errors]") {
   const std::string missing = (dir / "missing.toml").string();
   const Run check = run_idapbc({"check", missing});
   CHECK(check.exit_code == 2);
-  CHECK(check.err == missing + ": error: cannot open the spec file\n");
+  CHECK(check.err == missing + ": error: cannot open the spec file: No such file or directory\n");
 }
 
 // ------------------------------------------------------------ exit codes

@@ -110,6 +110,43 @@ TEST_CASE("the error example is what check prints", "[docs]") {
   CHECK(r.err == expected);
 }
 
+TEST_CASE("the documented limits of names and spec files are the loader's", "[docs]") {
+  const std::string doc = read_file(kDoc);
+  std::smatch m;
+  REQUIRE(std::regex_search(doc, m, std::regex(R"(- have at most (\d+) characters)")));
+  const std::size_t name_limit = std::stoul(m[1]);
+  REQUIRE(std::regex_search(doc, m, std::regex(R"(of at most 1 MiB \((\d+)\s+bytes\))")));
+  const std::size_t size_limit = std::stoul(m[1]);
+
+  const ScratchDir dir;
+  const std::string reference = read_file(reference_spec_path());
+  const std::string from = "name = \"ball_and_beam\"";
+  const auto named = [&](std::size_t length) {
+    std::string text = reference;
+    text.replace(text.find(from), from.size(), "name = \"" + std::string(length, 'b') + "\"");
+    write_file(dir / "spec.toml", text);
+    return run_idapbc({"check", (dir / "spec.toml").string()});
+  };
+  // A name one past the limit is refused at load time, with file:line:col;
+  // one at the limit passes check (and generates: see test_cli_check).
+  const Run too_long = named(name_limit + 1);
+  CHECK(too_long.exit_code == 2);
+  CHECK_THAT(too_long.err, Catch::StartsWith((dir / "spec.toml").string() + ":9:8: error: invalid name") &&
+                               Catch::Contains("at most " + std::to_string(name_limit) + " characters"));
+  CHECK(named(name_limit).exit_code == 0);
+
+  std::string padded = reference;
+  padded.resize(size_limit, '#');  // the reference spec ends with a newline: a comment
+  write_file(dir / "big.toml", padded);
+  CHECK(run_idapbc({"check", (dir / "big.toml").string()}).exit_code == 0);
+  write_file(dir / "big.toml", padded + "#");
+  const Run big = run_idapbc({"check", (dir / "big.toml").string()});
+  CHECK(big.exit_code == 2);
+  CHECK(big.err == (dir / "big.toml").string() + ": error: the spec file has " +
+                       std::to_string(size_limit + 1) + " bytes; a spec may have at most " +
+                       std::to_string(size_limit) + " (1 MiB)\n");
+}
+
 TEST_CASE("every documented key is one the loader accepts there", "[docs]") {
   const std::string reference = read_file(reference_spec_path());
   const auto keys = documented_keys(read_file(kDoc));

@@ -3,7 +3,13 @@
 // can act on (file:line:col: error: ..., the line, a caret under the spot).
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <optional>
@@ -256,7 +262,44 @@ TEST_CASE("symmetry falls back to numbers when expand cannot decide") {
 
 TEST_CASE("a file that cannot be opened") {
   const Failure f = failure_of([] { load_spec(kBad + "no_such_file.toml"); });
-  CHECK(f.headline == kBad + "no_such_file.toml: error: cannot open the spec file");
+  CHECK(f.headline ==
+        kBad + "no_such_file.toml: error: cannot open the spec file: No such file or directory");
+}
+
+TEST_CASE("a spec must be a regular file of at most 1 MiB") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("idapbc_spec_files_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto headline = [](const std::string& path) {
+    return failure_of([&] { load_spec(path); }).headline;
+  };
+  // Each used to be read as a spec: a directory as an empty one ("missing
+  // top-level key 'name'"), a FIFO blocked for ever, /dev/zero grew without end.
+  CHECK(headline(dir.string()) ==
+        dir.string() + ": error: the spec must be a regular file, this is a directory");
+  const fs::path fifo = dir / "fifo.toml";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK(headline(fifo.string()) ==
+        fifo.string() + ": error: the spec must be a regular file, this is a FIFO");
+  CHECK(headline("/dev/zero") ==
+        "/dev/zero: error: the spec must be a regular file, this is a character device");
+
+  const fs::path big = dir / "big.toml";
+  std::ofstream(big) << kBase << std::string(kMaxSpecBytes - kBase.size() + 1, '#');
+  CHECK(headline(big.string()) == big.string() + ": error: the spec file has 1048577 bytes; a spec "
+                                                 "may have at most 1048576 (1 MiB)");
+  // Exactly at the limit still loads (a trailing comment).
+  fs::resize_file(big, kMaxSpecBytes);
+  CHECK(load_spec(big.string()).name == "demo");
+
+  const fs::path unreadable = dir / "unreadable.toml";
+  std::ofstream(unreadable) << kBase;
+  fs::permissions(unreadable, fs::perms::none);
+  if (::geteuid() != 0)  // root reads anything
+    CHECK(headline(unreadable.string()) ==
+          unreadable.string() + ": error: cannot open the spec file: Permission denied");
+  fs::remove_all(dir);
 }
 
 TEST_CASE("a TOML syntax error is reported at its source region") {
@@ -590,6 +633,16 @@ TEST_CASE("names must be valid, unreserved and unique") {
         "estimate of uncertain parameter 'b'");
   CHECK(failure_of(edit(kBase, "name = \"s1\"", "name = \"demo\"")).headline ==
         "t.toml:42:8: error: name 'demo' of a scenario is already used by the system");
+  // Names become file names (lib<name>.so): 64 characters is the limit.
+  const std::string longest(kMaxNameLength, 'a');
+  CHECK(load_spec_text(edit(kBase, "name = \"demo\"", "name = \"" + longest + "\""), "t.toml").name ==
+        longest);
+  CHECK(failure_of(edit(kBase, "name = \"demo\"", "name = \"" + std::string(300, 'a') + "\"")).headline ==
+        "t.toml:1:8: error: invalid name '" + std::string(300, 'a') +
+            "' for the system: a name may have at most 64 characters, this one has 300");
+  CHECK(failure_of(edit(kBase, "name = \"q1\"", "name = \"" + longest + "b\"")).headline ==
+        "t.toml:5:8: error: invalid name '" + longest + "b' for a coordinate: a name may have at "
+        "most 64 characters, this one has 65");
   // an input may be called u (it never enters an expression), a parameter not
   CHECK(failure_of(edit(kBase, "name = \"L\"", "name = \"u\"")).headline ==
         "t.toml:13:8: error: invalid name 'u' for a parameter: 'u' is reserved for the generated code");

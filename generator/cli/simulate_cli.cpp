@@ -10,9 +10,11 @@
 
 #include "builtin_systems.hpp"
 #include "check/report_format.hpp"
+#include "cli/set_option.hpp"
 #include "codegen/generate.hpp"
 #include "emit/atomic_files.hpp"
 #include "spec/diagnostics.hpp"
+#include "spec/exact_number.hpp"
 #include "spec/spec_loader.hpp"
 
 namespace idapbc::cli {
@@ -43,6 +45,19 @@ std::unique_ptr<runtime::LoadedSystem> try_cached(const fs::path& so, const Spec
   }
   return nullptr;
 }
+
+// --rate, --rtol, --atol: a plain decimal, the number syntax of a spec (CLI11
+// alone would take "inf", "nan" and "0x10").
+const CLI::Validator kDecimal(
+    [](std::string& text) -> std::string {
+      try {
+        exact_decimal(text);
+        return {};
+      } catch (const std::invalid_argument&) {
+        return "'" + text + "' is not a decimal number";
+      }
+    },
+    "DECIMAL");
 
 runtime::IntegrationOptions integration_options(const SimulateArgs& args) {
   runtime::IntegrationOptions o;
@@ -75,9 +90,12 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--rate", args.rate_hz,
-                  "Sampled-data controller at HZ with zero-order hold (default: continuous)");
-  cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)");
-  cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)");
+                  "Sampled-data controller at HZ with zero-order hold (default: continuous)")
+      ->check(kDecimal);
+  cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)")
+      ->check(kDecimal);
+  cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)")
+      ->check(kDecimal);
   cmd->add_option("--out", args.out_dir,
                   "Output directory (default results/<system>/<scenario>; with --all "
                   "results/<system>)");
@@ -86,7 +104,11 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
 }
 
 ResolvedSystem resolve_system(const std::string& spec_path, std::ostream& err) {
-  const Spec spec = load_spec(spec_path);
+  return resolve_system(load_spec(spec_path), err);
+}
+
+ResolvedSystem resolve_system(const Spec& spec, std::ostream& err) {
+  const std::string& spec_path = spec.path;
   const std::string hash = spec_hash(spec.text);
   ResolvedSystem resolved;
 
@@ -145,16 +167,17 @@ int simulate(const SimulateArgs& args) {
   options.all = args.all;
   if (!args.law.empty()) options.law = runtime::parse_law(args.law);
   options.controllers = runtime::parse_controller_selection(args.controller);
-  options.set = args.set;
   options.integration = integration_options(args);
   options.out_dir = args.out_dir;
   options.plot = !args.no_plot;
   // Options are checked before any compile: a typo should not cost one.
   runtime::validate_integration_options(options.integration);
+  const Spec spec = load_spec(args.spec);
+  options.set = checked_set_values(spec, args.set);
 
   ResolvedSystem resolved;
   try {
-    resolved = resolve_system(args.spec, std::cerr);
+    resolved = resolve_system(spec, std::cerr);
   } catch (const runtime::CompileError& e) {
     std::cerr << "idapbc: error: " << e.what();
     return 2;

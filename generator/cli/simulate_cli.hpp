@@ -18,6 +18,7 @@
 
 #include "shared_object.hpp"
 #include "simulate_command.hpp"
+#include "spec/spec.hpp"
 #include "system_abi.h"
 
 namespace idapbc::cli {
@@ -52,6 +53,8 @@ struct ResolvedSystem {
 /// does not load, runtime::CompileError / LoadError when the cached build
 /// fails.
 ResolvedSystem resolve_system(const std::string& spec_path, std::ostream& err);
+/// The same for a spec already loaded.
+ResolvedSystem resolve_system(const Spec& spec, std::ostream& err);
 
 /// Runs the subcommand: 0 every run reached its end, 1 a run failed or the
 /// design fails its checks, 2 bad input (one line on stderr).

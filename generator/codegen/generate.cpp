@@ -28,7 +28,7 @@ std::string join_doubles(const std::vector<double>& xs) {
 }
 
 std::string comment_of(const std::string& label, const std::string& unit) {
-  return unit.empty() ? label : fmt::format("{} [{}]", label, unit);
+  return comment_text(unit.empty() ? label : fmt::format("{} [{}]", label, unit));
 }
 
 mustache::data named(const std::string& name, const std::string& label, const std::string& unit) {
@@ -51,7 +51,7 @@ mustache::data common_data(const Spec& spec) {
   std::transform(guard.begin(), guard.end(), guard.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   d.set("guard", guard);
-  d.set("title", spec.title);
+  d.set("title", comment_text(spec.title));  // the first comment line of every file
   d.set("title_literal", c_string_literal(spec.title));
   d.set("version", IDAPBC_VERSION);
   d.set("spec_hash", spec_hash(spec.text));
@@ -170,7 +170,7 @@ void add_system_data(mustache::data& d, const Spec& spec, const Verification& v)
     mustache::data s;
     s.set("name", sc.name);
     s.set("title", c_string_literal(sc.title));
-    s.set("title_comment", sc.title);
+    s.set("title_comment", comment_text(sc.title));
     s.set("t_end", format_double(sc.t_end));
     s.set("q0", join_doubles(sc.q0));
     s.set("q_dot0", join_doubles(sc.q_dot0));

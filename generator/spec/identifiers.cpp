@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <string>
 
 namespace idapbc {
 namespace {
@@ -66,6 +67,9 @@ bool is_reserved_word(std::string_view s) {
 std::string name_problem(std::string_view name, NameUse use) {
   if (!is_cpp_identifier(name) || !is_letter(name[0]))
     return "a name must match [A-Za-z][A-Za-z0-9_]*";
+  if (name.size() > kMaxNameLength)
+    return "a name may have at most " + std::to_string(kMaxNameLength) + " characters, this one has " +
+           std::to_string(name.size());
   if (name.find("__") != std::string_view::npos)
     return "names containing '__' are reserved in C++";
   if (contains(kKeywords, name)) return "'" + std::string(name) + "' is a C/C++ keyword";

@@ -4,12 +4,18 @@
 // be plain identifiers that collide with nothing.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 
 namespace idapbc {
+
+/// The longest name a spec may choose. Names become file and directory names
+/// (`<name>_system.cpp`, `lib<name>.so`, the cache entry, `phase_<q>.png`),
+/// and 64 bytes fit every file system's name limit with room for the affixes.
+inline constexpr std::size_t kMaxNameLength = 64;
 
 /// True when `s` is an ASCII C++ identifier: [A-Za-z_][A-Za-z0-9_]*.
 bool is_cpp_identifier(std::string_view s);
@@ -28,7 +34,8 @@ enum class NameUse {
 };
 
 /// Why `name` cannot be chosen by the user, or "" when it can: it must match
-/// [A-Za-z][A-Za-z0-9_]*, contain no "__" (reserved in C++) and not be a
+/// [A-Za-z][A-Za-z0-9_]*, have at most kMaxNameLength characters, contain no
+/// "__" (reserved in C++) and not be a
 /// reserved word (the generated-code names are allowed for NameUse::Input).
 std::string name_problem(std::string_view name, NameUse use = NameUse::Symbol);
 

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "spec/loader_steps.hpp"
+#include "spec/set_values.hpp"
 #include "spec/suggestion.hpp"
 #include "spec/value_reader.hpp"
 
@@ -14,23 +15,13 @@ const std::vector<std::string> kScenarioKeys = {
     "name", "title", "t_end", "q0", "p0", "q_dot0", "beta_hat0",
     "gamma", "beta_true", "set", "claims"};
 
-/// The declared parameter or gain called `name`, or nullptr.
-const Constant* find_constant(const Spec& spec, const std::string& name) {
-  for (const auto* constants : {&spec.parameters, &spec.gains})
-    for (const auto& c : *constants)
-      if (c.name == name) return &c;
-  return nullptr;
-}
-
 /// `set = { kv = 20, L = 0.5 }`: values for declared parameters and gains.
 std::map<std::string, double> read_overrides(const LoadContext& ctx, const ValueReader& values,
                                              const toml::node& node) {
   const Spec& spec = ctx.spec;
   const auto* table = node.as_table();
   if (!table) spec.fail(loc_of(spec, node), "'set' must be a table of parameter and gain values");
-  std::vector<std::string> declared;
-  for (const auto* constants : {&spec.parameters, &spec.gains})
-    for (const auto& c : *constants) declared.push_back(c.name);
+  const std::vector<std::string> declared = constant_names(spec);
 
   std::map<std::string, double> out;
   for (const auto& [key, value] : *table) {
@@ -43,9 +34,8 @@ std::map<std::string, double> read_overrides(const LoadContext& ctx, const Value
                     did_you_mean(name, declared));
     }
     const double v = values.constant(value, "set." + name);
-    if (constant->positive && !(v > 0))
-      spec.fail(loc_of(spec, value), fmt::format("'{}' is declared positive, but 'set' gives it {}",
-                                                 name, v));
+    if (const std::string problem = set_value_problem(*constant, v, "'set'"); !problem.empty())
+      spec.fail(loc_of(spec, value), problem);
     out[name] = v;
   }
   return out;

@@ -1,8 +1,13 @@
 #include "spec/spec_loader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cctype>
-#include <fstream>
-#include <sstream>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
 
 #include "spec/loader_steps.hpp"
 
@@ -90,13 +95,60 @@ Spec load_spec_text(const std::string& text, const std::string& path) {
   return spec;
 }
 
-Spec load_spec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot open the spec file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the spec file");
-  return load_spec_text(text.str(), path);
+namespace {
+
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
 }
+
+/// The text of the spec file at `path`: a regular file of at most
+/// kMaxSpecBytes. O_NONBLOCK so that opening a FIFO cannot block; the type is
+/// checked on the opened descriptor, so the file read is the file checked.
+std::string read_spec_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError({path, 0, 0}, std::string("cannot open the spec file: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0)
+    throw InputError({path, 0, 0}, std::string("cannot read the spec file: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    throw InputError({path, 0, 0},
+                     std::string("the spec must be a regular file, this is ") + file_kind(st.st_mode));
+  const auto too_big = [&](std::size_t bytes) {
+    return InputError({path, 0, 0}, "the spec file has " + std::to_string(bytes) +
+                                        " bytes; a spec may have at most " +
+                                        std::to_string(kMaxSpecBytes) + " (1 MiB)");
+  };
+  if (static_cast<std::uintmax_t>(st.st_size) > kMaxSpecBytes)
+    throw too_big(static_cast<std::size_t>(st.st_size));
+  // Read at most one byte past the limit: a file that grows while read is
+  // still bounded.
+  std::string text(kMaxSpecBytes + 1, '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t r = ::read(fd, text.data() + got, text.size() - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0)
+      throw InputError({path, 0, 0}, std::string("cannot read the spec file: ") + std::strerror(errno));
+    if (r == 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  if (got > kMaxSpecBytes) throw too_big(got);
+  text.resize(got);
+  return text;
+}
+
+}  // namespace
+
+Spec load_spec(const std::string& path) { return load_spec_text(read_spec_file(path), path); }
 
 }  // namespace idapbc

@@ -6,15 +6,20 @@
 // the accelerations) are enforced.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "spec/spec.hpp"
 
 namespace idapbc {
 
-/// Reads and validates the spec file at `path`. Throws InputError for any
-/// bad input, a file that cannot be read included; the message points at
-/// the offending TOML value.
+/// The largest spec file load_spec reads (1 MiB; the reference spec is 6 kB).
+inline constexpr std::size_t kMaxSpecBytes = std::size_t{1} << 20;
+
+/// Reads and validates the spec file at `path`, which must be a regular file
+/// of at most kMaxSpecBytes. Throws InputError for any bad input, a file that
+/// cannot be read included (with the system's reason); the message points
+/// at the offending TOML value.
 Spec load_spec(const std::string& path);
 
 /// The same from the spec's text; `path` names it in messages.

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
 
 #include "spec/exact_number.hpp"
 #include "spec/toml_access.hpp"
@@ -26,6 +29,25 @@ void check_size(const Spec& spec, const toml::node& node, std::string_view what,
 }
 
 }  // namespace
+
+double constant_from_text(std::string_view text, std::string_view what,
+                          const SymbolTable& symbols) {
+  const GiNaC::ex value = parse_expression(text, ExpressionField{std::string(what), {}}, symbols);
+  const GiNaC::ex number = value.evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(number) || !GiNaC::ex_to<GiNaC::numeric>(number).is_real())
+    throw std::domain_error(fmt::format("{} does not evaluate to a real number", in_quotes(what)));
+  const GiNaC::numeric& exact = GiNaC::ex_to<GiNaC::numeric>(number);
+  double x = exact.to_double();
+  if (x == 0 && !exact.is_zero()) {
+    // CLN flushes a subnormal result to 0 (1e-310 would read as 0): go
+    // through the decimal text, which strtod rounds to the subnormal.
+    std::ostringstream text;
+    text << exact;
+    x = std::strtod(text.str().c_str(), nullptr);
+  }
+  if (!std::isfinite(x)) throw std::domain_error(in_quotes(what) + " is out of double range");
+  return x;
+}
 
 std::string ParsedMatrix::text(std::size_t row, std::size_t col) const {
   const toml::node& node = *entries.at(row).at(col);
@@ -115,13 +137,13 @@ double ValueReader::constant(const toml::node& node, std::string_view what) cons
   if (!node.is_string())
     spec_.fail(loc_of(spec_, node),
                in_quotes(what) + " must be a number or a string with a constant expression");
-  const GiNaC::ex value = expression(node, ExpressionField{std::string(what), {}});
-  const GiNaC::ex number = value.evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(number) || !GiNaC::ex_to<GiNaC::numeric>(number).is_real())
-    spec_.fail(loc_of(spec_, node), fmt::format("{} does not evaluate to a real number", in_quotes(what)));
-  const double x = GiNaC::ex_to<GiNaC::numeric>(number).to_double();
-  if (!std::isfinite(x)) spec_.fail(loc_of(spec_, node), in_quotes(what) + " is out of double range");
-  return x;
+  try {
+    return constant_from_text(node.as_string()->get(), what, symbols_);
+  } catch (const ExpressionError& e) {
+    spec_.fail(char_loc(spec_, node, e.offset()), e.what());
+  } catch (const std::domain_error& e) {
+    spec_.fail(loc_of(spec_, node), e.what());
+  }
 }
 
 std::vector<double> ValueReader::constants(const toml::node& node, std::string_view what,

@@ -15,6 +15,14 @@
 
 namespace idapbc {
 
+/// A constant expression written as text ("91.7*pi/180", "-1", "1e-310") as
+/// a finite double: the rules of a string constant in a spec, for the spec
+/// and for values given on the command line. Throws ExpressionError for a
+/// bad expression (at the offending byte of `text`) and std::domain_error
+/// for one that is not a finite real number; `what` names it in messages.
+double constant_from_text(std::string_view text, std::string_view what,
+                          const SymbolTable& symbols);
+
 /// A matrix as read, with the TOML value of every entry (for messages that
 /// point at one entry).
 struct ParsedMatrix {
