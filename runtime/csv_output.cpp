@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include "output_file.hpp"
@@ -11,6 +13,46 @@ namespace idapbc::runtime {
 
 std::string csv_file_name(Controller controller, bool failed) {
   return fmt::format("{}{}.csv", controller_name(controller), failed ? ".failed" : "");
+}
+
+namespace {
+
+// Rows are written out in pieces of about this size.
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header)
+    : path_(path), width_(header.size()) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) fail(errno);
+  fmt::format_to(std::back_inserter(buffer_), "{}\n", fmt::join(header, ","));
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void CsvWriter::add(const double* row) {
+  fmt::format_to(std::back_inserter(buffer_), "{}\n", fmt::join(row, row + width_, ","));
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void CsvWriter::flush() {
+  if (buffer_.size() > 0 && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
+    fail(errno);
+  buffer_.clear();
+}
+
+void CsvWriter::close() {
+  flush();
+  std::FILE* file = file_;
+  file_ = nullptr;
+  if (std::fclose(file) != 0) fail(errno);
+}
+
+void CsvWriter::fail(int error) {
+  throw std::runtime_error(fmt::format("cannot write {}: {}", path_.string(), std::strerror(error)));
 }
 
 void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,

@@ -2,6 +2,9 @@
 // per grid instant, numbers in shortest round-trip form.
 #pragma once
 
+#include <fmt/format.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,6 +17,31 @@ namespace idapbc::runtime {
 
 /// "adaptive.csv", or "adaptive.failed.csv" for a run that stopped before t_end.
 std::string csv_file_name(Controller controller, bool failed);
+
+/// A CSV file written as the rows come (RowSink): the header line first, then
+/// the rows through a buffer, so a long run needs no memory for them. Throws
+/// std::runtime_error naming the path and the system's reason when the file
+/// cannot be created or written.
+class CsvWriter : public RowSink {
+ public:
+  CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header);
+  ~CsvWriter() override;
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  void add(const double* row) override;
+  /// Writes what is buffered and closes the file; throws on any write error.
+  void close();
+
+ private:
+  void flush();
+  [[noreturn]] void fail(int error);
+
+  std::filesystem::path path_;
+  std::size_t width_;
+  std::FILE* file_ = nullptr;
+  fmt::memory_buffer buffer_;
+};
 
 /// Writes `header` and the rows of `trajectory`; throws std::runtime_error when
 /// the file cannot be written.

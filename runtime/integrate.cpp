@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include "signals.hpp"
 
@@ -32,14 +33,24 @@ auto make_stepper(const IntegrationOptions& options) {
 }
 using Stepper = decltype(make_stepper(IntegrationOptions{}));
 
-// Records rows and enforces the domain box.
+// Records rows and enforces the domain box. A row is built in a buffer and
+// handed to the sink only once complete.
 class Recorder {
  public:
-  Recorder(ClosedLoop& loop, Trajectory& trajectory) : loop_(loop), trajectory_(trajectory),
-                                                        writer_(loop) {}
+  Recorder(ClosedLoop& loop, RowSink& sink, const ProgressCallback& progress)
+      : loop_(loop), sink_(sink), progress_(progress), writer_(loop),
+        row_(RowLayout(loop.system()).width()) {}
 
   void record(double t, const State& x, const LoopEvaluation& e) {
-    writer_.write(t, x.data(), e, trajectory_.append_row());
+    writer_.write(t, x.data(), e, row_.data());
+    sink_.add(row_.data());
+    ++rows_;
+    t_last_ = t;
+    tick(t);
+  }
+
+  void tick(double t) const {
+    if (progress_) progress_(t);
   }
 
   void check_domain(double t, const State& x) const {
@@ -52,14 +63,21 @@ class Recorder {
             loop_.describe_state(x.data())));
   }
 
+  std::size_t rows() const { return rows_; }
+  double t_last() const { return t_last_; }
+
  private:
   ClosedLoop& loop_;
-  Trajectory& trajectory_;
+  RowSink& sink_;
+  const ProgressCallback& progress_;
   RowWriter writer_;
+  std::vector<double> row_;
+  std::size_t rows_ = 0;
+  double t_last_ = 0;
 };
 
 void integrate_continuous(ClosedLoop& loop, const IntegrationOptions& options,
-                          const std::vector<double>& grid, Recorder& recorder, State& x) {
+                          const OutputGrid& grid, Recorder& recorder, State& x) {
   auto rhs = [&loop](const State& state, State& dxdt, double t) {
     loop.evaluate(t, state.data());
     loop.state_derivative(state.data(), dxdt.data());
@@ -75,7 +93,7 @@ void integrate_continuous(ClosedLoop& loop, const IntegrationOptions& options,
 }
 
 void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
-                       const std::vector<double>& grid, Recorder& recorder, State& x) {
+                       const OutputGrid& grid, Recorder& recorder, State& x) {
   const double period = 1 / options.rate_hz;
   const double eps = kTimeTolerance * std::min(period, options.dt);
   const double t_end = grid.back();
@@ -88,6 +106,7 @@ void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
   for (long k = 0;; ++k) {
     const double t = std::min(static_cast<double>(k) * period, t_end);
     held = loop.evaluate(t, x.data()).action;  // the sample: loop solved at this instant
+    recorder.tick(t);
     // Grid points at the sample instant see the new action.
     for (; next < grid.size() && grid[next] <= t + eps; ++next) {
       recorder.check_domain(grid[next], x);
@@ -136,24 +155,31 @@ void validate_integration_options(const IntegrationOptions& options) {
         fmt::format("the sample rate must be 0 (continuous) or positive, got {}", options.rate_hz));
 }
 
+OutputGrid::OutputGrid(double t_end, double dt) : t_end_(t_end), dt_(dt) {
+  const auto steps = static_cast<std::size_t>(std::floor(t_end / dt + kTimeTolerance));
+  // t_end is the last instant; it is added unless it is (nearly) a multiple of dt.
+  const double last_multiple = static_cast<double>(steps) * dt;
+  size_ = t_end - last_multiple > kTimeTolerance * dt ? steps + 2 : steps + 1;
+}
+
 std::vector<double> output_grid(double t_end, double dt) {
-  const auto steps = static_cast<long>(std::floor(t_end / dt + kTimeTolerance));
-  std::vector<double> grid;
-  grid.reserve(steps + 2);
-  for (long i = 0; i <= steps; ++i) grid.push_back(static_cast<double>(i) * dt);
-  if (t_end - grid.back() > kTimeTolerance * dt)
-    grid.push_back(t_end);
-  else
-    grid.back() = t_end;
-  return grid;
+  const OutputGrid grid(t_end, dt);
+  return {grid.begin(), grid.end()};
 }
 
 Integration integrate(ClosedLoop& loop, const IntegrationOptions& options) {
+  Integration result{RowLayout(loop.system())};
+  Integration streamed = integrate(loop, options, result.trajectory);
+  streamed.trajectory = std::move(result.trajectory);
+  return streamed;
+}
+
+Integration integrate(ClosedLoop& loop, const IntegrationOptions& options, RowSink& sink,
+                      const ProgressCallback& progress) {
   validate_integration_options(options);
   Integration result{RowLayout(loop.system())};
-  const std::vector<double> grid = output_grid(loop.setup().t_end, options.dt);
-  result.trajectory.reserve(grid.size());
-  Recorder recorder(loop, result.trajectory);
+  const OutputGrid grid(loop.setup().t_end, options.dt);
+  Recorder recorder(loop, sink, progress);
   State x = loop.initial_state();
 
   const auto start = std::chrono::steady_clock::now();
@@ -166,11 +192,11 @@ Integration integrate(ClosedLoop& loop, const IntegrationOptions& options) {
     result.failed = true;
     result.failure = failure.what();
   } catch (const odeint::odeint_error& error) {
-    const Trajectory& rows = result.trajectory;
     result.failed = true;
     result.failure = fmt::format("the integrator gave up after t = {:.6g}: {}",
-                                 rows.empty() ? 0.0 : rows(rows.rows() - 1, 0), error.what());
+                                 recorder.rows() == 0 ? 0.0 : recorder.t_last(), error.what());
   }
+  result.rows = recorder.rows();
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

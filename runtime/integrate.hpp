@@ -3,6 +3,9 @@
 // sampled-data controller.
 #pragma once
 
+#include <cstddef>
+#include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -24,18 +27,66 @@ struct IntegrationOptions {
 void validate_integration_options(const IntegrationOptions& options);
 
 /// The output grid 0, dt, 2 dt, ..., ending exactly at t_end (which is added
-/// when it is not a multiple of dt).
+/// when it is not a multiple of dt), computed on demand: a long horizon needs
+/// no array of its instants.
+class OutputGrid {
+ public:
+  OutputGrid(double t_end, double dt);
+
+  std::size_t size() const { return size_; }
+  double operator[](std::size_t i) const {
+    return i + 1 == size_ ? t_end_ : static_cast<double>(i) * dt_;
+  }
+  double back() const { return t_end_; }
+
+  /// A bidirectional iterator over the instants, for odeint's integrate_times.
+  class iterator {
+   public:
+    using iterator_category = std::bidirectional_iterator_tag;
+    using value_type = double;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const double*;
+    using reference = double;
+
+    iterator() = default;
+    iterator(const OutputGrid* grid, std::size_t i) : grid_(grid), i_(i) {}
+    double operator*() const { return (*grid_)[i_]; }
+    iterator& operator++() { ++i_; return *this; }
+    iterator operator++(int) { iterator old = *this; ++i_; return old; }
+    iterator& operator--() { --i_; return *this; }
+    iterator operator--(int) { iterator old = *this; --i_; return old; }
+    bool operator==(const iterator& other) const { return i_ == other.i_; }
+    bool operator!=(const iterator& other) const { return i_ != other.i_; }
+
+   private:
+    const OutputGrid* grid_ = nullptr;
+    std::size_t i_ = 0;
+  };
+  iterator begin() const { return {this, 0}; }
+  iterator end() const { return {this, size_}; }
+
+ private:
+  double t_end_, dt_;
+  std::size_t size_;
+};
+
+/// The instants of OutputGrid(t_end, dt) as a vector.
 std::vector<double> output_grid(double t_end, double dt);
 
 /// A closed loop integrated from its initial state over [0, t_end].
 struct Integration {
   explicit Integration(RowLayout layout) : trajectory(layout) {}
 
-  Trajectory trajectory;    ///< rows on the output grid, up to a failure
+  Trajectory trajectory;    ///< the rows, when kept in memory (empty when streamed to a sink)
+  std::size_t rows = 0;     ///< rows on the output grid, up to a failure
   bool failed = false;      ///< the run stopped before t_end
   std::string failure;      ///< why, with the time and the state
   double wall_seconds = 0;  ///< wall time of the integration (rows included)
 };
+
+/// Told the simulated time now and then (at least once per output row and
+/// per controller sample), e.g. to show progress.
+using ProgressCallback = std::function<void(double t)>;
 
 /// Integrates `loop` with make_dense_output(atol, rtol, runge_kutta_dopri5)
 /// and records a row at every grid time (dense-output interpolation).
@@ -47,5 +98,11 @@ struct Integration {
 /// loop matrix or an integrator error stop the run: the result is marked failed
 /// and keeps the rows recorded before.
 Integration integrate(ClosedLoop& loop, const IntegrationOptions& options);
+
+/// The same, each row handed to `sink` as it is computed instead of kept:
+/// memory stays constant however long the run. A sink that throws (e.g. a
+/// full disk) ends the integration with that exception.
+Integration integrate(ClosedLoop& loop, const IntegrationOptions& options, RowSink& sink,
+                      const ProgressCallback& progress = {});
 
 }  // namespace idapbc::runtime

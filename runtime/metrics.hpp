@@ -36,6 +36,38 @@ struct Settling {
 Settling settling_time(const std::vector<double>& t, const std::vector<double>& x,
                        double target, double fraction = 0.02);
 
+/// settling_time computed sample by sample in constant memory, for runs too
+/// long to keep. Both bases are followed at once: with the initial basis the
+/// band is known from the first sample; with the peak basis the peak sample
+/// is outside its own band, so only the samples from the latest peak on
+/// matter, against a band that no longer changes. Gives the same numbers as
+/// settling_time on the whole record (which is implemented with it).
+class SettlingTracker {
+ public:
+  explicit SettlingTracker(double target, double fraction = 0.02)
+      : target_(target), fraction_(fraction) {}
+
+  /// The next sample (times increasing).
+  void add(double t, double x);
+  /// The settling of the samples so far; needs at least one.
+  Settling result() const;
+
+ private:
+  // The last sample outside a band and the one right after it.
+  struct Crossing {
+    bool outside = false;
+    double t_out = 0, e_out = 0;
+    bool has_next = false;
+    double t_next = 0, e_next = 0;
+    void add(double t, double e, bool is_outside);
+  };
+
+  double target_, fraction_;
+  bool started_ = false;
+  double t0_ = 0, initial_ = 0, peak_ = 0;
+  Crossing initial_band_, peak_band_;
+};
+
 /// Largest excursion past the target, on the side opposite to the start:
 /// max(0, max_t -sign(x(0) - target) (x(t) - target)). NaN when x(0) == target.
 double overshoot(const std::vector<double>& x, double target);
@@ -72,6 +104,35 @@ struct RunMetrics {
   double t_max_dHd_star_dt = 0;    ///< when
   double max_prediction_error = 0; ///< max |measured - predicted d/dt H_d*|
   double wall_seconds = 0;         ///< of the integration
+};
+
+/// The metrics folded in row by row, in constant memory: what a streamed run
+/// computes while its rows go to a file.
+class MetricsRecorder : public RowSink {
+ public:
+  MetricsRecorder(RowLayout layout, std::vector<double> q_star);
+
+  void add(const double* row) override;
+  /// The metrics of the rows so far; without rows, NaN everywhere.
+  RunMetrics result(double wall_seconds) const;
+
+ private:
+  struct Coordinate {
+    SettlingTracker settling;
+    double initial = 0, peak = 0, past = 0, last = 0;
+  };
+  struct Input {
+    double peak = 0, integral = 0, last = 0;
+  };
+
+  RowLayout layout_;
+  std::vector<double> q_star_;
+  std::size_t rows_ = 0;
+  double t_last_ = 0;
+  std::vector<Coordinate> coordinates_;
+  std::vector<Input> inputs_;
+  std::vector<double> beta_hat_;
+  double max_dHd_star_dt_, t_max_dHd_star_dt_ = 0, max_prediction_error_ = 0;
 };
 
 /// The metrics of `trajectory` against the equilibrium q_star (n values).

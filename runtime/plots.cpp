@@ -116,7 +116,7 @@ std::string gnuplot_string(const std::string& text) {
 std::vector<Figure> scenario_figures(const idapbc_system& system, const ScenarioRuns& runs) {
   std::vector<const RunResult*> plotted;
   for (const RunResult& run : runs.runs)
-    if (run.integration.trajectory.rows() >= 2) plotted.push_back(&run);
+    if (run.integration.rows >= 2) plotted.push_back(&run);
   if (plotted.empty()) return {};
   const RowLayout layout(system);
   const ScriptWriter writer(system, runs);

@@ -17,4 +17,34 @@ RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controlle
   return {controller, std::move(integration), std::move(metrics)};
 }
 
+namespace {
+
+// Hands each row to both sinks.
+class Tee : public RowSink {
+ public:
+  Tee(RowSink& a, RowSink& b) : a_(a), b_(b) {}
+  void add(const double* row) override {
+    a_.add(row);
+    b_.add(row);
+  }
+
+ private:
+  RowSink &a_, &b_;
+};
+
+}  // namespace
+
+RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controller controller,
+                   const IntegrationOptions& options, RowSink& sink,
+                   const ProgressCallback& progress) {
+  validate_setup(system, setup);
+  validate_integration_options(options);
+  ClosedLoop loop(system, setup, controller);
+  MetricsRecorder metrics(RowLayout(system), std::vector<double>(system.q_star, system.q_star + system.n));
+  Tee tee(sink, metrics);
+  Integration integration = integrate(loop, options, tee, progress);
+  RunMetrics result = metrics.result(integration.wall_seconds);
+  return {controller, std::move(integration), std::move(result)};
+}
+
 }  // namespace idapbc::runtime

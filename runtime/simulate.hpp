@@ -32,4 +32,11 @@ struct ScenarioRuns {
 RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controller controller,
                    const IntegrationOptions& options);
 
+/// The same without keeping the rows: each goes to `sink` (e.g. a CsvWriter)
+/// while the metrics are folded in as they come, so memory does not grow
+/// with t_end. The result's trajectory is empty; integration.rows counts.
+RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controller controller,
+                   const IntegrationOptions& options, RowSink& sink,
+                   const ProgressCallback& progress = {});
+
 }  // namespace idapbc::runtime

@@ -11,6 +11,9 @@
 #include "output_file.hpp"
 #include "overrides.hpp"
 #include "plots.hpp"
+#include "progress.hpp"
+#include "result_dir.hpp"
+#include "run_budget.hpp"
 #include "run_setup.hpp"
 #include "summary.hpp"
 
@@ -84,27 +87,53 @@ ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
 int run_simulate(const idapbc_system& system, const SimulateOptions& options, std::ostream& out,
                  std::ostream& err) {
   const std::vector<int> indices = selected_scenarios(system, options);
-  // Check every scenario's options before the first run writes anything.
+  const std::vector<Controller> controllers = selected_controllers(options.controllers);
+  // Check every scenario's options, the size of the work and the output
+  // folders before the first run writes anything.
   validate_integration_options(options.integration);
-  for (int index : indices) prepared_setup(system, index, options);
-
+  std::vector<RunSetup> setups;
+  for (int index : indices) setups.push_back(prepared_setup(system, index, options));
+  if (!options.force)
+    if (const std::string problem = budget_problem(estimate_work(
+            system, setups, static_cast<int>(controllers.size()), options.integration));
+        !problem.empty())
+      throw std::invalid_argument(problem);
   const fs::path system_dir =
       options.out_dir.empty() ? fs::path("results") / system.name : fs::path(options.out_dir);
+  std::vector<fs::path> dirs;
+  for (const RunSetup& setup : setups) {
+    dirs.push_back(options.all || options.out_dir.empty() ? system_dir / setup.scenario
+                                                          : fs::path(options.out_dir));
+    check_replaceable(dirs.back());
+  }
+
+  const RowLayout layout(system);
   std::vector<ScenarioRuns> all_runs;
   bool all_ok = true;
-  for (int index : indices) {
-    ScenarioRuns runs = simulate_scenario(system, index, options);
-    const fs::path dir = options.all || options.out_dir.empty()
-                             ? system_dir / runs.setup.scenario
-                             : fs::path(options.out_dir);
-    fs::create_directories(dir);
-    for (const RunResult& run : runs.runs) {
-      const fs::path csv = write_run_csv(dir, system, run);
-      out << run_summary_line(system, runs, run) << "\n  -> " << csv.string() << "\n";
+  for (std::size_t s = 0; s < setups.size(); ++s) {
+    ResultDir result(dirs[s]);
+    ScenarioRuns runs{setups[s], options.integration, options.set, {}};
+    for (Controller controller : controllers) {
+      const fs::path part = result.staging() / fmt::format("{}.csv.part", controller_name(controller));
+      CsvWriter csv(part, layout.column_names(system));
+      RunResult run = [&] {
+        ProgressLine progress(err, options.progress,
+                              fmt::format("{} {}", runs.setup.scenario, controller_name(controller)),
+                              runs.setup.t_end);
+        return simulate(system, runs.setup, controller, options.integration, csv,
+                        [&progress](double t) { progress.update(t); });
+      }();
+      csv.close();
+      const std::string name = csv_file_name(controller, run.integration.failed);
+      fs::rename(part, result.staging() / name);
+      out << run_summary_line(system, runs, run) << "\n  -> "
+          << (result.destination() / name).string() << "\n";
       all_ok = all_ok && !run.integration.failed;
+      runs.runs.push_back(std::move(run));
     }
-    write_text(dir / "summary.json", summary_json(system, runs).dump(2) + "\n");
-    if (options.plot) plot_scenario(system, runs, dir, err);
+    write_text(result.staging() / "summary.json", summary_json(system, runs).dump(2) + "\n");
+    if (options.plot) plot_scenario(system, runs, result.staging(), err);
+    result.commit();
     all_runs.push_back(std::move(runs));
   }
   if (options.all) {

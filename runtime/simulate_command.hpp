@@ -29,6 +29,8 @@ struct SimulateOptions {
   /// (default results/<system>).
   std::string out_dir;
   bool plot = true;  ///< run gnuplot (false: --no-plot)
+  bool force = false;     ///< run even past the limits of run_budget.hpp (--force)
+  bool progress = false;  ///< show a progress line on `err` for long runs (a terminal)
 };
 
 /// "paper" -> IDAPBC_LAW_PAPER, "matched" -> IDAPBC_LAW_MATCHED; throws
@@ -47,10 +49,14 @@ ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
 /// Runs `idapbc simulate`: for each selected scenario, writes
 /// <dir>/{adaptive,standard}.csv (".failed.csv" for a run that stopped),
 /// <dir>/summary.json and, unless plot is off, the figures with their gnuplot
-/// scripts; with `all`, also summary.md. Prints one summary per run on `out`
-/// and warnings on `err`. Returns 0 when every run reached t_end, 1 otherwise.
-/// Throws std::invalid_argument for bad options (before anything is written)
-/// and std::runtime_error when an output file cannot be written.
+/// scripts; with `all`, also summary.md. Rows are streamed to the CSV files
+/// (memory does not grow with t_end) inside a fresh folder that replaces
+/// <dir> once complete (result_dir.hpp). Prints one summary per run on `out`
+/// and warnings (and progress) on `err`. Returns 0 when every run reached
+/// t_end, 1 otherwise. Throws std::invalid_argument for bad options, an
+/// output folder holding other files, or work past the limits of
+/// run_budget.hpp without `force` (all before anything is written), and
+/// std::runtime_error when an output file cannot be written.
 int run_simulate(const idapbc_system& system, const SimulateOptions& options, std::ostream& out,
                  std::ostream& err);
 

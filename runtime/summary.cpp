@@ -32,7 +32,7 @@ std::string seconds(double t) { return std::isnan(t) ? "not settled" : fmt::form
 // "failed at t = 3.96 s", or "failed at t = 0" for a run that could
 // not even evaluate its initial state (e.g. a singular loop at t = 0).
 std::string failed_text(const char* word, const Integration& integration, const RunMetrics& m) {
-  if (integration.trajectory.empty()) return fmt::format("{} at t = 0", word);
+  if (integration.rows == 0) return fmt::format("{} at t = 0", word);
   return fmt::format("{} at t = {} s", word, number(m.t_final));
 }
 
@@ -58,7 +58,7 @@ json run_json(const idapbc_system& system, const RunResult& run) {
                                      {"integral_square", m.inputs[j].integral_square}};
   json result = {{"status", integration.failed ? "failed" : "ok"},
                  {"csv", csv_file_name(run.controller, integration.failed)},
-                 {"rows", integration.trajectory.rows()},
+                 {"rows", integration.rows},
                  {"t_final", m.t_final},
                  {"wall_seconds", m.wall_seconds},
                  {"coordinates", coordinates},
@@ -214,8 +214,8 @@ std::string run_summary_line(const idapbc_system& system, const ScenarioRuns& ru
       "{} {}: {}, {} rows in {:.3g} ms", runs.setup.scenario,
       controller_title(runs.setup, run.controller),
       integration.failed ? failed_text("FAILED", integration, m) : std::string("ok"),
-      integration.trajectory.rows(), 1e3 * m.wall_seconds);
-  if (!integration.trajectory.empty()) {
+      integration.rows, 1e3 * m.wall_seconds);
+  if (integration.rows > 0) {
     std::vector<std::string> settling;
     for (int i = 0; i < system.n; ++i)
       settling.push_back(fmt::format("{} {}", system.coordinates[i].name,

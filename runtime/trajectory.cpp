@@ -30,6 +30,8 @@ std::vector<double> Trajectory::column(int column) const {
   return values;
 }
 
+void Trajectory::add(const double* row) { values_.insert(values_.end(), row, row + layout_.width()); }
+
 double* Trajectory::append_row() {
   values_.resize(values_.size() + layout_.width(), 0.0);
   return values_.data() + values_.size() - layout_.width();

@@ -46,10 +46,23 @@ class RowLayout {
   int n_, m_, k_;
 };
 
+/// Where the rows of a run go as they are computed: kept in memory
+/// (Trajectory), written to a CSV file, folded into metrics. A long run never
+/// has to hold its rows.
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  /// One complete row (the layout's width() values), in time order.
+  virtual void add(const double* row) = 0;
+};
+
 /// Rows of doubles in a RowLayout, stored row-major.
-class Trajectory {
+class Trajectory : public RowSink {
  public:
   explicit Trajectory(RowLayout layout) : layout_(layout) {}
+
+  /// Appends a copy of `row`.
+  void add(const double* row) override;
 
   const RowLayout& layout() const { return layout_; }
   std::size_t rows() const { return values_.size() / layout_.width(); }

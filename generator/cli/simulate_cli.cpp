@@ -1,5 +1,7 @@
 #include "cli/simulate_cli.hpp"
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -100,6 +102,9 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
                   "Output directory (default results/<system>/<scenario>; with --all "
                   "results/<system>)");
   cmd->add_flag("--no-plot", args.no_plot, "Do not run gnuplot");
+  cmd->add_flag("--force", args.force,
+                "Run even when the estimated work is past the limits (256 MB of CSV, 1e8 "
+                "controller samples)");
   return cmd;
 }
 
@@ -170,6 +175,8 @@ int simulate(const SimulateArgs& args) {
   options.integration = integration_options(args);
   options.out_dir = args.out_dir;
   options.plot = !args.no_plot;
+  options.force = args.force;
+  options.progress = ::isatty(STDERR_FILENO) == 1;
   // Options are checked before any compile: a typo should not cost one.
   runtime::validate_integration_options(options.integration);
   const Spec spec = load_spec(args.spec);

@@ -34,6 +34,7 @@ struct SimulateArgs {
   double rtol = 1e-9, atol = 1e-12;
   std::string out_dir;
   bool no_plot = false;
+  bool force = false;  ///< run past the limits of runtime/run_budget.hpp
 };
 
 /// Registers the `simulate` subcommand on `app`, filling `args`.
