@@ -42,8 +42,10 @@ fs::path cache_root() {
 }
 
 fs::path cache_entry(const fs::path& root, const std::string& system,
-                     const std::string& spec_hash, const std::string& version) {
-  return root / fmt::format("{}-{}-{}", system, spec_hash, version);
+                     const std::string& spec_hash, const std::string& version,
+                     const std::string& build) {
+  return root / fmt::format("{}-{}-{}{}{}", system, spec_hash, version, build.empty() ? "" : "-",
+                            build);
 }
 
 fs::path shared_object_path(const fs::path& entry, const std::string& system) {
@@ -90,9 +92,9 @@ fs::path compile_system(const fs::path& entry, const std::string& system) {
   return target;
 }
 
-LoadedSystem::LoadedSystem(const fs::path& path) : path_(path) {
+LoadedSystem::LoadedSystem(const fs::path& path, const std::string& load_from) : path_(path) {
   // RTLD_LOCAL: two user systems may both define the same internal symbols.
-  void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = ::dlopen(load_from.empty() ? path.c_str() : load_from.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw LoadError(fmt::format("cannot load {}: {}", path.string(), ::dlerror()));
   handle_ = std::shared_ptr<void>(handle, [](void* h) { ::dlclose(h); });
   void* symbol = ::dlsym(handle, IDAPBC_ENTRY_SYMBOL);

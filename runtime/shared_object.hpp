@@ -31,9 +31,12 @@ class LoadError : public std::runtime_error {
 /// none of them is set.
 std::filesystem::path cache_root();
 
-/// The cache folder of one spec: <root>/<system>-<spec hash>-<tool version>.
+/// The cache folder of one spec: <root>/<system>-<spec hash>-<tool version>,
+/// followed by -<build> when given (object_cache.hpp's build_key: another
+/// compiler or other flags never reuse an object).
 std::filesystem::path cache_entry(const std::filesystem::path& root, const std::string& system,
-                                  const std::string& spec_hash, const std::string& version);
+                                  const std::string& spec_hash, const std::string& version,
+                                  const std::string& build = {});
 
 /// <entry>/lib<system>.so, the shared object compile_system writes.
 std::filesystem::path shared_object_path(const std::filesystem::path& entry,
@@ -57,8 +60,10 @@ class LoadedSystem {
  public:
   /// dlopen's `path` and calls its idapbc_system_entry. Throws LoadError when
   /// the file does not load, has no entry, returns no table, or its ABI
-  /// version differs from IDAPBC_ABI_VERSION.
-  explicit LoadedSystem(const std::filesystem::path& path);
+  /// version differs from IDAPBC_ABI_VERSION. `load_from`, when given, is
+  /// what dlopen opens instead ("/proc/self/fd/N", a descriptor whose bytes
+  /// were checked); messages still name `path`.
+  explicit LoadedSystem(const std::filesystem::path& path, const std::string& load_from = {});
 
   const idapbc_system& table() const { return *table_; }
   const std::filesystem::path& path() const { return path_; }

@@ -15,6 +15,7 @@
 #include "cli/set_option.hpp"
 #include "codegen/generate.hpp"
 #include "emit/atomic_files.hpp"
+#include "object_cache.hpp"
 #include "spec/diagnostics.hpp"
 #include "spec/exact_number.hpp"
 #include "spec/spec_loader.hpp"
@@ -31,20 +32,16 @@ const idapbc_system* shipped_system(const std::string& name) {
   return nullptr;
 }
 
-// A cached object is reused only if it really is this spec's build.
+// A cached object is reused only if its bytes are the ones built (its
+// manifest) and it really is this spec's build.
 std::unique_ptr<runtime::LoadedSystem> try_cached(const fs::path& so, const Spec& spec,
-                                                  const std::string& hash, std::ostream& err) {
-  std::error_code ec;
-  if (!fs::is_regular_file(so, ec)) return nullptr;
-  try {
-    auto library = std::make_unique<runtime::LoadedSystem>(so);
-    const idapbc_system& t = library->table();
-    if (spec.name == t.name && hash == t.spec_hash && std::string(IDAPBC_VERSION) == t.generator_version)
-      return library;
-    err << fmt::format("idapbc: note: {} is not the build of this spec; rebuilding\n", so.string());
-  } catch (const runtime::LoadError& e) {
-    err << fmt::format("idapbc: note: {}; rebuilding\n", e.what());
-  }
+                                                  const std::string& hash, std::string& problem) {
+  auto library = runtime::load_verified(so, problem);
+  if (!library) return nullptr;
+  const idapbc_system& t = library->table();
+  if (spec.name == t.name && hash == t.spec_hash && std::string(IDAPBC_VERSION) == t.generator_version)
+    return library;
+  problem = "is not the build of this spec";
   return nullptr;
 }
 
@@ -129,15 +126,35 @@ ResolvedSystem resolve_system(const Spec& spec, std::ostream& err) {
         spec_path, spec.name, hash, table->spec_hash);
   }
 
-  const fs::path entry = runtime::cache_entry(runtime::cache_root(), spec.name, hash, IDAPBC_VERSION);
+  const fs::path entry = runtime::cache_entry(runtime::cache_root(), spec.name, hash,
+                                              IDAPBC_VERSION, runtime::current_build_key());
   const fs::path so = runtime::shared_object_path(entry, spec.name);
-  if (auto library = try_cached(so, spec, hash, err)) {
+  const auto use_cached = [&](std::unique_ptr<runtime::LoadedSystem> library) {
     err << fmt::format("idapbc: using the cached build {}\n", so.string());
     resolved.table = &library->table();
     resolved.library = std::move(library);
     resolved.origin = "cache";
+  };
+  std::string problem;
+  if (auto library = try_cached(so, spec, hash, problem)) {
+    use_cached(std::move(library));
     return resolved;
   }
+
+  std::error_code ec;
+  fs::create_directories(entry, ec);
+  if (ec)
+    throw runtime::LoadError(
+        fmt::format("cannot create the cache folder {}: {}", entry.string(), ec.message()));
+  // Another run may be building this entry: wait for it, then look again.
+  const runtime::EntryLock lock(entry, &err);
+  if (auto library = try_cached(so, spec, hash, problem)) {
+    use_cached(std::move(library));
+    return resolved;
+  }
+  if (!problem.empty())
+    err << fmt::format("idapbc: note: the cached build {} {}; rebuilding\n", so.string(), problem);
+  runtime::remove_entry_temporaries(entry);
 
   const Verification v = verify(spec);
   if (!v.report.passed()) {
@@ -155,7 +172,9 @@ ResolvedSystem resolve_system(const Spec& spec, std::ostream& err) {
   runtime::compile_system(entry, spec.name);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  auto library = std::make_unique<runtime::LoadedSystem>(so);
+  runtime::write_manifest(so);
+  auto library = runtime::load_verified(so, problem);
+  if (!library) throw runtime::LoadError(fmt::format("the object just built, {}, {}", so.string(), problem));
   if (hash != library->table().spec_hash)
     throw runtime::LoadError(fmt::format("{} holds spec hash {}, expected {}", so.string(),
                                          library->table().spec_hash, hash));
