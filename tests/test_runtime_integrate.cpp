@@ -23,6 +23,7 @@
 #include <cmath>
 #include <complex>
 #include <iostream>
+#include <limits>
 
 #include "fixtures/hand_ball_and_beam.hpp"
 #include "integrate.hpp"
@@ -202,10 +203,79 @@ TEST_CASE("output grid: uniform, ends exactly at t_end") {
   CHECK(h.back() == 100);
 }
 
+TEST_CASE("the output grid of a long horizon is computed on demand") {
+  // t_end = 1e12 at dt = 0.01 has 1e14 instants: an array of them was the
+  // std::bad_alloc of issue 14.
+  const OutputGrid g(1e12, 0.01);
+  CHECK(g.size() == 100000000000001u);
+  CHECK(g[12345] == 12345 * 0.01);
+  CHECK(g.back() == 1e12);
+  auto last = g.end();
+  CHECK(*--last == 1e12);
+}
+
+namespace {
+
+// Counts rows and keeps none, like the CSV writer.
+struct CountingSink : RowSink {
+  std::size_t rows = 0;
+  double last_t = -1;
+  void add(const double* row) override {
+    ++rows;
+    last_t = row[0];
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a run streamed to a sink gives the same rows and metrics as one kept in memory") {
+  RunSetup setup = scenario_setup(sys(), 0);
+  setup.t_end = 40;  // q2 settles at 22 s (case 1)
+  for (double rate : {0.0, 500.0}) {
+    IntegrationOptions options;
+    options.rate_hz = rate;
+    const RunResult kept = simulate(sys(), setup, Controller::Adaptive, options);
+    Trajectory copy{RowLayout(sys())};
+    const RunResult streamed = simulate(sys(), setup, Controller::Adaptive, options, copy);
+    CHECK(streamed.integration.trajectory.empty());
+    CHECK(streamed.integration.rows == kept.integration.rows);
+    REQUIRE(copy.rows() == kept.integration.trajectory.rows());
+    bool same = true;
+    for (std::size_t r = 0; r < copy.rows(); ++r)
+      for (int c = 0; c < copy.layout().width(); ++c)
+        same = same && copy(r, c) == kept.integration.trajectory(r, c);
+    CHECK(same);
+    if (rate == 0) REQUIRE_FALSE(std::isnan(kept.metrics.coordinates[1].settling.time));
+    for (int i = 0; i < 2; ++i) {
+      const double a = streamed.metrics.coordinates[i].settling.time;
+      const double b = kept.metrics.coordinates[i].settling.time;
+      CHECK(((std::isnan(a) && std::isnan(b)) || a == b));
+    }
+    CHECK(streamed.metrics.inputs[0].integral_square == kept.metrics.inputs[0].integral_square);
+
+    // Progress is told the simulated time as the run goes.
+    CountingSink counting;
+    double last_progress = -1;
+    std::size_t calls = 0;
+    simulate(sys(), setup, Controller::Standard, options, counting, [&](double t) {
+      CHECK(t >= last_progress);
+      last_progress = t;
+      ++calls;
+    });
+    CHECK(counting.rows == 4001);
+    CHECK(counting.last_t == 40);
+    CHECK(last_progress == 40);
+    CHECK(calls >= counting.rows);
+  }
+}
+
 TEST_CASE("bad integration options are refused before anything runs") {
   IntegrationOptions o;
   o.rtol = 0;
   CHECK_THROWS_WITH(validate_integration_options(o), Catch::Contains("tolerances must be positive"));
+  o = IntegrationOptions{};
+  o.atol = std::numeric_limits<double>::infinity();  // accepted before: the run then diverged
+  CHECK_THROWS_WITH(validate_integration_options(o), Catch::Contains("positive and finite"));
   o = IntegrationOptions{};
   o.rate_hz = -1;
   CHECK_THROWS_WITH(validate_integration_options(o), Catch::Contains("sample rate"));

@@ -8,9 +8,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
+#include "object_cache.hpp"
 #include "shared_object.hpp"
+#include "stale_files.hpp"
 
 namespace {
 
@@ -133,4 +136,74 @@ TEST_CASE("objects that are not usable systems are refused with the reason") {
   std::ofstream(none / "none_system.cpp") << "extern \"C\" int something_else() { return 1; }\n";
   CHECK_THROWS_WITH(LoadedSystem(compile_system(none, "none")),
                     Catch::Contains("has no idapbc_system_entry"));
+}
+
+// ------------------------------------------------------------ the cache
+
+TEST_CASE("the cache key names the build: another compiler or other flags, another entry") {
+  CHECK(cache_entry("/c", "pendulum", "00ff", "0.1.0", "abcd") == fs::path("/c/pendulum-00ff-0.1.0-abcd"));
+  CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cull);  // the FNV-1a test vector
+  const std::string key = build_key("/usr/bin/c++", "-O3", "/i");
+  CHECK(key.size() == 16);
+  CHECK(build_key("/usr/bin/c++", "-O3", "/i") == key);
+  CHECK(build_key("/usr/bin/c++", "-O2", "/i") != key);
+  CHECK(build_key("/usr/bin/clang++", "-O3", "/i") != key);
+  CHECK(build_key("/usr/bin/c++", "-O3", "/j") != key);
+  CHECK(current_build_key() == current_build_key());
+}
+
+TEST_CASE("a cached object is loaded only if its bytes are the ones built") {
+  const fs::path entry = scratch("verified");
+  std::ofstream(entry / "tiny_system.cpp") << tiny_system(IDAPBC_ABI_VERSION);
+  const fs::path so = entry / "libtiny.so";
+  std::string problem = "stale";
+  CHECK(load_verified(so, problem) == nullptr);
+  CHECK(problem.empty());  // nothing built yet is not a problem
+
+  compile_system(entry, "tiny");
+  CHECK(load_verified(so, problem) == nullptr);
+  CHECK_THAT(problem, Catch::Contains("no valid manifest"));
+  write_manifest(so);
+  {
+    const auto loaded = load_verified(so, problem);
+    REQUIRE(loaded);
+    CHECK(problem.empty());
+    CHECK(std::string(loaded->table().name) == "tiny");
+    CHECK(loaded->path() == so);
+  }
+
+  std::ifstream in(so, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Half of it: dlopen would map it and die of SIGBUS.
+  fs::resize_file(so, bytes.size() / 2);
+  CHECK(load_verified(so, problem) == nullptr);
+  CHECK(problem == "is damaged: it has " + std::to_string(bytes.size() / 2) + " bytes, " +
+                       std::to_string(bytes.size()) + " when it was built");
+  // An ELF header and garbage of the right size: SIGSEGV in dlopen before.
+  std::ofstream(so, std::ios::binary) << bytes.substr(0, 64) << std::string(bytes.size() - 64, 'Z');
+  CHECK(load_verified(so, problem) == nullptr);
+  CHECK(problem == "is damaged: its hash differs from the one recorded when it was built");
+}
+
+TEST_CASE("an entry's temporaries are removed under its lock") {
+  const fs::path entry = scratch("temporaries");
+  std::ofstream(entry / ".libx.so.tmp-999999") << "half";
+  std::ofstream(entry / ".x_system.cpp.tmp-Ab12Cd") << "half";  // write_files_atomically's
+  std::ofstream(entry / "x_system.cpp") << "kept";
+  const EntryLock lock(entry);
+  CHECK(remove_entry_temporaries(entry) == 2);
+  CHECK(fs::exists(entry / "x_system.cpp"));
+  CHECK(fs::exists(entry / ".lock"));
+  CHECK_THROWS_WITH(EntryLock(entry / "missing"), Catch::Contains("cannot create"));
+}
+
+TEST_CASE("temporary names carry their process id") {
+  CHECK(temporary_owner(".adaptive.csv.tmp-123") == 123L);
+  CHECK(temporary_owner(".case1.old-45") == 45L);
+  CHECK_FALSE(temporary_owner("adaptive.csv.tmp-123"));  // not hidden: not ours
+  CHECK_FALSE(temporary_owner(".x.tmp-12a"));
+  CHECK_FALSE(temporary_owner(".lock"));
+  CHECK(temporary_name("case1") == ".case1.tmp-" + std::to_string(::getpid()));
+  CHECK(process_alive(::getpid()));
+  CHECK_FALSE(process_alive(0));
 }

@@ -4,6 +4,7 @@
 // are refused before anything is written.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "fixtures/hand_ball_and_beam.hpp"
+#include "run_budget.hpp"
 #include "simulate_command.hpp"
 
 namespace {
@@ -143,4 +145,85 @@ TEST_CASE("bad options are refused before anything is written") {
   CHECK(parse_controller_selection("both") == ControllerSelection::Both);
   CHECK_THROWS_WITH(parse_law("Paper"), Catch::Contains("expected paper or matched"));
   CHECK_FALSE(fs::exists(dir));
+}
+
+// ------------------------------------------------------- result folders
+
+TEST_CASE("a result folder holds one run: a second run replaces it as a whole") {
+  const fs::path dir = scratch("replaced");
+  SimulateOptions o = short_runs(dir);
+  o.scenario = "case1";
+  std::ostringstream out, err;
+  REQUIRE(run_simulate(sys(), o, out, err) == 0);
+  REQUIRE(fs::exists(dir / "adaptive.csv"));
+  // Only the standard controller now: the adaptive CSV of the first run must
+  // not stay beside the second run's summary.
+  o.controllers = ControllerSelection::Standard;
+  o.set = {"t_end=1"};
+  REQUIRE(run_simulate(sys(), o, out, err) == 0);
+  CHECK_FALSE(fs::exists(dir / "adaptive.csv"));
+  CHECK(nlohmann::json::parse(read(dir / "summary.json"))["t_end"] == 1);
+  // Nothing is left beside it: no staging or previous folder.
+  for (const auto& e : fs::directory_iterator(dir.parent_path()))
+    CHECK(e.path().filename().string().rfind(".replaced.", 0) == std::string::npos);
+}
+
+TEST_CASE("a folder with files idapbc did not write is not replaced") {
+  const fs::path dir = scratch("foreign");
+  fs::create_directories(dir);
+  std::ofstream(dir / "notes.txt") << "mine\n";
+  SimulateOptions o = short_runs(dir);
+  o.scenario = "case1";
+  std::ostringstream out, err;
+  CHECK_THROWS_WITH(run_simulate(sys(), o, out, err),
+                    Catch::Contains("holds 'notes.txt', which idapbc did not write"));
+  CHECK(read(dir / "notes.txt") == "mine\n");
+  CHECK_FALSE(fs::exists(dir / "summary.json"));
+}
+
+TEST_CASE("temporaries of dead processes beside the results are removed by the next run") {
+  const fs::path dir = scratch("stale");
+  fs::create_directories(dir.parent_path());
+  // A process that has exited: its pid names the stale temporaries.
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  REQUIRE(waitpid(child, nullptr, 0) == child);
+  const fs::path staging = dir.parent_path() / (".stale.tmp-" + std::to_string(child));
+  fs::create_directories(staging);
+  std::ofstream(staging / "adaptive.csv.part") << "t,q1\n0,";
+  const fs::path file = dir.parent_path() / (".summary.md.tmp-" + std::to_string(child));
+  std::ofstream(file) << "half";
+  // One of a live process (this one's parent) stays.
+  const fs::path live = dir.parent_path() / (".other.tmp-" + std::to_string(::getppid()));
+  std::ofstream(live) << "busy";
+
+  SimulateOptions o = short_runs(dir);
+  o.scenario = "case1";
+  std::ostringstream out, err;
+  REQUIRE(run_simulate(sys(), o, out, err) == 0);
+  CHECK_FALSE(fs::exists(staging));
+  CHECK_FALSE(fs::exists(file));
+  CHECK(fs::exists(live));
+  fs::remove(live);
+}
+
+TEST_CASE("work past the limits is refused with the estimate unless forced") {
+  const fs::path dir = scratch("budget");
+  std::ostringstream out, err;
+  SimulateOptions o = short_runs(dir);
+  o.scenario = "case1";
+  o.set = {"t_end=1e12"};
+  CHECK_THROWS_WITH(run_simulate(sys(), o, out, err),
+                    Catch::Contains("too large: about 2e+14 output rows") && Catch::Contains("--force"));
+  o.set = {"t_end=10"};
+  o.integration.rate_hz = 1e9;
+  CHECK_THROWS_WITH(run_simulate(sys(), o, out, err), Catch::Contains("2e+10 controller samples"));
+  CHECK_FALSE(fs::exists(dir));
+  // Within the limits, or forced, it runs.
+  o.integration.rate_hz = 1e3;
+  o.set = {"t_end=0.5"};
+  CHECK(run_simulate(sys(), o, out, err) == 0);
+  const WorkEstimate w = estimate_work(sys(), {scenario_setup(sys(), 0)}, 2, IntegrationOptions{});
+  CHECK(w.output_rows == 2 * 10002);  // t_end = 100 at dt = 0.01, counted with one spare row
+  CHECK(budget_problem(w).empty());
 }
