@@ -36,7 +36,7 @@ bool written_by_idapbc(const fs::directory_entry& entry) {
 
 void check_replaceable(const fs::path& dir) {
   const fs::path d = normalized(dir);
-  if (d.empty() || d.filename() == "." || d.filename() == "..")
+  if (d.empty() || d.filename().empty() || d.filename() == "." || d.filename() == "..")
     throw std::invalid_argument(
         fmt::format("the output folder '{}' must be named: idapbc replaces it as a whole", dir.string()));
   std::error_code ec;
@@ -62,7 +62,8 @@ ResultDir::ResultDir(const fs::path& dir) : destination_(normalized(dir)) {
   fs::create_directories(parent, ec);
   if (ec)
     throw std::runtime_error(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
-  remove_stale_temporaries(parent);
+  // A killed run of this folder, and the summary.md of a killed --all.
+  remove_stale_temporaries(parent, {destination_.filename().string(), "summary.md"});
   staging_ = parent / temporary_name(destination_.filename().string());
   fs::remove_all(staging_, ec);  // a leftover of an earlier process with this pid
   if (!fs::create_directory(staging_, ec) || ec)

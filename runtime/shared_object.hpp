@@ -1,7 +1,8 @@
 // A user's generated system compiled into a shared object at run time and
 // loaded with dlopen (issue 4, "How it runs"): no CMake edit, no rebuild.
-// The compiled objects live in a cache keyed by the spec's hash and the
-// tool's version, so the second run of the same spec skips the compiler.
+// The compiled objects live in a cache keyed by the spec's hash, the tool's
+// version and the build (compiler and flags), so the second run of the same
+// spec skips the compiler; object_cache.hpp checks an object before loading.
 #pragma once
 
 #include <filesystem>

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 
 namespace idapbc::runtime {
@@ -38,13 +39,17 @@ bool process_alive(long pid) {
   return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
-int remove_stale_temporaries(const fs::path& dir) {
+int remove_stale_temporaries(const fs::path& dir, const std::vector<std::string>& names) {
   int removed = 0;
   std::error_code ec;
   fs::directory_iterator it(dir, ec), end;
   for (; !ec && it != end; it.increment(ec)) {
-    const std::optional<long> owner = temporary_owner(it->path().filename().string());
+    const std::string file = it->path().filename().string();
+    const std::optional<long> owner = temporary_owner(file);
     if (!owner || *owner == ::getpid() || process_alive(*owner)) continue;
+    // ".<name>.tmp-<pid>": the name is what lies between the dot and the kind.
+    const std::string name = file.substr(1, file.rfind('-') - 5);
+    if (std::find(names.begin(), names.end(), name) == names.end()) continue;
     std::error_code ignored;
     if (fs::remove_all(it->path(), ignored) > 0) ++removed;
   }

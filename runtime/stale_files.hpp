@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace idapbc::runtime {
 
@@ -20,9 +21,11 @@ std::optional<long> temporary_owner(const std::string& file_name);
 /// True when process `pid` exists (it may belong to another user).
 bool process_alive(long pid);
 
-/// Removes the temporaries in `dir` (files or folders) whose process no
-/// longer runs. Best effort: what cannot be removed stays. Returns how many
-/// were removed.
-int remove_stale_temporaries(const std::filesystem::path& dir);
+/// Removes the temporaries of `names` in `dir` (".<name>.tmp-<pid>" and
+/// ".<name>.old-<pid>", files or folders) whose process no longer runs. Only
+/// the given names: `dir` may be a shared folder such as /tmp, where other
+/// programs' files look alike. Best effort: what cannot be removed stays.
+/// Returns how many were removed.
+int remove_stale_temporaries(const std::filesystem::path& dir, const std::vector<std::string>& names);
 
 }  // namespace idapbc::runtime

@@ -193,9 +193,12 @@ TEST_CASE("temporaries of dead processes beside the results are removed by the n
   std::ofstream(staging / "adaptive.csv.part") << "t,q1\n0,";
   const fs::path file = dir.parent_path() / (".summary.md.tmp-" + std::to_string(child));
   std::ofstream(file) << "half";
-  // One of a live process (this one's parent) stays.
-  const fs::path live = dir.parent_path() / (".other.tmp-" + std::to_string(::getppid()));
+  // One of a live process (this one's parent) stays, and so does one of
+  // another name (the folder may be /tmp, shared with other programs).
+  const fs::path live = dir.parent_path() / (".stale.tmp-" + std::to_string(::getppid()));
   std::ofstream(live) << "busy";
+  const fs::path other = dir.parent_path() / (".other.tmp-" + std::to_string(child));
+  std::ofstream(other) << "not ours";
 
   SimulateOptions o = short_runs(dir);
   o.scenario = "case1";
@@ -204,7 +207,9 @@ TEST_CASE("temporaries of dead processes beside the results are removed by the n
   CHECK_FALSE(fs::exists(staging));
   CHECK_FALSE(fs::exists(file));
   CHECK(fs::exists(live));
+  CHECK(fs::exists(other));
   fs::remove(live);
+  fs::remove(other);
 }
 
 TEST_CASE("work past the limits is refused with the estimate unless forced") {
