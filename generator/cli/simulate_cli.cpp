@@ -1,5 +1,7 @@
 #include "cli/simulate_cli.hpp"
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -10,9 +12,12 @@
 
 #include "builtin_systems.hpp"
 #include "check/report_format.hpp"
+#include "cli/set_option.hpp"
 #include "codegen/generate.hpp"
 #include "emit/atomic_files.hpp"
+#include "object_cache.hpp"
 #include "spec/diagnostics.hpp"
+#include "spec/exact_number.hpp"
 #include "spec/spec_loader.hpp"
 
 namespace idapbc::cli {
@@ -27,22 +32,31 @@ const idapbc_system* shipped_system(const std::string& name) {
   return nullptr;
 }
 
-// A cached object is reused only if it really is this spec's build.
+// A cached object is reused only if its bytes are the ones built (its
+// manifest) and it really is this spec's build.
 std::unique_ptr<runtime::LoadedSystem> try_cached(const fs::path& so, const Spec& spec,
-                                                  const std::string& hash, std::ostream& err) {
-  std::error_code ec;
-  if (!fs::is_regular_file(so, ec)) return nullptr;
-  try {
-    auto library = std::make_unique<runtime::LoadedSystem>(so);
-    const idapbc_system& t = library->table();
-    if (spec.name == t.name && hash == t.spec_hash && std::string(IDAPBC_VERSION) == t.generator_version)
-      return library;
-    err << fmt::format("idapbc: note: {} is not the build of this spec; rebuilding\n", so.string());
-  } catch (const runtime::LoadError& e) {
-    err << fmt::format("idapbc: note: {}; rebuilding\n", e.what());
-  }
+                                                  const std::string& hash, std::string& problem) {
+  auto library = runtime::load_verified(so, problem);
+  if (!library) return nullptr;
+  const idapbc_system& t = library->table();
+  if (spec.name == t.name && hash == t.spec_hash && std::string(IDAPBC_VERSION) == t.generator_version)
+    return library;
+  problem = "is not the build of this spec";
   return nullptr;
 }
+
+// --rate, --rtol, --atol: a plain decimal, the number syntax of a spec (CLI11
+// alone would take "inf", "nan" and "0x10").
+const CLI::Validator kDecimal(
+    [](std::string& text) -> std::string {
+      try {
+        exact_decimal(text);
+        return {};
+      } catch (const std::invalid_argument&) {
+        return "'" + text + "' is not a decimal number";
+      }
+    },
+    "DECIMAL");
 
 runtime::IntegrationOptions integration_options(const SimulateArgs& args) {
   runtime::IntegrationOptions o;
@@ -75,18 +89,28 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--rate", args.rate_hz,
-                  "Sampled-data controller at HZ with zero-order hold (default: continuous)");
-  cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)");
-  cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)");
+                  "Sampled-data controller at HZ with zero-order hold (default: continuous)")
+      ->check(kDecimal);
+  cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)")
+      ->check(kDecimal);
+  cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)")
+      ->check(kDecimal);
   cmd->add_option("--out", args.out_dir,
                   "Output directory (default results/<system>/<scenario>; with --all "
                   "results/<system>)");
   cmd->add_flag("--no-plot", args.no_plot, "Do not run gnuplot");
+  cmd->add_flag("--force", args.force,
+                "Run even when the estimated work is past the limits (256 MB of CSV, 1e8 "
+                "controller samples)");
   return cmd;
 }
 
 ResolvedSystem resolve_system(const std::string& spec_path, std::ostream& err) {
-  const Spec spec = load_spec(spec_path);
+  return resolve_system(load_spec(spec_path), err);
+}
+
+ResolvedSystem resolve_system(const Spec& spec, std::ostream& err) {
+  const std::string& spec_path = spec.path;
   const std::string hash = spec_hash(spec.text);
   ResolvedSystem resolved;
 
@@ -102,15 +126,35 @@ ResolvedSystem resolve_system(const std::string& spec_path, std::ostream& err) {
         spec_path, spec.name, hash, table->spec_hash);
   }
 
-  const fs::path entry = runtime::cache_entry(runtime::cache_root(), spec.name, hash, IDAPBC_VERSION);
+  const fs::path entry = runtime::cache_entry(runtime::cache_root(), spec.name, hash,
+                                              IDAPBC_VERSION, runtime::current_build_key());
   const fs::path so = runtime::shared_object_path(entry, spec.name);
-  if (auto library = try_cached(so, spec, hash, err)) {
+  const auto use_cached = [&](std::unique_ptr<runtime::LoadedSystem> library) {
     err << fmt::format("idapbc: using the cached build {}\n", so.string());
     resolved.table = &library->table();
     resolved.library = std::move(library);
     resolved.origin = "cache";
+  };
+  std::string problem;
+  if (auto library = try_cached(so, spec, hash, problem)) {
+    use_cached(std::move(library));
     return resolved;
   }
+
+  std::error_code ec;
+  fs::create_directories(entry, ec);
+  if (ec)
+    throw runtime::LoadError(
+        fmt::format("cannot create the cache folder {}: {}", entry.string(), ec.message()));
+  // Another run may be building this entry: wait for it, then look again.
+  const runtime::EntryLock lock(entry, &err);
+  if (auto library = try_cached(so, spec, hash, problem)) {
+    use_cached(std::move(library));
+    return resolved;
+  }
+  if (!problem.empty())
+    err << fmt::format("idapbc: note: the cached build {} {}; rebuilding\n", so.string(), problem);
+  runtime::remove_entry_temporaries(entry);
 
   const Verification v = verify(spec);
   if (!v.report.passed()) {
@@ -128,7 +172,9 @@ ResolvedSystem resolve_system(const std::string& spec_path, std::ostream& err) {
   runtime::compile_system(entry, spec.name);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  auto library = std::make_unique<runtime::LoadedSystem>(so);
+  runtime::write_manifest(so);
+  auto library = runtime::load_verified(so, problem);
+  if (!library) throw runtime::LoadError(fmt::format("the object just built, {}, {}", so.string(), problem));
   if (hash != library->table().spec_hash)
     throw runtime::LoadError(fmt::format("{} holds spec hash {}, expected {}", so.string(),
                                          library->table().spec_hash, hash));
@@ -145,16 +191,19 @@ int simulate(const SimulateArgs& args) {
   options.all = args.all;
   if (!args.law.empty()) options.law = runtime::parse_law(args.law);
   options.controllers = runtime::parse_controller_selection(args.controller);
-  options.set = args.set;
   options.integration = integration_options(args);
   options.out_dir = args.out_dir;
   options.plot = !args.no_plot;
+  options.force = args.force;
+  options.progress = ::isatty(STDERR_FILENO) == 1;
   // Options are checked before any compile: a typo should not cost one.
   runtime::validate_integration_options(options.integration);
+  const Spec spec = load_spec(args.spec);
+  options.set = checked_set_values(spec, args.set);
 
   ResolvedSystem resolved;
   try {
-    resolved = resolve_system(args.spec, std::cerr);
+    resolved = resolve_system(spec, std::cerr);
   } catch (const runtime::CompileError& e) {
     std::cerr << "idapbc: error: " << e.what();
     return 2;
