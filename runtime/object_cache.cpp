@@ -85,8 +85,16 @@ std::string build_key(const std::string& compiler, const std::string& flags,
   return fmt::format("{:016x}", fnv1a64(text));
 }
 
+/// The compile flags (separate arguments of the compiler) joined by spaces,
+/// for the cache key and the manifest.
+static std::string flags_line() {
+  std::string line;
+  for (const char* flag : build_config::cxx_flags) line += (line.empty() ? "" : " ") + std::string(flag);
+  return line;
+}
+
 std::string current_build_key() {
-  return build_key(build_config::cxx_compiler, build_config::cxx_flags,
+  return build_key(build_config::cxx_compiler, flags_line(),
                    fmt::format("{}|{}", build_config::eigen_include_dir,
                                build_config::runtime_include_dir));
 }
@@ -101,7 +109,7 @@ void write_manifest(const fs::path& so) {
   write_output_file(manifest_path(so),
                     fmt::format("{}\nobject {}\nbytes {}\nfnv1a64 {:016x}\ncompiler {}\nflags {}\n",
                                 kManifestHeader, so.filename().string(), bytes, hash,
-                                build_config::cxx_compiler, build_config::cxx_flags));
+                                build_config::cxx_compiler, flags_line()));
 }
 
 std::unique_ptr<LoadedSystem> load_verified(const fs::path& so, std::string& problem) {

@@ -17,6 +17,7 @@ packages=(
   libdtl-dev                       # unified diffs for `idapbc diff`
   nlohmann-json3-dev               # --json reports, run summaries
   gnuplot-nox                      # PNG figures
+  gcc-arm-none-eabi libnewlib-arm-none-eabi  # the Cortex-M4F build check (scripts/cortex-m.sh)
 )
 
 missing=()

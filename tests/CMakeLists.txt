@@ -44,7 +44,7 @@ endforeach()
 # Generated code of every shipped system, compiled with -Werror in C++ and C99,
 # against GiNaC and against the physics (tests/test_generated_<system>.cpp).
 file(GLOB generated_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_generated_*.cpp)
-list(FILTER generated_tests EXCLUDE REGEX "test_generated_structured.cpp$")  # below
+list(FILTER generated_tests EXCLUDE REGEX "test_generated_(structured|float).cpp$")  # below
 foreach(test_source IN LISTS generated_tests)
   get_filename_component(test_name ${test_source} NAME_WE)
   string(REGEX REPLACE "^test_generated_" "" system ${test_name})
@@ -96,6 +96,39 @@ target_link_libraries(test_generated_structured PRIVATE idapbc_catch_main idapbc
                       idapbc_core m)
 target_compile_definitions(test_generated_structured PRIVATE ${IDAPBC_TEST_DEFS})
 add_test(NAME test_generated_structured COMMAND test_generated_structured)
+
+# The C target in float for every shipped system, generated at build time
+# and compiled with -Wdouble-promotion (tests/test_generated_float.cpp).
+set(float_sources "")
+set(float_includes "")
+foreach(system ball_and_beam cart_pole inertia_wheel_pendulum pvtol)
+  set(spec ${PROJECT_SOURCE_DIR}/systems/${system}.toml)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/float/${system})
+  add_custom_command(
+    OUTPUT ${out}/${system}_controller.c ${out}/${system}_controller.h
+    COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${out} --target c --precision float
+    DEPENDS ${spec} idapbc
+    COMMENT "idapbc: generating ${system} (C, float) for test_generated_float"
+    VERBATIM)
+  set_source_files_properties(${out}/${system}_controller.c PROPERTIES LANGUAGE C
+    COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-Werror;-pedantic;-Wdouble-promotion;-Wfloat-conversion")
+  list(APPEND float_sources ${out}/${system}_controller.c)
+  list(APPEND float_includes ${out})
+endforeach()
+add_executable(test_generated_float test_generated_float.cpp ${float_sources})
+target_compile_options(test_generated_float PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+target_include_directories(test_generated_float PRIVATE ${float_includes} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_generated_float PRIVATE idapbc_catch_main idapbc_warnings idapbc_core m)
+target_compile_definitions(test_generated_float PRIVATE ${IDAPBC_TEST_DEFS})
+add_test(NAME test_generated_float COMMAND test_generated_float)
+
+# Every shipped system's C99 controller builds for a Cortex-M4F, double and
+# float, with -Werror (scripts/cortex-m.sh), where the cross compiler is.
+find_program(ARM_GCC arm-none-eabi-gcc)
+if(ARM_GCC)
+  add_test(NAME cortex_m4_build
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cortex-m.sh $<TARGET_FILE:idapbc>)
+endif()
 
 # Golden: regenerating every shipped spec (systems/<s>.toml with a
 # generated/<s>/) reproduces generated/ byte for byte, C++ and C99.

@@ -36,9 +36,17 @@ void append(Outputs& out, const Matrix& a) {
 inline void append(Outputs& out, double x) { out.push_back(x); }
 
 /// A column-major C array of rows x cols, appended row by row.
-inline void append_c(Outputs& out, const double* a, int rows, int cols) {
+template <class Real>
+void append_c(Outputs& out, const Real* a, int rows, int cols) {
   for (int i = 0; i < rows; ++i)
     for (int j = 0; j < cols; ++j) out.push_back(a[i + j * rows]);
+}
+
+/// Inputs in the C target's precision (a temporary that lives as long as
+/// the call it is passed to).
+template <class Real>
+std::vector<Real> as(const std::vector<double>& x) {
+  return std::vector<Real>(x.begin(), x.end());
 }
 
 template <class V>
@@ -77,8 +85,10 @@ inline Point random_point(const idapbc::SymbolicModel& s, std::mt19937_64& rng) 
 /// (the size it has without cancellation: relative, or absolute near zero).
 inline void require_agreement(const std::vector<idapbc::FunctionSpec>& table,
                               const idapbc::SymbolicModel& model,
-                              const std::map<std::string, Impl>& impls, int points) {
+                              const std::map<std::string, Impl>& impls, int points,
+                              double tolerance = 1e-12, double* max_error = nullptr) {
   std::mt19937_64 rng(20261212);
+  double worst = 0;
   for (const idapbc::FunctionSpec& f : table) {
     INFO("function " << f.name);
     const auto impl = impls.find(f.name);
@@ -98,11 +108,14 @@ inline void require_agreement(const std::vector<idapbc::FunctionSpec>& table,
                                      .to_double());
             INFO(o.name << "(" << i << "," << j << ") = " << e);
             INFO("generated " << got[at] << ", GiNaC " << want << ", magnitude " << scale);
-            REQUIRE(std::abs(got[at] - want) <= 1e-12 * std::max(scale, 1e-3));
+            const double error = std::abs(got[at] - want) / std::max(scale, 1e-3);
+            worst = std::max(worst, error);
+            REQUIRE(error <= tolerance);
           }
       REQUIRE(at == got.size());
     }
   }
+  if (max_error) *max_error = worst;
 }
 
 /// The nominal plant (beta = 0) driven by the standard controller u_es + u_di
@@ -156,6 +169,9 @@ void require_target_dynamics(const idapbc::SymbolicModel& s, const Params& prm,
     {"beta_hat_dot_matched", [](const agreement::Point& x) { agreement::Outputs o; agreement::append(o, N::beta_hat_dot_matched(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), agreement::vec<N::VecN>(x.q_ddot), agreement::vec<N::VecN>(x.p), N::Params{})); return o; }}, \
     {"adaptive_paper", [](const agreement::Point& x) { const auto s = N::adaptive_paper(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), agreement::vec<N::VecN>(x.p), agreement::vec<N::VecK>(x.beta_hat), N::Params{}); agreement::Outputs o; agreement::append(o, s.u0); agreement::append(o, s.U1); agreement::append(o, s.b0); agreement::append(o, s.B1); return o; }}, \
     {"adaptive_matched", [](const agreement::Point& x) { const auto s = N::adaptive_matched(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), agreement::vec<N::VecN>(x.p), agreement::vec<N::VecK>(x.beta_hat), N::Params{}); agreement::Outputs o; agreement::append(o, s.u0); agreement::append(o, s.U1); agreement::append(o, s.b0); agreement::append(o, s.B1); return o; }}, \
+    {"step_standard", [](const agreement::Point& x) { agreement::Outputs o; agreement::append(o, N::step_standard(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), N::Params{})); return o; }}, \
+    {"step_paper", [](const agreement::Point& x) { const auto s = N::step_paper(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), agreement::vec<N::VecN>(x.q_ddot), agreement::vec<N::VecK>(x.beta_hat), N::Params{}); agreement::Outputs o; agreement::append(o, s.u); agreement::append(o, s.beta_hat_dot); agreement::append(o, s.U1); agreement::append(o, s.B1); return o; }}, \
+    {"step_matched", [](const agreement::Point& x) { const auto s = N::step_matched(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), agreement::vec<N::VecN>(x.q_ddot), agreement::vec<N::VecK>(x.beta_hat), N::Params{}); agreement::Outputs o; agreement::append(o, s.u); agreement::append(o, s.beta_hat_dot); agreement::append(o, s.U1); agreement::append(o, s.B1); return o; }}, \
     {"energy", [](const agreement::Point& x) { const auto e = N::energy(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.p), N::Params{}); agreement::Outputs o; agreement::append(o, e.H_d); agreement::append(o, e.y_d); agreement::append(o, e.grad_q_Hd); agreement::append(o, e.Md_inv_p); return o; }}, \
     {"dHd_star_dt_paper", [](const agreement::Point& x) { agreement::Outputs o; agreement::append(o, N::dHd_star_dt_paper(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), agreement::vec<N::VecN>(x.q_ddot), agreement::vec<N::VecN>(x.p), agreement::vec<N::VecK>(x.beta_hat), N::Params{})); return o; }}, \
     {"dHd_star_dt_matched", [](const agreement::Point& x) { agreement::Outputs o; agreement::append(o, N::dHd_star_dt_matched(agreement::vec<N::VecN>(x.q), agreement::vec<N::VecN>(x.q_dot), agreement::vec<N::VecN>(x.q_ddot), agreement::vec<N::VecN>(x.p), agreement::vec<N::VecK>(x.beta), N::Params{})); return o; }}, \
@@ -166,22 +182,28 @@ void require_target_dynamics(const idapbc::SymbolicModel& s, const Params& prm,
 
 /// The C target's functions of system S (prefix S_), at S_default_params().
 /// N, M, K are the sizes.
-#define AGREEMENT_C_IMPLS(S, N, M, K)                                                           \
+#define AGREEMENT_C_IMPLS_T(S, N, M, K, REAL)                                                           \
   std::map<std::string, agreement::Impl> {                                                     \
-    {"momentum", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[N]; S##_momentum(x.q.data(), x.q_dot.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, N, 1); return o; }}, \
-    {"u_es", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[M]; S##_u_es(x.q.data(), x.p.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
-    {"u_di", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[M]; S##_u_di(x.q.data(), x.p.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
-    {"u_standard", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[M]; S##_u_standard(x.q.data(), x.p.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
-    {"compensation", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[M]; S##_compensation(x.q.data(), x.q_dot.data(), x.q_ddot.data(), x.beta_hat.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
-    {"u_star", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[M]; S##_u_star(x.q.data(), x.q_dot.data(), x.q_ddot.data(), x.p.data(), x.beta_hat.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
-    {"beta_hat_dot_paper", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[K + 1]; S##_beta_hat_dot_paper(x.q.data(), x.q_dot.data(), x.q_ddot.data(), x.p.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, K, 1); return o; }}, \
-    {"beta_hat_dot_matched", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[K + 1]; S##_beta_hat_dot_matched(x.q.data(), x.q_dot.data(), x.q_ddot.data(), x.p.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, K, 1); return o; }}, \
-    {"adaptive_paper", [](const agreement::Point& x) { const auto prm = S##_default_params(); double u0[M], U1[M * N], b0[K + 1], B1[K * N + 1]; S##_adaptive_paper(x.q.data(), x.q_dot.data(), x.p.data(), x.beta_hat.data(), &prm, u0, U1, b0, B1); agreement::Outputs o; agreement::append_c(o, u0, M, 1); agreement::append_c(o, U1, M, N); agreement::append_c(o, b0, K, 1); agreement::append_c(o, B1, K, N); return o; }}, \
-    {"adaptive_matched", [](const agreement::Point& x) { const auto prm = S##_default_params(); double u0[M], U1[M * N], b0[K + 1], B1[K * N + 1]; S##_adaptive_matched(x.q.data(), x.q_dot.data(), x.p.data(), x.beta_hat.data(), &prm, u0, U1, b0, B1); agreement::Outputs o; agreement::append_c(o, u0, M, 1); agreement::append_c(o, U1, M, N); agreement::append_c(o, b0, K, 1); agreement::append_c(o, B1, K, N); return o; }}, \
-    {"energy", [](const agreement::Point& x) { const auto prm = S##_default_params(); double H, y[M], g[N], w[N]; S##_energy(x.q.data(), x.p.data(), &prm, &H, y, g, w); agreement::Outputs o; o.push_back(H); agreement::append_c(o, y, M, 1); agreement::append_c(o, g, N, 1); agreement::append_c(o, w, N, 1); return o; }}, \
-    {"dHd_star_dt_paper", [](const agreement::Point& x) { const auto prm = S##_default_params(); return agreement::Outputs{S##_dHd_star_dt_paper(x.q.data(), x.q_dot.data(), x.q_ddot.data(), x.p.data(), x.beta_hat.data(), &prm)}; }}, \
-    {"dHd_star_dt_matched", [](const agreement::Point& x) { const auto prm = S##_default_params(); return agreement::Outputs{S##_dHd_star_dt_matched(x.q.data(), x.q_dot.data(), x.q_ddot.data(), x.p.data(), x.beta.data(), &prm)}; }}, \
-    {"dHd_dt_standard", [](const agreement::Point& x) { const auto prm = S##_default_params(); return agreement::Outputs{S##_dHd_dt_standard(x.q.data(), x.q_dot.data(), x.q_ddot.data(), x.p.data(), x.beta.data(), &prm)}; }}, \
-    {"dynamics", [](const agreement::Point& x) { const auto prm = S##_default_params(); double mass[N * N], f[N], G[N * M]; S##_plant_dynamics(x.q.data(), x.q_dot.data(), x.beta.data(), &prm, mass, f, G); agreement::Outputs o; agreement::append_c(o, mass, N, N); agreement::append_c(o, f, N, 1); agreement::append_c(o, G, N, M); return o; }}, \
-    {"momentum_rate", [](const agreement::Point& x) { const auto prm = S##_default_params(); double r[N]; S##_momentum_rate(x.q.data(), x.q_dot.data(), x.q_ddot.data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, N, 1); return o; }}, \
+    {"momentum", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[N]; S##_momentum(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, N, 1); return o; }}, \
+    {"u_es", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[M]; S##_u_es(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.p).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
+    {"u_di", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[M]; S##_u_di(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.p).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
+    {"u_standard", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[M]; S##_u_standard(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.p).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
+    {"compensation", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[M]; S##_compensation(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.beta_hat).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
+    {"u_star", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[M]; S##_u_star(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.p).data(), agreement::as<REAL>(x.beta_hat).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
+    {"beta_hat_dot_paper", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[K + 1]; S##_beta_hat_dot_paper(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.p).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, K, 1); return o; }}, \
+    {"beta_hat_dot_matched", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[K + 1]; S##_beta_hat_dot_matched(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.p).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, K, 1); return o; }}, \
+    {"adaptive_paper", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL u0[M], U1[M * N], b0[K + 1], B1[K * N + 1]; S##_adaptive_paper(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.p).data(), agreement::as<REAL>(x.beta_hat).data(), &prm, u0, U1, b0, B1); agreement::Outputs o; agreement::append_c(o, u0, M, 1); agreement::append_c(o, U1, M, N); agreement::append_c(o, b0, K, 1); agreement::append_c(o, B1, K, N); return o; }}, \
+    {"adaptive_matched", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL u0[M], U1[M * N], b0[K + 1], B1[K * N + 1]; S##_adaptive_matched(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.p).data(), agreement::as<REAL>(x.beta_hat).data(), &prm, u0, U1, b0, B1); agreement::Outputs o; agreement::append_c(o, u0, M, 1); agreement::append_c(o, U1, M, N); agreement::append_c(o, b0, K, 1); agreement::append_c(o, B1, K, N); return o; }}, \
+    {"step_standard", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[M]; S##_step_standard(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, M, 1); return o; }}, \
+    {"step_paper", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL u[M], b[K + 1], U1[M * N], B1[K * N + 1]; S##_step_paper(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.beta_hat).data(), &prm, u, b, U1, B1); agreement::Outputs o; agreement::append_c(o, u, M, 1); agreement::append_c(o, b, K, 1); agreement::append_c(o, U1, M, N); agreement::append_c(o, B1, K, N); return o; }}, \
+    {"step_matched", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL u[M], b[K + 1], U1[M * N], B1[K * N + 1]; S##_step_matched(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.beta_hat).data(), &prm, u, b, U1, B1); agreement::Outputs o; agreement::append_c(o, u, M, 1); agreement::append_c(o, b, K, 1); agreement::append_c(o, U1, M, N); agreement::append_c(o, B1, K, N); return o; }}, \
+    {"energy", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL H, y[M], g[N], w[N]; S##_energy(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.p).data(), &prm, &H, y, g, w); agreement::Outputs o; o.push_back(H); agreement::append_c(o, y, M, 1); agreement::append_c(o, g, N, 1); agreement::append_c(o, w, N, 1); return o; }}, \
+    {"dHd_star_dt_paper", [](const agreement::Point& x) { const auto prm = S##_default_params(); return agreement::Outputs{S##_dHd_star_dt_paper(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.p).data(), agreement::as<REAL>(x.beta_hat).data(), &prm)}; }}, \
+    {"dHd_star_dt_matched", [](const agreement::Point& x) { const auto prm = S##_default_params(); return agreement::Outputs{S##_dHd_star_dt_matched(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.p).data(), agreement::as<REAL>(x.beta).data(), &prm)}; }}, \
+    {"dHd_dt_standard", [](const agreement::Point& x) { const auto prm = S##_default_params(); return agreement::Outputs{S##_dHd_dt_standard(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), agreement::as<REAL>(x.p).data(), agreement::as<REAL>(x.beta).data(), &prm)}; }}, \
+    {"dynamics", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL mass[N * N], f[N], G[N * M]; S##_plant_dynamics(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.beta).data(), &prm, mass, f, G); agreement::Outputs o; agreement::append_c(o, mass, N, N); agreement::append_c(o, f, N, 1); agreement::append_c(o, G, N, M); return o; }}, \
+    {"momentum_rate", [](const agreement::Point& x) { const auto prm = S##_default_params(); REAL r[N]; S##_momentum_rate(agreement::as<REAL>(x.q).data(), agreement::as<REAL>(x.q_dot).data(), agreement::as<REAL>(x.q_ddot).data(), &prm, r); agreement::Outputs o; agreement::append_c(o, r, N, 1); return o; }}, \
   }
+/// The C target in double precision.
+#define AGREEMENT_C_IMPLS(S, N, M, K) AGREEMENT_C_IMPLS_T(S, N, M, K, double)
+

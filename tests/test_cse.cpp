@@ -214,3 +214,28 @@ TEST_CASE("divisions by one shared denominator use one reciprocal", "[cse][recip
   const StraightLine plain = straight_line(outputs, Language::Cpp, names(), {false, "t"});
   CHECK(plain.outputs[0] == "a/(x*x + y)");
 }
+
+TEST_CASE("long expressions are cut into temps until every line fits", "[cse][width]") {
+  // A long sum of products of sums, and a long call argument: each cut must
+  // keep the values, and every expression must end up within the limit.
+  ex big = 0, arg = 0;
+  for (int i = 1; i <= 12; ++i) {
+    big += (a + i * x) * (b - i * y) * sin(c + i * x);
+    arg += i * a * x * y + b;
+  }
+  const std::vector<ex> outputs = {big, exp(arg) * big + c, -big * x};
+  CseOptions options;
+  options.max_expression_length = 60;
+  const StraightLine code = straight_line(outputs, Language::Cpp, names(), options);
+  for (const auto& [name, value] : code.temps) CHECK(value.size() <= 60);
+  for (const std::string& o : code.outputs) CHECK(o.size() <= 60);
+  CHECK(same_values(read_back(code), outputs));
+  // Without the limit the same outputs print longer lines.
+  const StraightLine unlimited = straight_line(outputs, Language::Cpp, names(), {});
+  std::size_t longest = 0;
+  for (const std::string& o : unlimited.outputs) longest = std::max(longest, o.size());
+  for (const auto& [name, value] : unlimited.temps) longest = std::max(longest, value.size());
+  CHECK(longest > 60);
+  // And the cut is deterministic.
+  CHECK(all_text(straight_line(outputs, Language::Cpp, names(), options)) == all_text(code));
+}

@@ -45,6 +45,14 @@ struct AdaptiveStep {
   MatKN B1;
 };
 
+/// Result of step_paper().
+struct ControllerStep {
+  VecM u;
+  VecK beta_hat_dot;
+  MatMN U1;
+  MatKN B1;
+};
+
 /// Result of energy().
 struct Energy {
   double H_d;
@@ -73,8 +81,15 @@ inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
   const double t5 = std::sqrt(t4);
   const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
   const double t7 = p[0]*p[0];
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
+  const double t12 = t10 + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = t13 - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
   VecM out;
-  out[0] = 0.5*((((2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L)/(t4*t5);
+  out[0] = 0.5*t14/(t4*t5);
   return out;
 }
 
@@ -99,22 +114,40 @@ inline VecM u_standard(const VecN& q, const VecN& p, const Params& prm) {
   const double t5 = std::sqrt(t4);
   const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
   const double t7 = p[0]*p[0];
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
+  const double t12 = t10 + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
+  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv;
   VecM out;
-  out[0] = 0.5*((((2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv)/(t4*t5);
+  out[0] = 0.5*t15/(t4*t5);
   return out;
 }
 
 /// Adaptive compensation of the matched uncertainty.
 /// Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*).
-inline VecM compensation(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecK& beta_hat, [[maybe_unused]] const Params& prm) {
+inline VecM compensation(const VecN& q,
+                         const VecN& q_dot,
+                         const VecN& q_ddot,
+                         const VecK& beta_hat,
+                         [[maybe_unused]] const Params& prm) {
+  const double t0 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
   VecM out;
-  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*std::cos(q[1]) + beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*std::cos(q[1]) + t0;
   return out;
 }
 
 /// Adaptive IDA-PBC control.
 /// Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws).
-inline VecM u_star(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
+inline VecM u_star(const VecN& q,
+                   const VecN& q_dot,
+                   const VecN& q_ddot,
+                   const VecN& p,
+                   const VecK& beta_hat,
+                   const Params& prm) {
   const double t0 = prm.L*prm.L;
   const double t1 = q[0]*q[0];
   const double t2 = std::asinh(q[0]/prm.L);
@@ -123,31 +156,52 @@ inline VecM u_star(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const V
   const double t5 = std::sqrt(t4);
   const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
   const double t7 = p[0]*p[0];
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
+  const double t12 = t10 + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
+  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv;
+  const double t16 = 0.5*t15/(t4*t5);
+  const double t17 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
   VecM out;
-  out[0] = 0.5*((((2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv)/(t4*t5) + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  out[0] = t16 + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + t17;
   return out;
 }
 
 /// Adaptive law "paper" (the seed paper's eq. 26, sign derived).
 /// Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law).
-inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const Params& prm) {
+inline VecK beta_hat_dot_paper(const VecN& q,
+                               const VecN& q_dot,
+                               const VecN& q_ddot,
+                               const VecN& p,
+                               const Params& prm) {
   const double t0 = prm.L*prm.L + q[0]*q[0];
   const double t1 = std::sqrt(t0);
   const double t2 = 1.0/(t0*t1);
   const double t3 = std::cos(q[1]);
   const double t4 = std::sin(q[1]);
-  const double t5 = q_ddot[1] + q_dot[1];
+  const double t5 = 1.4142135623730951*(p[0]*t0*t4 + p[1]*q[0]*t3);
+  const double t6 = (p[0]*q[0]*t3 + p[1]*t4)*t1 - t5;
+  const double t7 = t6*prm.gamma[2];
+  const double t8 = q_ddot[1] + q_dot[1];
   VecK out;
   out[0] = -(1.4142135623730951*p[0]*t0 - p[1]*t1)*prm.gamma[0]*q_dot[0]*t2;
   out[1] = -(1.4142135623730951*p[1] - p[0]*t1)*prm.gamma[1]*q_dot[1]*t2;
-  out[2] = ((p[0]*q[0]*t3 + p[1]*t4)*t1 - 1.4142135623730951*(p[0]*t0*t4 + p[1]*q[0]*t3))*prm.gamma[2]*t2;
-  out[3] = -(1.4142135623730951*p[1]*t5 - p[0]*t5*t1)*prm.gamma[3]*t2;
+  out[2] = t7*t2;
+  out[3] = -(1.4142135623730951*p[1]*t8 - p[0]*t8*t1)*prm.gamma[3]*t2;
   return out;
 }
 
 /// Adaptive law "matched".
 /// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law).
-inline VecK beta_hat_dot_matched(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const Params& prm) {
+inline VecK beta_hat_dot_matched(const VecN& q,
+                                 const VecN& q_dot,
+                                 const VecN& q_ddot,
+                                 const VecN& p,
+                                 const Params& prm) {
   const double t0 = prm.L*prm.L + q[0]*q[0];
   const double t1 = std::sqrt(t0);
   const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
@@ -163,7 +217,11 @@ inline VecK beta_hat_dot_matched(const VecN& q, const VecN& q_dot, const VecN& q
 
 /// u* and the "paper" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
-inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
+inline AdaptiveStep adaptive_paper(const VecN& q,
+                                   const VecN& q_dot,
+                                   const VecN& p,
+                                   const VecK& beta_hat,
+                                   const Params& prm) {
   const double t0 = std::sin(q[1]);
   const double t1 = 2.0*prm.g*t0 + prm.kp*q[1];
   const double t2 = p[0]*p[0];
@@ -173,20 +231,29 @@ inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN&
   const double t6 = std::sqrt(t5);
   const double t7 = 2.0*(beta_hat[2] + prm.g)*t3*t6;
   const double t8 = std::asinh(q[0]/prm.L);
-  const double t9 = (1.4142135623730951*t1 - prm.kp*t8)*t4;
-  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t6;
-  const double t11 = 1.4142135623730951*p[1];
-  const double t12 = p[0]*t6;
-  const double t13 = t11 - t12;
-  const double t14 = 1.0/(t5*t6);
+  const double t9 = (1.4142135623730951*(t1*q[0] + t2) - t7 - prm.kp*q[0]*t8)*q[0];
+  const double t10 = (1.4142135623730951*t1 - prm.kp*t8)*t4;
+  const double t11 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t6;
+  const double t12 = t9 + 2.0*t10 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = 1.4142135623730951*p[1];
+  const double t15 = p[0]*t6;
+  const double t16 = t13 + (1.4142135623730951*t2 - t7)*t4 - (t14 + 2.0*t15)*p[1];
+  const double t17 = t16*q[0];
+  const double t18 = t14 - t15;
+  const double t19 = t17 + (t10 - t11)*t4 + 2.0*t18*prm.kv;
+  const double t20 = 1.0/(t5*t6);
+  const double t21 = 1.4142135623730951*(p[0]*t5*t0 + p[1]*q[0]*t3);
+  const double t22 = (p[0]*q[0]*t3 + p[1]*t0)*t6 - t21;
+  const double t23 = t22*prm.gamma[2];
   AdaptiveStep out;
-  out.u0[0] = -0.5*((((1.4142135623730951*(t1*q[0] + t2) - t7 - prm.kp*q[0]*t8)*q[0] + 2.0*t9 - t10)*q[0] + (1.4142135623730951*t2 - t7)*t4 - (t11 + 2.0*t12)*p[1])*q[0] + (t9 - t10)*t4 + 2.0*t13*prm.kv)*t14;
+  out.u0[0] = -0.5*t19*t20;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
-  out.b0[0] = -(1.4142135623730951*p[0]*t5 - p[1]*t6)*prm.gamma[0]*q_dot[0]*t14;
-  out.b0[1] = -t13*prm.gamma[1]*q_dot[1]*t14;
-  out.b0[2] = ((p[0]*q[0]*t3 + p[1]*t0)*t6 - 1.4142135623730951*(p[0]*t5*t0 + p[1]*q[0]*t3))*prm.gamma[2]*t14;
-  out.b0[3] = -t13*prm.gamma[3]*q_dot[1]*t14;
+  out.b0[0] = -(1.4142135623730951*p[0]*t5 - p[1]*t6)*prm.gamma[0]*q_dot[0]*t20;
+  out.b0[1] = -t18*prm.gamma[1]*q_dot[1]*t20;
+  out.b0[2] = t23*t20;
+  out.b0[3] = -t18*prm.gamma[3]*q_dot[1]*t20;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -194,13 +261,17 @@ inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN&
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t13*prm.gamma[3]*t14;
+  out.B1(3, 1) = -t18*prm.gamma[3]*t20;
   return out;
 }
 
 /// u* and the "matched" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
-inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
+inline AdaptiveStep adaptive_matched(const VecN& q,
+                                     const VecN& q_dot,
+                                     const VecN& p,
+                                     const VecK& beta_hat,
+                                     const Params& prm) {
   const double t0 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
   const double t1 = p[0]*p[0];
   const double t2 = std::cos(q[1]);
@@ -209,20 +280,26 @@ inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const Vec
   const double t5 = std::sqrt(t4);
   const double t6 = 2.0*(beta_hat[2] + prm.g)*t2*t5;
   const double t7 = std::asinh(q[0]/prm.L);
-  const double t8 = (1.4142135623730951*t0 - prm.kp*t7)*t3;
-  const double t9 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
-  const double t10 = 1.4142135623730951*p[1];
-  const double t11 = p[0]*t5;
-  const double t12 = t10 - t11;
-  const double t13 = 1.0/(t4*t5);
+  const double t8 = (1.4142135623730951*(t0*q[0] + t1) - t6 - prm.kp*q[0]*t7)*q[0];
+  const double t9 = (1.4142135623730951*t0 - prm.kp*t7)*t3;
+  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
+  const double t11 = t8 + 2.0*t9 - t10;
+  const double t12 = t11*q[0];
+  const double t13 = 1.4142135623730951*p[1];
+  const double t14 = p[0]*t5;
+  const double t15 = t12 + (1.4142135623730951*t1 - t6)*t3 - (t13 + 2.0*t14)*p[1];
+  const double t16 = t15*q[0];
+  const double t17 = t13 - t14;
+  const double t18 = t16 + (t9 - t10)*t3 + 2.0*t17*prm.kv;
+  const double t19 = 1.0/(t4*t5);
   AdaptiveStep out;
-  out.u0[0] = -0.5*((((1.4142135623730951*(t0*q[0] + t1) - t6 - prm.kp*q[0]*t7)*q[0] + 2.0*t8 - t9)*q[0] + (1.4142135623730951*t1 - t6)*t3 - (t10 + 2.0*t11)*p[1])*q[0] + (t8 - t9)*t3 + 2.0*t12*prm.kv)*t13;
+  out.u0[0] = -0.5*t18*t19;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
   out.b0[0] = 0.0;
-  out.b0[1] = -t12*prm.gamma[1]*q_dot[1]*t13;
-  out.b0[2] = -t12*prm.gamma[2]*q[0]*t2*t13;
-  out.b0[3] = -t12*prm.gamma[3]*q_dot[1]*t13;
+  out.b0[1] = -t17*prm.gamma[1]*q_dot[1]*t19;
+  out.b0[2] = -t17*prm.gamma[2]*q[0]*t2*t19;
+  out.b0[3] = -t17*prm.gamma[3]*q_dot[1]*t19;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -230,7 +307,137 @@ inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const Vec
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t12*prm.gamma[3]*t13;
+  out.B1(3, 1) = -t17*prm.gamma[3]*t19;
+  return out;
+}
+
+/// One control step of standard IDA-PBC from the measured state.
+/// Implements u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention).
+inline VecM step_standard(const VecN& q, const VecN& q_dot, const Params& prm) {
+  const double t0 = prm.L*prm.L;
+  const double t1 = q[0]*q[0];
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = std::cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = std::sqrt(t4);
+  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
+  const double t7 = q_dot[0]*q_dot[0];
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
+  const double t12 = t4*t5;
+  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t0*prm.g*t3*t5;
+  const double t14 = t13*q[0];
+  const double t15 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
+  const double t16 = t14 - t15 - 2.0*(1.4142135623730951*t4*q_dot[1] - q_dot[0]*t5)*prm.kv;
+  VecM out;
+  out[0] = 0.5*t16/t12;
+  return out;
+}
+
+/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop).
+inline ControllerStep step_paper(const VecN& q,
+                                 const VecN& q_dot,
+                                 const VecN& q_ddot,
+                                 const VecK& beta_hat,
+                                 const Params& prm) {
+  const double t0 = prm.L*prm.L;
+  const double t1 = q[0]*q[0];
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = std::cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = std::sqrt(t4);
+  const double t6 = std::sin(q[1]);
+  const double t7 = 2.0*prm.g*t6 + prm.kp*q[1];
+  const double t8 = q_dot[0]*q_dot[0];
+  const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t0);
+  const double t10 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t9;
+  const double t11 = t10*q[0];
+  const double t12 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t8);
+  const double t13 = t4*t5;
+  const double t14 = t11 + t12 + 2.0*t13*q_dot[0]*q_dot[1] + 2.0*t0*prm.g*t3*t5;
+  const double t15 = t14*q[0];
+  const double t16 = (1.4142135623730951*t7 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
+  const double t17 = q_dot[0]*t5;
+  const double t18 = 1.4142135623730951*t4*q_dot[1] - t17;
+  const double t19 = t15 - t16 - 2.0*t18*prm.kv;
+  const double t20 = 1.0/t13;
+  const double t21 = 0.5*t19*t20;
+  const double t22 = q_ddot[1] + q_dot[1];
+  const double t23 = (t4*q_dot[1]*t3 + q[0]*q_dot[0]*t6)*q[0] + t0*q_dot[0]*t6;
+  const double t24 = 1.4142135623730951*t23;
+  const double t25 = t13*q_dot[1]*t6 + q[0]*q_dot[0]*t3*t5 - t24;
+  const double t26 = t25*prm.gamma[2];
+  const double t27 = (1.4142135623730951*t4*t22 - t17)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
+  const double t28 = t27*prm.gamma[3];
+  ControllerStep out;
+  out.u[0] = t21 + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + beta_hat[3]*t22;
+  out.beta_hat_dot[0] = (t13*q_dot[1] - 1.4142135623730951*t4*q_dot[0])*prm.gamma[0]*q_dot[0]*t20;
+  out.beta_hat_dot[1] = -t18*prm.gamma[1]*q_dot[1]*t20;
+  out.beta_hat_dot[2] = t26*t20;
+  out.beta_hat_dot[3] = -t28*t20;
+  out.U1(0, 0) = 0.0;
+  out.U1(0, 1) = beta_hat[3];
+  out.B1(0, 0) = 0.0;
+  out.B1(0, 1) = 0.0;
+  out.B1(1, 0) = 0.0;
+  out.B1(1, 1) = 0.0;
+  out.B1(2, 0) = 0.0;
+  out.B1(2, 1) = 0.0;
+  out.B1(3, 0) = 0.0;
+  out.B1(3, 1) = -t18*prm.gamma[3]*t20;
+  return out;
+}
+
+/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop).
+inline ControllerStep step_matched(const VecN& q,
+                                   const VecN& q_dot,
+                                   const VecN& q_ddot,
+                                   const VecK& beta_hat,
+                                   const Params& prm) {
+  const double t0 = prm.L*prm.L;
+  const double t1 = q[0]*q[0];
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = std::cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = std::sqrt(t4);
+  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
+  const double t7 = q_dot[0]*q_dot[0];
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
+  const double t12 = t4*t5;
+  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t0*prm.g*t3*t5;
+  const double t14 = t13*q[0];
+  const double t15 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
+  const double t16 = q_dot[0]*t5;
+  const double t17 = 1.4142135623730951*t4*q_dot[1] - t16;
+  const double t18 = t14 - t15 - 2.0*t17*prm.kv;
+  const double t19 = 1.0/t12;
+  const double t20 = 0.5*t18*t19;
+  const double t21 = q_ddot[1] + q_dot[1];
+  const double t22 = (1.4142135623730951*t4*t21 - t16)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
+  const double t23 = t22*prm.gamma[3];
+  ControllerStep out;
+  out.u[0] = t20 + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + beta_hat[3]*t21;
+  out.beta_hat_dot[0] = 0.0;
+  out.beta_hat_dot[1] = -t17*prm.gamma[1]*q_dot[1]*t19;
+  out.beta_hat_dot[2] = -t17*prm.gamma[2]*q[0]*t3*t19;
+  out.beta_hat_dot[3] = -t23*t19;
+  out.U1(0, 0) = 0.0;
+  out.U1(0, 1) = beta_hat[3];
+  out.B1(0, 0) = 0.0;
+  out.B1(0, 1) = 0.0;
+  out.B1(1, 0) = 0.0;
+  out.B1(1, 1) = 0.0;
+  out.B1(2, 0) = 0.0;
+  out.B1(2, 1) = 0.0;
+  out.B1(3, 0) = 0.0;
+  out.B1(3, 1) = -t17*prm.gamma[3]*t19;
   return out;
 }
 
@@ -246,14 +453,17 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t6 = 1.4142135623730951*p[0]/t4 - p[1]*t5;
   const double t7 = 1.0/(t3*t4);
   const double t8 = 1.4142135623730951*p[1]*t7 - p[0]*t5;
-  const double t9 = t0*prm.kp;
-  const double t10 = t3*t3;
-  const double t11 = 1.0/t10;
+  const double t9 = prm.g*(std::cos(q[1]) - 1.0);
+  const double t10 = t0*prm.kp;
+  const double t11 = t3*t3;
+  const double t12 = 1.0/t11;
+  const double t13 = 0.5*(2.0*p[0]*t12 - 4.242640687119285*p[1]/(t11*t4))*p[1]*q[0];
+  const double t14 = 0.5*(1.4142135623730951*p[0]*t7 - 2.0*p[1]*t12)*p[0]*q[0];
   Energy out;
-  out.H_d = 0.125*t0*t0*prm.kp + 0.5*t6*p[0] + 0.5*t8*p[1] - prm.g*(std::cos(q[1]) - 1.0);
+  out.H_d = 0.125*t0*t0*prm.kp + 0.5*t6*p[0] + 0.5*t8*p[1] - t9;
   out.y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)*t7;
-  out.grad_q_Hd[0] = 0.3535533905932738*t9/(prm.L*std::sqrt(t2/t1 + 1.0)) + 0.5*(2.0*p[0]*t11 - 4.242640687119285*p[1]/(t10*t4))*p[1]*q[0] - 0.5*(1.4142135623730951*p[0]*t7 - 2.0*p[1]*t11)*p[0]*q[0];
-  out.grad_q_Hd[1] = prm.g*std::sin(q[1]) - 0.5*t9;
+  out.grad_q_Hd[0] = 0.3535533905932738*t10/(prm.L*std::sqrt(t2/t1 + 1.0)) + t13 - t14;
+  out.grad_q_Hd[1] = prm.g*std::sin(q[1]) - 0.5*t10;
   out.Md_inv_p[0] = t6;
   out.Md_inv_p[1] = t8;
   return out;
@@ -261,29 +471,54 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
 
 /// Predicted d/dt H_d* of the adaptive loop with law "paper".
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1).
-inline double dHd_star_dt_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
+inline double dHd_star_dt_paper(const VecN& q,
+                                const VecN& q_dot,
+                                [[maybe_unused]] const VecN& q_ddot,
+                                const VecN& p,
+                                const VecK& beta_hat,
+                                const Params& prm) {
   const double t0 = prm.L*prm.L;
   const double t1 = q[0]*q[0];
   const double t2 = t0 + t1;
   const double t3 = std::sqrt(t2);
-  const double t4 = std::sin(q[1]);
-  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6)) + ((beta_hat[0]*q_dot[0] + beta_hat[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t4)*p[0])/(t2*t3);
+  const double t4 = 1.0/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6));
+  const double t5 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv*t4;
+  const double t6 = std::sin(q[1]);
+  const double t7 = 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t6)*p[0];
+  const double t8 = (beta_hat[0]*q_dot[0] + beta_hat[2]*t6)*p[1]*t3 - t7;
+  const double t9 = t8/(t2*t3);
+  return t5 + t9;
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1).
-inline double dHd_star_dt_matched(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
+inline double dHd_star_dt_matched(const VecN& q,
+                                  const VecN& q_dot,
+                                  [[maybe_unused]] const VecN& q_ddot,
+                                  const VecN& p,
+                                  const VecK& beta,
+                                  const Params& prm) {
   const double t0 = prm.L*prm.L;
   const double t1 = q[0]*q[0];
   const double t2 = t0 + t1;
   const double t3 = std::sqrt(t2);
-  const double t4 = std::sin(q[1]);
-  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6)) + ((beta[0]*q_dot[0] + beta[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t4)*p[0])/(t2*t3);
+  const double t4 = 1.0/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6));
+  const double t5 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv*t4;
+  const double t6 = std::sin(q[1]);
+  const double t7 = 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t6)*p[0];
+  const double t8 = (beta[0]*q_dot[0] + beta[2]*t6)*p[1]*t3 - t7;
+  const double t9 = t8/(t2*t3);
+  return t5 + t9;
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1).
-inline double dHd_dt_standard(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
+inline double dHd_dt_standard(const VecN& q,
+                              const VecN& q_dot,
+                              const VecN& q_ddot,
+                              const VecN& p,
+                              const VecK& beta,
+                              const Params& prm) {
   const double t0 = beta[1]*q_dot[1];
   const double t1 = std::cos(q[1]);
   const double t2 = beta[3]*(q_ddot[1] + q_dot[1]);
@@ -293,12 +528,31 @@ inline double dHd_dt_standard(const VecN& q, const VecN& q_dot, const VecN& q_dd
   const double t6 = std::sqrt(t4 + t5);
   const double t7 = 3.0*t4 + t5;
   const double t8 = std::sin(q[1]);
-  const double t9 = t0 + t2;
-  const double t10 = beta[0]*q_dot[0] + beta[2]*t8;
-  const double t11 = p[0]*t6;
-  const double t12 = 2.8284271247461903*p[1] - t11;
-  const double t13 = 2.0*t4 + t5;
-  return ((((((t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0] + 2.0*beta[2]*t4*t1*t6)*q[0] + (2.0*t9*t6 - 4.242640687119285*t10*t4)*t4 + t12*prm.kv)*p[0] + ((t13*beta[0]*q_dot[0] + t13*beta[2]*t8)*t6 - 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t4*t1)*q[0] + 2.0*t9*t4))*p[1])*q[0] - (1.4142135623730951*p[1] - t11)*beta[2]*prm.L*prm.L*prm.L*prm.L*t1)*q[0] + (((t10*p[1] + t9*p[0])*t6 - 1.4142135623730951*(t10*p[0]*t4 + t9*p[1]))*t4 + t12*p[0]*prm.kv)*t4 - 2.0*p[1]*p[1]*prm.kv*t6)/((((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + std::pow(q[0], 6))*t6);
+  const double t9 = (t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0];
+  const double t10 = t9 + 2.0*beta[2]*t4*t1*t6;
+  const double t11 = t10*q[0];
+  const double t12 = t0 + t2;
+  const double t13 = beta[0]*q_dot[0] + beta[2]*t8;
+  const double t14 = p[0]*t6;
+  const double t15 = 2.8284271247461903*p[1] - t14;
+  const double t16 = t11 + (2.0*t12*t6 - 4.242640687119285*t13*t4)*t4 + t15*prm.kv;
+  const double t17 = t16*p[0];
+  const double t18 = 2.0*t4 + t5;
+  const double t19 = 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t4*t1)*q[0] + 2.0*t12*t4);
+  const double t20 = (t18*beta[0]*q_dot[0] + t18*beta[2]*t8)*t6 - t19;
+  const double t21 = t20*p[1];
+  const double t22 = t17 + t21;
+  const double t23 = t22*q[0];
+  const double t24 = t23 - (1.4142135623730951*p[1] - t14)*beta[2]*prm.L*prm.L*prm.L*prm.L*t1;
+  const double t25 = t24*q[0];
+  const double t26 = (t13*p[1] + t12*p[0])*t6 - 1.4142135623730951*(t13*p[0]*t4 + t12*p[1]);
+  const double t27 = t26*t4;
+  const double t28 = t27 + t15*p[0]*prm.kv;
+  const double t29 = t28*t4;
+  const double t30 = t25 + t29 - 2.0*p[1]*p[1]*prm.kv*t6;
+  const double t31 = (((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + std::pow(q[0], 6))*t6;
+  const double t32 = 1.0/t31;
+  return t30*t32;
 }
 
 }  // namespace idapbc::ball_and_beam

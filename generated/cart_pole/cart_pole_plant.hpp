@@ -38,9 +38,10 @@ inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, con
 inline VecN momentum_rate(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const Params& prm) {
   const double t0 = std::cos(q[0]);
   const double t1 = std::sin(q[0]);
+  const double t2 = (prm.lp*(q_ddot[0]*t0 - q_dot[0]*q_dot[0]*t1) + q_ddot[1])*prm.mp;
   VecN out;
   out[0] = prm.Jp*q_ddot[0] + prm.lp*prm.mp*(q_ddot[1]*t0 - q_dot[0]*q_dot[1]*t1);
-  out[1] = (prm.lp*(q_ddot[0]*t0 - q_dot[0]*q_dot[0]*t1) + q_ddot[1])*prm.mp + prm.mc*q_ddot[1];
+  out[1] = t2 + prm.mc*q_ddot[1];
   return out;
 }
 

@@ -49,6 +49,14 @@ struct AdaptiveStep {
   MatKN B1;
 };
 
+/// Result of step_paper().
+struct ControllerStep {
+  VecM u;
+  VecK beta_hat_dot;
+  MatMN U1;
+  MatKN B1;
+};
+
 /// Result of energy().
 struct Energy {
   double H_d;
@@ -71,9 +79,14 @@ inline VecN momentum([[maybe_unused]] const VecN& q, const VecN& q_dot, const Pa
 inline VecM u_es(const VecN& q, [[maybe_unused]] const VecN& p, const Params& prm) {
   const double t0 = q[0] + q[1];
   const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = prm.a2*prm.a2;
+  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
+  const double t3 = t2*prm.a1;
+  const double t4 = prm.a2*prm.a2;
+  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
+  const double t6 = t5*prm.I2;
+  const double t7 = t6 - prm.I1*(prm.a1*prm.a3 - t4)*prm.a2*prm.kp*q[0];
   VecM out;
-  out[0] = ((((prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1)*prm.a1 + (t1 + t2*prm.kp*q[1])*prm.a2)*prm.I2 - prm.I1*(prm.a1*prm.a3 - t2)*prm.a2*prm.kp*q[0])/(((2.0*prm.a2 - prm.a1)*prm.a1 - t2)*prm.I2*prm.I2);
+  out[0] = t7/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
   return out;
 }
 
@@ -90,16 +103,26 @@ inline VecM u_di([[maybe_unused]] const VecN& q, const VecN& p, const Params& pr
 inline VecM u_standard(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = q[0] + q[1];
   const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = prm.a1*prm.a3 - t2;
+  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
+  const double t3 = t2*prm.a1;
+  const double t4 = prm.a2*prm.a2;
+  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
+  const double t6 = t5*prm.I2;
+  const double t7 = prm.a1*prm.a3 - t4;
+  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
+  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
   VecM out;
-  out[0] = ((((prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1)*prm.a1 + (t1 + t2*prm.kp*q[1])*prm.a2)*prm.I2 - prm.I1*t3*prm.a2*prm.kp*q[0])/(((2.0*prm.a2 - prm.a1)*prm.a1 - t2)*prm.I2*prm.I2) + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t3;
+  out[0] = t9 + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t7;
   return out;
 }
 
 /// Adaptive compensation of the matched uncertainty.
 /// Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*).
-inline VecM compensation([[maybe_unused]] const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecK& beta_hat, [[maybe_unused]] const Params& prm) {
+inline VecM compensation([[maybe_unused]] const VecN& q,
+                         const VecN& q_dot,
+                         [[maybe_unused]] const VecN& q_ddot,
+                         const VecK& beta_hat,
+                         [[maybe_unused]] const Params& prm) {
   VecM out;
   out[0] = beta_hat[1]*q_dot[1];
   return out;
@@ -107,19 +130,34 @@ inline VecM compensation([[maybe_unused]] const VecN& q, const VecN& q_dot, [[ma
 
 /// Adaptive IDA-PBC control.
 /// Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws).
-inline VecM u_star(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
+inline VecM u_star(const VecN& q,
+                   const VecN& q_dot,
+                   [[maybe_unused]] const VecN& q_ddot,
+                   const VecN& p,
+                   const VecK& beta_hat,
+                   const Params& prm) {
   const double t0 = q[0] + q[1];
   const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = prm.a1*prm.a3 - t2;
+  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
+  const double t3 = t2*prm.a1;
+  const double t4 = prm.a2*prm.a2;
+  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
+  const double t6 = t5*prm.I2;
+  const double t7 = prm.a1*prm.a3 - t4;
+  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
+  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
   VecM out;
-  out[0] = ((((prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1)*prm.a1 + (t1 + t2*prm.kp*q[1])*prm.a2)*prm.I2 - prm.I1*t3*prm.a2*prm.kp*q[0])/(((2.0*prm.a2 - prm.a1)*prm.a1 - t2)*prm.I2*prm.I2) + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t3 + beta_hat[1]*q_dot[1];
+  out[0] = t9 + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t7 + beta_hat[1]*q_dot[1];
   return out;
 }
 
 /// Adaptive law "paper" (the seed paper's eq. 26, sign derived).
 /// Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law).
-inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const Params& prm) {
+inline VecK beta_hat_dot_paper(const VecN& q,
+                               const VecN& q_dot,
+                               [[maybe_unused]] const VecN& q_ddot,
+                               const VecN& p,
+                               const Params& prm) {
   const double t0 = p[0]*prm.a3 - p[1]*prm.a2;
   const double t1 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
   VecK out;
@@ -131,35 +169,70 @@ inline VecK beta_hat_dot_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]
 
 /// Adaptive law "matched".
 /// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law).
-inline VecK beta_hat_dot_matched([[maybe_unused]] const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const Params& prm) {
+inline VecK beta_hat_dot_matched([[maybe_unused]] const VecN& q,
+                                 const VecN& q_dot,
+                                 [[maybe_unused]] const VecN& q_ddot,
+                                 const VecN& p,
+                                 const Params& prm) {
+  const double t0 = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1];
   VecK out;
   out[0] = 0.0;
-  out[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  out[1] = t0/(prm.a1*prm.a3 - prm.a2*prm.a2);
   out[2] = 0.0;
   return out;
 }
 
 /// u* and the "paper" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
-inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
+inline AdaptiveStep adaptive_paper(const VecN& q,
+                                   const VecN& q_dot,
+                                   const VecN& p,
+                                   const VecK& beta_hat,
+                                   const Params& prm) {
   const double t0 = beta_hat[1]*q_dot[1];
   const double t1 = std::sin(q[0]);
   const double t2 = prm.m3*t1;
-  const double t3 = 2.0*prm.a2 + prm.a3 - prm.a1;
-  const double t4 = prm.a3*prm.a3;
-  const double t5 = q[0] + q[1];
-  const double t6 = prm.a2*prm.a2;
-  const double t7 = prm.a1*prm.a3;
-  const double t8 = prm.a2*prm.a2*prm.a2*prm.a2;
-  const double t9 = p[0]*prm.a3 - p[1]*prm.a2;
-  const double t10 = 1.0/(t7 - t6);
+  const double t3 = ((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1;
+  const double t4 = 2.0*prm.a2 + prm.a3 - prm.a1;
+  const double t5 = (2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t4*beta_hat[1]*q_dot[1];
+  const double t6 = t5*prm.a2;
+  const double t7 = prm.a3*prm.a3;
+  const double t8 = t3 + t6 - t7*prm.m3*t1;
+  const double t9 = t8*prm.I2;
+  const double t10 = q[0] + q[1];
+  const double t11 = ((2.0*prm.a3*q[1] + prm.a2*t10)*prm.a2 - 2.0*prm.a1*prm.a3*t10)*prm.a2;
+  const double t12 = t11 - prm.a1*t7*q[1];
+  const double t13 = t12*prm.kp;
+  const double t14 = t9 + t13;
+  const double t15 = t14*prm.a2;
+  const double t16 = (beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t10)*prm.a3;
+  const double t17 = t16 - p[1]*prm.I2*prm.kv;
+  const double t18 = t17*prm.a1;
+  const double t19 = t18 - prm.I2*t7*prm.m3*t1;
+  const double t20 = t19*prm.a1;
+  const double t21 = t15 - t20;
+  const double t22 = t21*prm.a1;
+  const double t23 = ((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2;
+  const double t24 = prm.a2*prm.a2;
+  const double t25 = t23 - t24*prm.kp*q[1];
+  const double t26 = t25*prm.a2*prm.a2*prm.a2;
+  const double t27 = t22 + t26;
+  const double t28 = t27*prm.I2;
+  const double t29 = prm.a1*prm.a3;
+  const double t30 = prm.a2*prm.a2*prm.a2*prm.a2;
+  const double t31 = t28 + ((2.0*t24 - t29)*prm.a1*prm.a3 - t30)*prm.I1*prm.a2*prm.kp*q[0];
+  const double t32 = ((t4*prm.a2 - 2.0*t29)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t30;
+  const double t33 = t32*prm.I2*prm.I2;
+  const double t34 = 1.0/t33;
+  const double t35 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t36 = 1.0/(t29 - t24);
   AdaptiveStep out;
-  out.u0[0] = -(((((((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1 + ((2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t3*beta_hat[1]*q_dot[1])*prm.a2 - t4*prm.m3*t1)*prm.I2 + (((2.0*prm.a3*q[1] + prm.a2*t5)*prm.a2 - 2.0*prm.a1*prm.a3*t5)*prm.a2 - prm.a1*t4*q[1])*prm.kp)*prm.a2 - (((beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t5)*prm.a3 - p[1]*prm.I2*prm.kv)*prm.a1 - prm.I2*t4*prm.m3*t1)*prm.a1)*prm.a1 + (((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2 - t6*prm.kp*q[1])*prm.a2*prm.a2*prm.a2)*prm.I2 + ((2.0*t6 - t7)*prm.a1*prm.a3 - t8)*prm.I1*prm.a2*prm.kp*q[0])/((((t3*prm.a2 - 2.0*t7)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t8)*prm.I2*prm.I2);
+  out.u0[0] = -t31*t34;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = 0.0;
-  out.b0[0] = -t9*prm.gamma[0]*q_dot[0]*t10;
-  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]*t10;
-  out.b0[2] = t9*prm.gamma[2]*t1*t10;
+  out.b0[0] = -t35*prm.gamma[0]*q_dot[0]*t36;
+  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]*t36;
+  out.b0[2] = t35*prm.gamma[2]*t1*t36;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -171,23 +244,150 @@ inline AdaptiveStep adaptive_paper(const VecN& q, const VecN& q_dot, const VecN&
 
 /// u* and the "matched" law, split affinely in the acceleration.
 /// Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop).
-inline AdaptiveStep adaptive_matched(const VecN& q, const VecN& q_dot, const VecN& p, const VecK& beta_hat, const Params& prm) {
+inline AdaptiveStep adaptive_matched(const VecN& q,
+                                     const VecN& q_dot,
+                                     const VecN& p,
+                                     const VecK& beta_hat,
+                                     const Params& prm) {
   const double t0 = beta_hat[1]*q_dot[1];
   const double t1 = std::sin(q[0]);
   const double t2 = prm.m3*t1;
-  const double t3 = 2.0*prm.a2 + prm.a3 - prm.a1;
-  const double t4 = prm.a3*prm.a3;
-  const double t5 = q[0] + q[1];
-  const double t6 = prm.a2*prm.a2;
-  const double t7 = prm.a1*prm.a3;
-  const double t8 = prm.a2*prm.a2*prm.a2*prm.a2;
+  const double t3 = ((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1;
+  const double t4 = 2.0*prm.a2 + prm.a3 - prm.a1;
+  const double t5 = (2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t4*beta_hat[1]*q_dot[1];
+  const double t6 = t5*prm.a2;
+  const double t7 = prm.a3*prm.a3;
+  const double t8 = t3 + t6 - t7*prm.m3*t1;
+  const double t9 = t8*prm.I2;
+  const double t10 = q[0] + q[1];
+  const double t11 = ((2.0*prm.a3*q[1] + prm.a2*t10)*prm.a2 - 2.0*prm.a1*prm.a3*t10)*prm.a2;
+  const double t12 = t11 - prm.a1*t7*q[1];
+  const double t13 = t12*prm.kp;
+  const double t14 = t9 + t13;
+  const double t15 = t14*prm.a2;
+  const double t16 = (beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t10)*prm.a3;
+  const double t17 = t16 - p[1]*prm.I2*prm.kv;
+  const double t18 = t17*prm.a1;
+  const double t19 = t18 - prm.I2*t7*prm.m3*t1;
+  const double t20 = t19*prm.a1;
+  const double t21 = t15 - t20;
+  const double t22 = t21*prm.a1;
+  const double t23 = ((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2;
+  const double t24 = prm.a2*prm.a2;
+  const double t25 = t23 - t24*prm.kp*q[1];
+  const double t26 = t25*prm.a2*prm.a2*prm.a2;
+  const double t27 = t22 + t26;
+  const double t28 = t27*prm.I2;
+  const double t29 = prm.a1*prm.a3;
+  const double t30 = prm.a2*prm.a2*prm.a2*prm.a2;
+  const double t31 = t28 + ((2.0*t24 - t29)*prm.a1*prm.a3 - t30)*prm.I1*prm.a2*prm.kp*q[0];
+  const double t32 = ((t4*prm.a2 - 2.0*t29)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t30;
+  const double t33 = t32*prm.I2*prm.I2;
+  const double t34 = 1.0/t33;
   AdaptiveStep out;
-  out.u0[0] = -(((((((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1 + ((2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t3*beta_hat[1]*q_dot[1])*prm.a2 - t4*prm.m3*t1)*prm.I2 + (((2.0*prm.a3*q[1] + prm.a2*t5)*prm.a2 - 2.0*prm.a1*prm.a3*t5)*prm.a2 - prm.a1*t4*q[1])*prm.kp)*prm.a2 - (((beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t5)*prm.a3 - p[1]*prm.I2*prm.kv)*prm.a1 - prm.I2*t4*prm.m3*t1)*prm.a1)*prm.a1 + (((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2 - t6*prm.kp*q[1])*prm.a2*prm.a2*prm.a2)*prm.I2 + ((2.0*t6 - t7)*prm.a1*prm.a3 - t8)*prm.I1*prm.a2*prm.kp*q[0])/((((t3*prm.a2 - 2.0*t7)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t8)*prm.I2*prm.I2);
+  out.u0[0] = -t31*t34;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = 0.0;
   out.b0[0] = 0.0;
-  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]/(t7 - t6);
+  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]/(t29 - t24);
   out.b0[2] = 0.0;
+  out.B1(0, 0) = 0.0;
+  out.B1(0, 1) = 0.0;
+  out.B1(1, 0) = 0.0;
+  out.B1(1, 1) = 0.0;
+  out.B1(2, 0) = 0.0;
+  out.B1(2, 1) = 0.0;
+  return out;
+}
+
+/// One control step of standard IDA-PBC from the measured state.
+/// Implements u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention).
+inline VecM step_standard(const VecN& q, const VecN& q_dot, const Params& prm) {
+  const double t0 = q[0] + q[1];
+  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
+  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
+  const double t3 = t2*prm.a1;
+  const double t4 = prm.a2*prm.a2;
+  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
+  const double t6 = t5*prm.I2;
+  const double t7 = prm.a1*prm.a3 - t4;
+  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
+  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
+  const double t10 = (prm.I1*q_dot[0] + prm.I2*q_dot[1])*prm.a2;
+  const double t11 = t10 - prm.I2*prm.a1*(q_dot[0] + q_dot[1]);
+  const double t12 = t11*prm.kv;
+  const double t13 = t12/t7;
+  VecM out;
+  out[0] = t9 + t13;
+  return out;
+}
+
+/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop).
+inline ControllerStep step_paper(const VecN& q,
+                                 const VecN& q_dot,
+                                 [[maybe_unused]] const VecN& q_ddot,
+                                 const VecK& beta_hat,
+                                 const Params& prm) {
+  const double t0 = q[0] + q[1];
+  const double t1 = std::sin(q[0]);
+  const double t2 = prm.I2*(prm.a2 - prm.a3)*prm.m3*t1;
+  const double t3 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t2;
+  const double t4 = t3*prm.a1;
+  const double t5 = prm.a2*prm.a2;
+  const double t6 = t4 + (t2 + t5*prm.kp*q[1])*prm.a2;
+  const double t7 = t6*prm.I2;
+  const double t8 = prm.a1*prm.a3 - t5;
+  const double t9 = t7 - prm.I1*t8*prm.a2*prm.kp*q[0];
+  const double t10 = t9/(((2.0*prm.a2 - prm.a1)*prm.a1 - t5)*prm.I2*prm.I2);
+  const double t11 = prm.I1*q_dot[0] + prm.I2*q_dot[1];
+  const double t12 = q_dot[0] + q_dot[1];
+  const double t13 = t11*prm.a2 - prm.I2*prm.a1*t12;
+  const double t14 = 1.0/t8;
+  const double t15 = t11*prm.a3 - prm.I2*prm.a2*t12;
+  ControllerStep out;
+  out.u[0] = t10 + t13*prm.kv*t14 + beta_hat[1]*q_dot[1];
+  out.beta_hat_dot[0] = -t15*prm.gamma[0]*q_dot[0]*t14;
+  out.beta_hat_dot[1] = t13*prm.gamma[1]*q_dot[1]*t14;
+  out.beta_hat_dot[2] = t15*prm.gamma[2]*t1*t14;
+  out.U1(0, 0) = 0.0;
+  out.U1(0, 1) = 0.0;
+  out.B1(0, 0) = 0.0;
+  out.B1(0, 1) = 0.0;
+  out.B1(1, 0) = 0.0;
+  out.B1(1, 1) = 0.0;
+  out.B1(2, 0) = 0.0;
+  out.B1(2, 1) = 0.0;
+  return out;
+}
+
+/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop).
+inline ControllerStep step_matched(const VecN& q,
+                                   const VecN& q_dot,
+                                   [[maybe_unused]] const VecN& q_ddot,
+                                   const VecK& beta_hat,
+                                   const Params& prm) {
+  const double t0 = q[0] + q[1];
+  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
+  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
+  const double t3 = t2*prm.a1;
+  const double t4 = prm.a2*prm.a2;
+  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
+  const double t6 = t5*prm.I2;
+  const double t7 = prm.a1*prm.a3 - t4;
+  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
+  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
+  const double t10 = (prm.I1*q_dot[0] + prm.I2*q_dot[1])*prm.a2;
+  const double t11 = t10 - prm.I2*prm.a1*(q_dot[0] + q_dot[1]);
+  const double t12 = 1.0/t7;
+  ControllerStep out;
+  out.u[0] = t9 + t11*prm.kv*t12 + beta_hat[1]*q_dot[1];
+  out.beta_hat_dot[0] = 0.0;
+  out.beta_hat_dot[1] = t11*prm.gamma[1]*q_dot[1]*t12;
+  out.beta_hat_dot[2] = 0.0;
+  out.U1(0, 0) = 0.0;
+  out.U1(0, 1) = 0.0;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -203,47 +403,81 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = prm.I1 - prm.I2;
   const double t1 = prm.a1 - prm.a2;
   const double t2 = 1.0/t1;
-  const double t3 = prm.I1*prm.a2 - prm.I2*prm.a1;
-  const double t4 = t3*q[0]/(prm.I2*t1) - q[1];
-  const double t5 = p[0]*prm.a3 - p[1]*prm.a2;
-  const double t6 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
-  const double t7 = p[0]*prm.a2 - p[1]*prm.a1;
-  const double t8 = t7*t6;
+  const double t3 = t0*prm.m3*(std::cos(q[0]) - 1.0)*t2;
+  const double t4 = prm.I1*prm.a2 - prm.I2*prm.a1;
+  const double t5 = t4*q[0]/(prm.I2*t1) - q[1];
+  const double t6 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t7 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  const double t8 = p[0]*prm.a2 - p[1]*prm.a1;
+  const double t9 = t8*t7;
   Energy out;
-  out.H_d = t0*prm.m3*(std::cos(q[0]) - 1.0)*t2 + 0.5*t4*t4*prm.kp + 0.5*p[0]*t5*t6 - 0.5*t7*p[1]*t6;
-  out.y_d[0] = -t8;
-  out.grad_q_Hd[0] = (t4*t3*prm.kp/prm.I2 - t0*prm.m3*std::sin(q[0]))*t2;
-  out.grad_q_Hd[1] = -t4*prm.kp;
-  out.Md_inv_p[0] = t5*t6;
-  out.Md_inv_p[1] = -t8;
+  out.H_d = t3 + 0.5*t5*t5*prm.kp + 0.5*p[0]*t6*t7 - 0.5*t8*p[1]*t7;
+  out.y_d[0] = -t9;
+  out.grad_q_Hd[0] = (t5*t4*prm.kp/prm.I2 - t0*prm.m3*std::sin(q[0]))*t2;
+  out.grad_q_Hd[1] = -t5*prm.kp;
+  out.Md_inv_p[0] = t6*t7;
+  out.Md_inv_p[1] = -t9;
   return out;
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "paper".
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1).
-inline double dHd_star_dt_paper(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta_hat, const Params& prm) {
-  const double t0 = prm.a2*prm.a2;
-  const double t1 = prm.a1*prm.a3;
-  const double t2 = p[0]*prm.a3 - p[1]*prm.a2;
-  return -((2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1)*prm.kv/((2.0*t0 - t1)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2) - (beta_hat[0]*t2*q_dot[0] - beta_hat[2]*t2*std::sin(q[0]))/(t1 - t0);
+inline double dHd_star_dt_paper(const VecN& q,
+                                const VecN& q_dot,
+                                [[maybe_unused]] const VecN& q_ddot,
+                                const VecN& p,
+                                const VecK& beta_hat,
+                                const Params& prm) {
+  const double t0 = (2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1;
+  const double t1 = t0*prm.kv;
+  const double t2 = prm.a2*prm.a2;
+  const double t3 = prm.a1*prm.a3;
+  const double t4 = t1/((2.0*t2 - t3)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2);
+  const double t5 = p[0]*prm.a3 - p[1]*prm.a2;
+  return -t4 - (beta_hat[0]*t5*q_dot[0] - beta_hat[2]*t5*std::sin(q[0]))/(t3 - t2);
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1).
-inline double dHd_star_dt_matched(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
-  const double t0 = prm.a2*prm.a2;
-  const double t1 = prm.a1*prm.a3;
-  const double t2 = p[0]*prm.a3 - p[1]*prm.a2;
-  return -((2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1)*prm.kv/((2.0*t0 - t1)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2) - (beta[0]*t2*q_dot[0] - beta[2]*t2*std::sin(q[0]))/(t1 - t0);
+inline double dHd_star_dt_matched(const VecN& q,
+                                  const VecN& q_dot,
+                                  [[maybe_unused]] const VecN& q_ddot,
+                                  const VecN& p,
+                                  const VecK& beta,
+                                  const Params& prm) {
+  const double t0 = (2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1;
+  const double t1 = t0*prm.kv;
+  const double t2 = prm.a2*prm.a2;
+  const double t3 = prm.a1*prm.a3;
+  const double t4 = t1/((2.0*t2 - t3)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2);
+  const double t5 = p[0]*prm.a3 - p[1]*prm.a2;
+  return -t4 - (beta[0]*t5*q_dot[0] - beta[2]*t5*std::sin(q[0]))/(t3 - t2);
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
 /// Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1).
-inline double dHd_dt_standard(const VecN& q, const VecN& q_dot, [[maybe_unused]] const VecN& q_ddot, const VecN& p, const VecK& beta, const Params& prm) {
+inline double dHd_dt_standard(const VecN& q,
+                              const VecN& q_dot,
+                              [[maybe_unused]] const VecN& q_ddot,
+                              const VecN& p,
+                              const VecK& beta,
+                              const Params& prm) {
   const double t0 = beta[0]*q_dot[0] - beta[2]*std::sin(q[0]);
-  const double t1 = t0*prm.a3;
-  const double t2 = p[0]*prm.kv;
-  return ((((t0*prm.a2 - beta[1]*prm.a1*q_dot[1])*p[1] - (t1 - beta[1]*prm.a2*q_dot[1] - t2)*p[0])*prm.a2 - ((t1 + 2.0*t2)*p[1] + beta[1]*p[0]*prm.a3*q_dot[1])*prm.a1)*prm.a2 + ((t0*p[0]*prm.a3 + beta[1]*p[1]*prm.a1*q_dot[1])*prm.a3 + p[1]*p[1]*prm.a1*prm.kv)*prm.a1)/((2.0*prm.a2*prm.a2 - prm.a1*prm.a3)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2);
+  const double t1 = (t0*prm.a2 - beta[1]*prm.a1*q_dot[1])*p[1];
+  const double t2 = t0*prm.a3;
+  const double t3 = p[0]*prm.kv;
+  const double t4 = t1 - (t2 - beta[1]*prm.a2*q_dot[1] - t3)*p[0];
+  const double t5 = t4*prm.a2;
+  const double t6 = t5 - ((t2 + 2.0*t3)*p[1] + beta[1]*p[0]*prm.a3*q_dot[1])*prm.a1;
+  const double t7 = t6*prm.a2;
+  const double t8 = (t0*p[0]*prm.a3 + beta[1]*p[1]*prm.a1*q_dot[1])*prm.a3;
+  const double t9 = t8 + p[1]*p[1]*prm.a1*prm.kv;
+  const double t10 = t9*prm.a1;
+  const double t11 = t7 + t10;
+  const double t12 = (2.0*prm.a2*prm.a2 - prm.a1*prm.a3)*prm.a1*prm.a3;
+  const double t13 = t12 - prm.a2*prm.a2*prm.a2*prm.a2;
+  const double t14 = 1.0/t13;
+  return t11*t14;
 }
 
 }  // namespace idapbc::inertia_wheel_pendulum

@@ -33,7 +33,10 @@ inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, con
 
 /// Rate of the momentum along a motion.
 /// Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1).
-inline VecN momentum_rate([[maybe_unused]] const VecN& q, [[maybe_unused]] const VecN& q_dot, const VecN& q_ddot, const Params& prm) {
+inline VecN momentum_rate([[maybe_unused]] const VecN& q,
+                          [[maybe_unused]] const VecN& q_dot,
+                          const VecN& q_ddot,
+                          const Params& prm) {
   VecN out;
   out[0] = prm.I1*q_ddot[0] + prm.I2*q_ddot[1];
   out[1] = prm.I2*(q_ddot[0] + q_ddot[1]);

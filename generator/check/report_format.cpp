@@ -22,6 +22,40 @@ const char* status_word(CheckStatus s) {
 
 }  // namespace
 
+namespace {
+
+constexpr std::size_t kReportWidth = 100;
+
+/// `text` after `lead` (already `lead.size()` columns), broken at spaces so
+/// that no line passes kReportWidth; continuation lines start with `indent`
+/// spaces. A word longer than a whole line is cut where the line ends.
+std::string wrapped(const std::string& lead, const std::string& text, std::size_t indent) {
+  std::string out = lead;
+  std::size_t column = lead.size();
+  std::size_t at = 0;
+  while (at < text.size()) {
+    if (column >= kReportWidth - 10) {  // a very long lead: start below it
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+    }
+    const std::size_t room = kReportWidth - column;
+    if (text.size() - at <= room) {
+      out += text.substr(at);
+      break;
+    }
+    std::size_t cut = text.rfind(' ', at + room);
+    if (cut == std::string::npos || cut <= at) cut = at + room;  // no space: a hard cut
+    out += text.substr(at, cut - at);
+    at = cut;
+    while (at < text.size() && text[at] == ' ') ++at;
+    out += "\n" + std::string(indent, ' ');
+    column = indent;
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
 std::string format_report_text(const CheckReport& report, bool with_timing) {
   std::string out = fmt::format("{} ({})\n", report.title, report.spec_path);
   std::size_t width = 0;
@@ -29,10 +63,12 @@ std::string format_report_text(const CheckReport& report, bool with_timing) {
   int pass = 0, fail = 0, info = 0;
   for (const CheckResult& r : report.results) {
     (r.status == CheckStatus::Pass ? pass : r.status == CheckStatus::Fail ? fail : info)++;
-    out += fmt::format("{}  {:<{}}  {}", status_word(r.status), r.title, width, r.figure);
-    if (!r.method.empty()) out += fmt::format("  [{}]", r.method);
-    out += "\n";
-    for (const std::string& d : r.details) out += fmt::format("      {}\n", d);
+    // Lines stay within 100 columns (check_report.txt is a generated file
+    // too): the figure and method wrap under the status word.
+    std::string text = r.figure;
+    if (!r.method.empty()) text += fmt::format("  [{}]", r.method);
+    out += wrapped(fmt::format("{}  {:<{}}  ", status_word(r.status), r.title, width), text, 6);
+    for (const std::string& d : r.details) out += wrapped("      ", d, 8);
   }
   out += fmt::format("{} checks: {} passed, {} failed, {} info", report.results.size(), pass,
                      fail, info);

@@ -79,6 +79,11 @@ struct Generation {
 Generation render_all(const GenerateArgs& args) {
   const Spec spec = load_spec(args.spec);
   const Target target = parse_target(args.target);
+  if (args.precision != "double" && args.precision != "float")
+    throw InputError({}, "--precision must be 'double' or 'float', got '" + args.precision + "'");
+  const Precision precision = args.precision == "float" ? Precision::Float : Precision::Double;
+  if (precision == Precision::Float && target != Target::C)
+    throw InputError({}, "--precision float is for the C target (add --target c); the C++ target is double");
   const Verification v = verify_with_progress(spec, args.derivation);
   Generation g;
   if (!v.report.passed() || !v.design_derived) {
@@ -88,7 +93,7 @@ Generation render_all(const GenerateArgs& args) {
     g.verified = false;
     return g;
   }
-  g.files = generate_files(spec, v, {target, !args.no_cse});
+  g.files = generate_files(spec, v, {target, !args.no_cse, precision});
   g.dir = args.out_dir.empty() ? default_dir(spec, target) : args.out_dir;
   return g;
 }

@@ -22,6 +22,7 @@ struct GenerateArgs {
   std::string target = "cpp";
   bool no_cse = false;
   std::string derivation = "auto";  ///< auto, symbolic or structured
+  std::string precision = "double";  ///< C target only: double or float
 };
 int generate(const GenerateArgs& args);
 

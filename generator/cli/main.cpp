@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   gen_cmd->add_flag("--no-cse", gen.no_cse, "Turn off common-subexpression elimination");
   gen_cmd->add_option("--derivation", gen.derivation, derivation_help)
       ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
+  const std::string precision_help =
+      "C target: double (default) or float (float literals, sinf, no promotion to double)";
+  gen_cmd->add_option("--precision", gen.precision, precision_help);
 
   idapbc::cli::GenerateArgs diff;
   CLI::App* diff_cmd = app.add_subcommand(
@@ -48,6 +51,7 @@ int main(int argc, char** argv) {
   diff_cmd->add_flag("--no-cse", diff.no_cse, "Compare against output made with --no-cse");
   diff_cmd->add_option("--derivation", diff.derivation, derivation_help)
       ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
+  diff_cmd->add_option("--precision", diff.precision, precision_help);
 
   idapbc::cli::InitArgs init;
   CLI::App* init_cmd = idapbc::cli::add_init_command(app, init);

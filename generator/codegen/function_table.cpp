@@ -52,6 +52,33 @@ std::vector<FunctionSpec> function_table(const Verification& v) {
                  {A::Q, A::QDot, A::P, A::BetaHat},
                  {{"u0", "m", d.u0}, {"U1", "mn", d.U1}, {"b0", "k", law->b0}, {"B1", "kn", law->B1}},
                  "AdaptiveStep", false});
+  // One call per control period, from what the sensors give (q, q_dot and,
+  // when Phi needs it, an estimate of q_ddot): p = M(q) q_dot is formed
+  // inside, and u and the law share one CSE.
+  GiNaC::exmap p_from_q_dot;
+  const matrix p_of_q_dot = s.M.mul(column(s.q_dot));
+  for (std::size_t i = 0; i < s.n; ++i) p_from_q_dot[s.p[i]] = p_of_q_dot(i, 0);
+  f.push_back({"step_standard", "One control step of standard IDA-PBC from the measured state.",
+               "u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention)",
+               {A::Q, A::QDot}, {{"u", "m", subs(d.u_es.add(d.u_di), p_from_q_dot)}}, "", false});
+  for (const auto& [name, law] : {std::pair<std::string, const AdaptiveLawDesign*>{"paper", &d.paper},
+                                  {"matched", &d.matched}}) {
+    // U1 and B1 let a caller with a better q_ddot (a simulator solving the
+    // algebraic loop) correct u and the law: u = u0 + U1 q_ddot. They are zero
+    // when Phi has no accelerations, and the signature is the same for every
+    // system.
+    f.push_back({"step_" + name,
+                 "One control step of adaptive IDA-PBC with the \"" + name +
+                     "\" law, from measured q, q_dot and an estimate of q_ddot.",
+                 "u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot "
+                 "(DESIGN.md 1, control laws, adaptive law, algebraic loop)",
+                 {A::Q, A::QDot, A::QDdot, A::BetaHat},
+                 {{"u", "m", subs(d.u_star, p_from_q_dot)},
+                  {"beta_hat_dot", "k", subs(law->beta_hat_dot, p_from_q_dot)},
+                  {"U1", "mn", subs(d.U1, p_from_q_dot)},
+                  {"B1", "kn", subs(law->B1, p_from_q_dot)}},
+                 "ControllerStep", false});
+  }
   f.push_back({"energy", "Desired energy and its derivatives.",
                "H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1)",
                {A::Q, A::P},

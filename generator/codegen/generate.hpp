@@ -12,9 +12,13 @@ namespace idapbc {
 
 enum class Target { Cpp, C };
 
+/// Floating-point type of the C target's code (C++ is double).
+enum class Precision { Double, Float };
+
 struct GenerateOptions {
   Target target = Target::Cpp;
   bool cse = true;  ///< common-subexpression elimination (--no-cse turns it off)
+  Precision precision = Precision::Double;  ///< C only: --precision float
 };
 
 struct GeneratedFile {

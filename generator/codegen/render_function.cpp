@@ -12,6 +12,11 @@ using GiNaC::ex;
 
 namespace {
 
+// Generated lines stay within 100 columns: 2 of indent, up to 24 for the
+// left-hand side (`const double t123 = `, `out.beta_hat_dot[2] = `), the
+// expression, and the semicolon. Longer expressions are cut into temps.
+constexpr std::size_t kMaxExpressionLength = 100 - 2 - 24 - 1;
+
 struct ArgInfo {
   const char* name;
   bool is_beta;  ///< size k rather than n
@@ -109,10 +114,17 @@ std::string inverse_variable(const SymbolicModel& s, const InverseSymbols& inv) 
   return inv.symbols().front().is_equal(s.M_inv(0, 0)) ? "M_inv" : "M_d_inv";
 }
 
+Language language_of(Target target, Precision precision) {
+  if (target == Target::Cpp) return Language::Cpp;
+  return precision == Precision::Float ? Language::CFloat : Language::C;
+}
+
 std::vector<std::string> inverse_prelude(const SymbolicModel& s, const std::vector<ex>& values,
-                                         const std::string& system, Target target, bool cse) {
+                                         const std::string& system, Target target, bool cse,
+                                         Precision precision) {
   std::vector<std::string> lines;
-  const Language lang = target == Target::Cpp ? Language::Cpp : Language::C;
+  const Language lang = language_of(target, precision);
+  const std::string real = precision == Precision::Float ? "float" : "double";
   const NameTable names = name_table(s, target);
   for (const InverseSymbols& inv : s.inverses) {
     const bool used = std::any_of(values.begin(), values.end(), [&](const ex& v) {
@@ -127,15 +139,16 @@ std::vector<std::string> inverse_prelude(const SymbolicModel& s, const std::vect
       upper.push_back(inv.of()(i, j));
     }
     const StraightLine code = straight_line(horner_form(upper, lang, names), lang, names,
-                                            CseOptions{cse, matrix == "M" ? "m" : "d"});
+                                            CseOptions{cse, matrix == "M" ? "m" : "d",
+                                                       kMaxExpressionLength});
     lines.push_back(fmt::format("// {0}(q), then {0}^-1 by Cholesky ({0} = {0}^T > 0 on the domain):",
                                 matrix));
     lines.push_back("// the inverse is numeric, never symbolic (docs/codegen.md).");
     for (const auto& [name, value] : code.temps)
-      lines.push_back(fmt::format("const double {} = {};", name, value));
+      lines.push_back(fmt::format("const {} {} = {};", real, name, value));
     const std::size_t n = s.n;
     lines.push_back(target == Target::Cpp ? fmt::format("MatNN {};", matrix)
-                                          : fmt::format("double {}[{}];", matrix, n * n));
+                                          : fmt::format("{} {}[{}];", real, matrix, n * n));
     for (std::size_t k = 0; k < upper.size(); ++k) {
       const auto [i, j] = inv.position(k);
       if (target == Target::Cpp) {
@@ -149,15 +162,37 @@ std::vector<std::string> inverse_prelude(const SymbolicModel& s, const std::vect
     if (target == Target::Cpp) {
       lines.push_back(fmt::format("const MatNN {} = {}.llt().solve(MatNN::Identity());", var, matrix));
     } else {
-      lines.push_back(fmt::format("double {}[{}];", var, n * n));
+      lines.push_back(fmt::format("{} {}[{}];", real, var, n * n));
       lines.push_back(fmt::format("{}_spd_inverse({}, {});", system, matrix, var));
     }
   }
   return lines;
 }
 
+namespace {
+
+/// `head(params) tail` on one line when it fits in 100 columns, else one
+/// parameter per line aligned after the parenthesis (or indented by 4 when
+/// the head is too long for that).
+std::string wrapped_signature(const std::string& head, const std::vector<std::string>& params,
+                              std::size_t tail) {
+  const std::string one_line = fmt::format("{}", fmt::join(params, ", "));
+  if (head.size() + one_line.size() + tail <= 100) return one_line;
+  std::size_t longest = 0;
+  for (const std::string& p : params) longest = std::max(longest, p.size());
+  const std::string indent =
+      head.size() + longest + tail + 1 <= 100 ? std::string(head.size(), ' ') : "\n    ";
+  const std::string separator = indent.front() == '\n' ? ",\n    " : ",\n" + indent;
+  const std::string first = indent.front() == '\n' ? "\n    " : "";
+  return first + fmt::format("{}", fmt::join(params, separator));
+}
+
+}  // namespace
+
 RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
-                                 const std::string& system, Target target, bool cse) {
+                                 const std::string& system, Target target, bool cse,
+                                 Precision precision) {
+  const std::string real = precision == Precision::Float ? "float" : "double";
   RenderedFunction r;
   r.name = f.name;
   r.cname = system + "_" + (f.plant && f.name == "dynamics" ? "plant_dynamics" : f.name);
@@ -173,8 +208,9 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
     if (target == Target::Cpp)
       params.push_back(fmt::format("{}const {}& {}", used ? "" : "[[maybe_unused]] ",
                                    ai.is_beta ? "VecK" : "VecN", ai.name));
-    else
-      params.push_back(fmt::format("const double* {}", ai.name));
+    else  // restrict and the length, in C99's array-parameter syntax (controller.h's macros)
+      params.push_back(fmt::format("const {} {}[IDAPBC_RESTRICT IDAPBC_LENGTH({})]", real, ai.name,
+                                   std::max<std::size_t>(ai.is_beta ? s.k : s.n, 1)));
   }
   Symbols constants = s.parameters;
   constants.insert(constants.end(), s.gains.begin(), s.gains.end());
@@ -189,29 +225,37 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   const bool single = f.outputs.size() == 1;
   const bool returns_scalar = single && f.outputs[0].shape == "scalar";
   if (target == Target::C && !returns_scalar)
-    for (const FunctionOutput& o : f.outputs) params.push_back("double* " + o.name);
-  r.signature = fmt::format("{}", fmt::join(params, ", "));
+    for (const FunctionOutput& o : f.outputs)
+      params.push_back(fmt::format("{} {}[IDAPBC_RESTRICT IDAPBC_LENGTH({})]", real, o.name,
+                                   std::max<unsigned>(o.value.rows() * o.value.cols(), 1)));
 
   if (target == Target::Cpp)
     r.return_type = single ? cpp_type(f.outputs[0].shape) : f.result_type;
   else
-    r.return_type = returns_scalar ? "double" : "void";
+    r.return_type = returns_scalar ? real : "void";
+  // The templates print `inline RET name(` (C++) or `RET cname(` (C), then
+  // `) {` or `);`.
+  r.signature = wrapped_signature(
+      target == Target::Cpp ? "inline " + r.return_type + " " + r.name + "("
+                            : r.return_type + " " + r.cname + "(",
+      params, 3);
 
   // Body: temps shared by all outputs, then every entry of every output.
   std::vector<ex> values;
   for (const FunctionOutput& o : f.outputs)
     for (unsigned i = 0; i < o.value.rows(); ++i)
       for (unsigned j = 0; j < o.value.cols(); ++j) values.push_back(o.value(i, j));
-  const Language lang = target == Target::Cpp ? Language::Cpp : Language::C;
+  const Language lang = language_of(target, precision);
   const NameTable names = name_table(s, target);
-  const StraightLine code = straight_line(horner_form(values, lang, names), lang, names, CseOptions{cse, "t"});
+  const StraightLine code = straight_line(horner_form(values, lang, names), lang, names,
+                                          CseOptions{cse, "t", kMaxExpressionLength});
 
   if (target == Target::C)
     for (const std::string& u : unused) r.statements.push_back(fmt::format("(void){};", u));
-  for (std::string& line : inverse_prelude(s, values, system, target, cse))
+  for (std::string& line : inverse_prelude(s, values, system, target, cse, precision))
     r.statements.push_back(std::move(line));
   for (const auto& [name, value] : code.temps)
-    r.statements.push_back(fmt::format("const double {} = {};", name, value));
+    r.statements.push_back(fmt::format("const {} {} = {};", real, name, value));
   if (returns_scalar) {
     r.statements.push_back(fmt::format("return {};", code.outputs[0]));
     return r;

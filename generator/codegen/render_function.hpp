@@ -38,10 +38,15 @@ std::string inverse_variable(const SymbolicModel& model, const InverseSymbols& i
 /// (C++: Eigen's fixed-size LLT; C: <system>_spd_inverse of the .c file).
 std::vector<std::string> inverse_prelude(const SymbolicModel& model,
                                          const std::vector<GiNaC::ex>& values,
-                                         const std::string& system, Target target, bool cse);
+                                         const std::string& system, Target target, bool cse,
+                                         Precision precision = Precision::Double);
+
+/// The printer's language for a target: C++, C99, or C99 in float.
+Language language_of(Target target, Precision precision);
 
 RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& model,
-                                 const std::string& system, Target target, bool cse);
+                                 const std::string& system, Target target, bool cse,
+                                 Precision precision = Precision::Double);
 RenderedStruct render_struct(const FunctionSpec& f);
 
 }  // namespace idapbc

@@ -41,6 +41,7 @@ const char* language_name(Language language) {
   switch (language) {
     case Language::Cpp: return "C++";
     case Language::C: return "C";
+    case Language::CFloat: return "C (float)";
     case Language::Math: break;
   }
   return "plain text";
@@ -156,8 +157,10 @@ std::string wrap(const Code& code, Binding required) {
   return code.binding < required ? "(" + code.text + ")" : code.text;
 }
 
-Code literal(double value) {
-  return {format_double(value), std::signbit(value) ? Binding::Negation : Binding::Atom};
+Code literal(double value, Language language) {
+  const std::string text = language == Language::CFloat ? format_float(static_cast<float>(value))
+                                                        : format_double(value);
+  return {text, std::signbit(value) ? Binding::Negation : Binding::Atom};
 }
 
 ex product_of(const GiNaC::exvector& factors) {
@@ -222,7 +225,7 @@ ex CodePrinter::canonical_sum(const ex& sum, bool& flipped) {
 
 Code CodePrinter::render(const ex& e) {
   if (is_a<GiNaC::symbol>(e)) return render_symbol(e);
-  if (is_exact_constant(e)) return language_ == Language::Math ? exact_text(e) : literal(fold_constant(e));
+  if (is_exact_constant(e)) return language_ == Language::Math ? exact_text(e) : literal(fold_constant(e), language_);
   if (is_exactly_a<GiNaC::add>(e)) return render_sum(e);
   if (is_exactly_a<GiNaC::mul>(e)) return render_product(e);
   if (is_exactly_a<GiNaC::power>(e)) {
@@ -288,7 +291,7 @@ Code CodePrinter::render_sum(const ex& e) {
   if (value != 0) {
     const std::string magnitude = language_ == Language::Math
                                       ? wrap(exact_text(std::signbit(value) ? -constant : constant), Binding::Product)
-                                      : format_double(std::fabs(value));
+                                      : literal(std::fabs(value), language_).text;
     sum.text += (std::signbit(value) ? " - " : " + ") + magnitude;
   } else if (terms.size() == 1) {
     // The constant was mathematically zero (GiNaC did not see it): one term remains.
@@ -312,7 +315,7 @@ Code CodePrinter::render_product(const ex& e) {
 
   const auto constant_text = [&] {
     return language_ == Language::Math ? wrap(exact_text(parts.constant), Binding::Product)
-                                       : format_double(constant);
+                                       : literal(constant, language_).text;
   };
   std::string text;
   if (parts.numerator.empty()) {
@@ -393,7 +396,9 @@ Code CodePrinter::render_call(const ex& e) {
 }
 
 Code CodePrinter::call(const std::string& math_function, const std::vector<Code>& arguments) const {
-  std::string text = (language_ == Language::Cpp ? "std::" : "") + math_function + "(";
+  // C's single-precision functions are the double ones with an f: sinf, powf.
+  std::string text = (language_ == Language::Cpp ? "std::" : "") + math_function +
+                     (language_ == Language::CFloat ? "f" : "") + "(";
   for (size_t i = 0; i < arguments.size(); ++i) text += (i ? ", " : "") + arguments[i].text;
   return {text + ")", Binding::Atom};
 }

@@ -17,4 +17,12 @@ std::string format_double(double x) {
   return text;
 }
 
+std::string format_float(float x) {
+  if (!std::isfinite(x)) throw CodegenError(fmt::format("cannot print the non-finite float {}", x));
+  // fmt prints a float in the shortest text that round-trips as a float.
+  std::string text = fmt::format("{}", x);
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text + "f";
+}
+
 }  // namespace idapbc

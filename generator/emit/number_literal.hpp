@@ -11,4 +11,8 @@ namespace idapbc {
 /// std::strtod gives back `x` bit for bit. Throws CodegenError on inf and nan.
 std::string format_double(double x);
 
+/// The same for a float literal with its suffix: 0.5f, 1.41421354f, 1e-30f.
+/// Parsing it with std::strtof gives back `x` bit for bit.
+std::string format_float(float x);
+
 }  // namespace idapbc

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <map>
+#include <set>
 #include <string>
 
 #include "emit/code_printer.hpp"
@@ -29,8 +30,24 @@ class UseCounter final : public CodePrinter {
   UseCounter(Language lang, const NameTable& names, PlainPrinter& plain)
       : CodePrinter(lang, names), plain_(plain) {}
 
-  void count(const ex& output) { operand(output); }
+  void count(const ex& output) {
+    output_ = output;
+    operand(output);
+  }
+  /// The node an output prints as (the negated node for -a*b), or the
+  /// output itself.
+  ex root_of(const ex& output) const {
+    const auto it = roots_.find(output);
+    return it == roots_.end() ? output : it->second;
+  }
   int uses(const ex& e) const { return uses_.at(e); }
+  /// The counted nodes a node's printed code reads directly (its operands as
+  /// printed, through negations), in printing order.
+  const std::vector<ex>& children(const ex& e) const {
+    static const std::vector<ex> none;
+    const auto it = children_.find(e);
+    return it == children_.end() ? none : it->second;
+  }
   /// Every counted node, in the order its evaluation completes.
   const std::vector<ex>& post_order() const { return post_order_; }
 
@@ -45,8 +62,12 @@ class UseCounter final : public CodePrinter {
     }
     const auto [entry, first_use] = uses_.try_emplace(e, 0);
     ++entry->second;
+    if (!parents_.empty()) children_[parents_.back()].push_back(e);
+    else roots_.emplace(output_, e);
     if (first_use) {
+      parents_.push_back(e);
       render(e);
+      parents_.pop_back();
       post_order_.push_back(e);
     }
     return {};
@@ -62,7 +83,11 @@ class UseCounter final : public CodePrinter {
  private:
   PlainPrinter& plain_;
   std::map<ex, int, GiNaC::ex_is_less> uses_;
+  std::map<ex, std::vector<ex>, GiNaC::ex_is_less> children_;
+  std::vector<ex> parents_;
   std::vector<ex> post_order_;
+  std::map<ex, ex, GiNaC::ex_is_less> roots_;
+  ex output_;
 };
 
 /// Second pass: prints with the shared nodes replaced by their temp names.
@@ -131,13 +156,50 @@ StraightLine straight_line(const std::vector<ex>& outputs, Language lang, const 
   UseCounter counter(lang, names, plain);
   for (const ex& output : outputs) counter.count(output);
 
+  // Temps: every node used more than once, and, when a line would be too
+  // long, the longest operand of the node that prints it (repeatedly, so a
+  // long expression is cut at its natural levels: terms, factors, calls).
+  std::set<ex, GiNaC::ex_is_less> forced;
   std::vector<ex> shared;
-  for (const ex& e : counter.post_order())
-    if (counter.uses(e) > 1) shared.push_back(e);
-  check_temp_names(options, names, shared.size());
-
   std::map<ex, std::string, GiNaC::ex_is_less> temp_names;
-  for (size_t i = 0; i < shared.size(); ++i) temp_names.emplace(shared[i], options.prefix + std::to_string(i));
+  const auto choose_temps = [&] {
+    shared.clear();
+    temp_names.clear();
+    for (const ex& e : counter.post_order())
+      if (counter.uses(e) > 1 || forced.count(e)) shared.push_back(e);
+    for (size_t i = 0; i < shared.size(); ++i)
+      temp_names.emplace(shared[i], options.prefix + std::to_string(i));
+  };
+  choose_temps();
+  if (options.max_expression_length > 0) {
+    // Each round forces at least one new temp, and there are finitely many
+    // nodes, so this ends; a line that has no operand left to cut stays long.
+    for (bool changed = true; changed;) {
+      changed = false;
+      TempPrinter printer(lang, names, plain, temp_names);
+      std::vector<ex> roots = shared;
+      roots.insert(roots.end(), outputs.begin(), outputs.end());
+      for (const ex& root : roots) {
+        const bool is_temp = temp_names.count(root) > 0;
+        const std::string text = is_temp ? printer.render(root).text : printer.use(root).text;
+        if (text.size() <= options.max_expression_length) continue;
+        // The longest operand, as printed, that is not a temp yet.
+        const ex* longest = nullptr;
+        size_t longest_size = 0;
+        for (const ex& child : counter.children(is_temp ? root : counter.root_of(root))) {
+          if (temp_names.count(child) || is_trivial(child)) continue;
+          const size_t size = printer.render(child).text.size();
+          if (size > longest_size) {
+            longest_size = size;
+            longest = &child;
+          }
+        }
+        if (longest && forced.insert(*longest).second) changed = true;
+      }
+      if (changed) choose_temps();
+    }
+  }
+  check_temp_names(options, names, shared.size());
 
   TempPrinter printer(lang, names, plain, temp_names);
   // A temp's own definition is rendered, not looked up, and only reads temps

@@ -24,6 +24,9 @@ struct StraightLine {
 struct CseOptions {
   bool enabled = true;        ///< false: no temps, outputs as print_expression()
   std::string prefix = "t";   ///< temps are named prefix0, prefix1, ...
+  /// When > 0: an expression printed longer than this is cut, its longest
+  /// operand becoming a temp, until it fits (or has nothing left to cut).
+  std::size_t max_expression_length = 0;
 };
 
 /// Straight-line code for several outputs of one function, with common

@@ -17,8 +17,10 @@ namespace {
 // are still simplified.)
 // (simplify_radicals treats the inverse's symbols as independent atoms,
 // which is sound: it only ever proves less.)
-ex simplified(const SymbolicModel& s, const ex& e) {
-  if (s.structured && !within_budget(e, kSimplifyBudget)) return e;
+// Past the node budget an expression is kept as built in either derivation:
+// the simplification is what could grow without bound.
+ex simplified(const SymbolicModel&, const ex& e) {
+  if (!within_budget(e, kSimplifyBudget)) return e;
   return simplify_radicals(e);
 }
 

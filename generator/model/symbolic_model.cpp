@@ -1,5 +1,6 @@
 #include "model/symbolic_model.hpp"
 
+#include "zero/expression_size.hpp"
 #include "zero/pythagorean.hpp"
 
 #include <stdexcept>
@@ -109,6 +110,20 @@ SymbolicModel build_model(const Spec& spec, Derivation derivation) {
   s.M_d_is_M = same_matrix(s.M, s.M_d);
   s.structured = derivation == Derivation::Structured ||
                  (derivation == Derivation::Auto && s.n >= 3);
+  if (derivation == Derivation::Auto && !s.structured) {
+    // A small system whose closed-form inverses are already large (long
+    // entries) goes structured too, rather than simplify without bound.
+    for (const matrix* a : {&s.M, &s.M_d}) {
+      if (!depends_on(*a, s.q)) continue;
+      try {
+        const matrix inverse = symbolic_inverse(*a);
+        for (unsigned i = 0; i < inverse.rows(); ++i)
+          for (unsigned j = 0; j < inverse.cols(); ++j)
+            if (!within_budget(inverse(i, j), kSimplifyBudget / 4)) s.structured = true;
+      } catch (const std::exception&) {  // singular: reported by the M_d check
+      }
+    }
+  }
   // Structured: a matrix that depends on q gets symbols for its inverse; a
   // constant one (PVTOL's M = I) keeps its exact closed-form inverse.
   const auto invert = [&](const matrix& a, const char* base, matrix& inverse) {

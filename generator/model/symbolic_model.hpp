@@ -15,7 +15,7 @@ namespace idapbc {
 
 /// How M^-1 and M_d^-1 enter the derivation (docs/codegen.md).
 enum class Derivation {
-  Auto,        ///< Symbolic for n <= 2, Structured from n = 3 on
+  Auto,        ///< Symbolic for n <= 2 (unless an inverse is past the budget), else Structured
   Symbolic,    ///< closed-form inverses: everything a rational function, simplified
   Structured,  ///< inverses as symbols (InverseSymbols), solved numerically by the code
 };

@@ -22,14 +22,20 @@ ball_and_beam_params ball_and_beam_default_params(void) {
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (DESIGN.md 1, momentum convention). */
-void ball_and_beam_momentum(const double* q, const double* q_dot, const ball_and_beam_params* prm, double* p) {
+void ball_and_beam_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const ball_and_beam_params* prm,
+                            double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   p[0] = q_dot[0];
   p[1] = (prm->L*prm->L + q[0]*q[0])*q_dot[1];
 }
 
 /* Energy-shaping control of standard IDA-PBC.
  * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws). */
-void ball_and_beam_u_es(const double* q, const double* p, const ball_and_beam_params* prm, double* u_es) {
+void ball_and_beam_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const ball_and_beam_params* prm,
+                        double u_es[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
   const double t2 = asinh(q[0]/prm->L);
@@ -38,12 +44,22 @@ void ball_and_beam_u_es(const double* q, const double* p, const ball_and_beam_pa
   const double t5 = sqrt(t4);
   const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
   const double t7 = p[0]*p[0];
-  u_es[0] = 0.5*((((2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L)/(t4*t5);
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
+  const double t12 = t10 + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = t13 - (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
+  u_es[0] = 0.5*t14/(t4*t5);
 }
 
 /* Damping injection of standard IDA-PBC.
  * Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws). */
-void ball_and_beam_u_di(const double* q, const double* p, const ball_and_beam_params* prm, double* u_di) {
+void ball_and_beam_u_di(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const ball_and_beam_params* prm,
+                        double u_di[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = prm->L*prm->L + q[0]*q[0];
   const double t1 = sqrt(t0);
   u_di[0] = -(1.4142135623730951*p[1] - p[0]*t1)*prm->kv/(t0*t1);
@@ -51,7 +67,10 @@ void ball_and_beam_u_di(const double* q, const double* p, const ball_and_beam_pa
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
  * Implements u = u_es + u_di (DESIGN.md 1, control laws). */
-void ball_and_beam_u_standard(const double* q, const double* p, const ball_and_beam_params* prm, double* u) {
+void ball_and_beam_u_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const ball_and_beam_params* prm,
+                              double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
   const double t2 = asinh(q[0]/prm->L);
@@ -60,19 +79,39 @@ void ball_and_beam_u_standard(const double* q, const double* p, const ball_and_b
   const double t5 = sqrt(t4);
   const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
   const double t7 = p[0]*p[0];
-  u[0] = 0.5*((((2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv)/(t4*t5);
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
+  const double t12 = t10 + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
+  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv;
+  u[0] = 0.5*t15/(t4*t5);
 }
 
 /* Adaptive compensation of the matched uncertainty.
  * Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*). */
-void ball_and_beam_compensation(const double* q, const double* q_dot, const double* q_ddot, const double* beta_hat, const ball_and_beam_params* prm, double* u_c) {
+void ball_and_beam_compensation(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                const ball_and_beam_params* prm,
+                                double u_c[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   (void)prm;
-  u_c[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*cos(q[1])*q[0] + beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  const double t0 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  u_c[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*cos(q[1])*q[0] + t0;
 }
 
 /* Adaptive IDA-PBC control.
  * Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws). */
-void ball_and_beam_u_star(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u) {
+void ball_and_beam_u_star(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                          const ball_and_beam_params* prm,
+                          double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
   const double t2 = asinh(q[0]/prm->L);
@@ -81,27 +120,50 @@ void ball_and_beam_u_star(const double* q, const double* q_dot, const double* q_
   const double t5 = sqrt(t4);
   const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
   const double t7 = p[0]*p[0];
-  u[0] = 0.5*((((2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0))*q[0] + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - 1.4142135623730951*(t7*t0 - p[1]*p[1]))*q[0] - (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv)/(t4*t5) + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
+  const double t12 = t10 + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
+  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv;
+  const double t16 = 0.5*t15/(t4*t5);
+  const double t17 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  u[0] = t16 + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + t17;
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
  * Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law). */
-void ball_and_beam_beta_hat_dot_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const ball_and_beam_params* prm, double* beta_hat_dot) {
+void ball_and_beam_beta_hat_dot_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const ball_and_beam_params* prm,
+                                      double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)]) {
   const double t0 = prm->L*prm->L + q[0]*q[0];
   const double t1 = sqrt(t0);
   const double t2 = 1.0/(t0*t1);
   const double t3 = cos(q[1]);
   const double t4 = sin(q[1]);
-  const double t5 = q_ddot[1] + q_dot[1];
+  const double t5 = 1.4142135623730951*(t3*p[1]*q[0] + p[0]*t0*t4);
+  const double t6 = (t3*p[0]*q[0] + p[1]*t4)*t1 - t5;
+  const double t7 = t6*prm->gamma[2];
+  const double t8 = q_ddot[1] + q_dot[1];
   beta_hat_dot[0] = -(1.4142135623730951*p[0]*t0 - p[1]*t1)*prm->gamma[0]*q_dot[0]*t2;
   beta_hat_dot[1] = -(1.4142135623730951*p[1] - p[0]*t1)*prm->gamma[1]*q_dot[1]*t2;
-  beta_hat_dot[2] = ((t3*p[0]*q[0] + p[1]*t4)*t1 - 1.4142135623730951*(t3*p[1]*q[0] + p[0]*t0*t4))*prm->gamma[2]*t2;
-  beta_hat_dot[3] = -(1.4142135623730951*p[1]*t5 - p[0]*t5*t1)*prm->gamma[3]*t2;
+  beta_hat_dot[2] = t7*t2;
+  beta_hat_dot[3] = -(1.4142135623730951*p[1]*t8 - p[0]*t8*t1)*prm->gamma[3]*t2;
 }
 
 /* Adaptive law "matched".
  * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law). */
-void ball_and_beam_beta_hat_dot_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const ball_and_beam_params* prm, double* beta_hat_dot) {
+void ball_and_beam_beta_hat_dot_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const ball_and_beam_params* prm,
+                                        double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)]) {
   const double t0 = prm->L*prm->L + q[0]*q[0];
   const double t1 = sqrt(t0);
   const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
@@ -115,7 +177,15 @@ void ball_and_beam_beta_hat_dot_matched(const double* q, const double* q_dot, co
 
 /* u* and the "paper" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void ball_and_beam_adaptive_paper(const double* q, const double* q_dot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void ball_and_beam_adaptive_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  const ball_and_beam_params* prm,
+                                  double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                  double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
   const double t0 = sin(q[1]);
   const double t1 = 2.0*prm->g*t0 + prm->kp*q[1];
   const double t2 = p[0]*p[0];
@@ -125,19 +195,28 @@ void ball_and_beam_adaptive_paper(const double* q, const double* q_dot, const do
   const double t6 = sqrt(t5);
   const double t7 = 2.0*(beta_hat[2] + prm->g)*t3*t6;
   const double t8 = asinh(q[0]/prm->L);
-  const double t9 = (1.4142135623730951*t1 - t8*prm->kp)*t4;
-  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t6;
-  const double t11 = 1.4142135623730951*p[1];
-  const double t12 = p[0]*t6;
-  const double t13 = t11 - t12;
-  const double t14 = 1.0/(t5*t6);
-  u0[0] = -0.5*((((1.4142135623730951*(t1*q[0] + t2) - t7 - t8*prm->kp*q[0])*q[0] + 2.0*t9 - t10)*q[0] + (1.4142135623730951*t2 - t7)*t4 - (t11 + 2.0*t12)*p[1])*q[0] + (t9 - t10)*t4 + 2.0*t13*prm->kv)*t14;
+  const double t9 = (1.4142135623730951*(t1*q[0] + t2) - t7 - t8*prm->kp*q[0])*q[0];
+  const double t10 = (1.4142135623730951*t1 - t8*prm->kp)*t4;
+  const double t11 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t6;
+  const double t12 = t9 + 2.0*t10 - t11;
+  const double t13 = t12*q[0];
+  const double t14 = 1.4142135623730951*p[1];
+  const double t15 = p[0]*t6;
+  const double t16 = t13 + (1.4142135623730951*t2 - t7)*t4 - (t14 + 2.0*t15)*p[1];
+  const double t17 = t16*q[0];
+  const double t18 = t14 - t15;
+  const double t19 = t17 + (t10 - t11)*t4 + 2.0*t18*prm->kv;
+  const double t20 = 1.0/(t5*t6);
+  const double t21 = 1.4142135623730951*(t3*p[1]*q[0] + p[0]*t5*t0);
+  const double t22 = (t3*p[0]*q[0] + p[1]*t0)*t6 - t21;
+  const double t23 = t22*prm->gamma[2];
+  u0[0] = -0.5*t19*t20;
   U1[0] = 0.0;
   U1[1] = beta_hat[3];
-  b0[0] = -(1.4142135623730951*p[0]*t5 - p[1]*t6)*prm->gamma[0]*q_dot[0]*t14;
-  b0[1] = -t13*prm->gamma[1]*q_dot[1]*t14;
-  b0[2] = ((t3*p[0]*q[0] + p[1]*t0)*t6 - 1.4142135623730951*(t3*p[1]*q[0] + p[0]*t5*t0))*prm->gamma[2]*t14;
-  b0[3] = -t13*prm->gamma[3]*q_dot[1]*t14;
+  b0[0] = -(1.4142135623730951*p[0]*t5 - p[1]*t6)*prm->gamma[0]*q_dot[0]*t20;
+  b0[1] = -t18*prm->gamma[1]*q_dot[1]*t20;
+  b0[2] = t23*t20;
+  b0[3] = -t18*prm->gamma[3]*q_dot[1]*t20;
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -145,12 +224,20 @@ void ball_and_beam_adaptive_paper(const double* q, const double* q_dot, const do
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -t13*prm->gamma[3]*t14;
+  B1[7] = -t18*prm->gamma[3]*t20;
 }
 
 /* u* and the "matched" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void ball_and_beam_adaptive_matched(const double* q, const double* q_dot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void ball_and_beam_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                    const ball_and_beam_params* prm,
+                                    double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                    double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                    double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
   const double t0 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
   const double t1 = p[0]*p[0];
   const double t2 = cos(q[1]);
@@ -159,19 +246,25 @@ void ball_and_beam_adaptive_matched(const double* q, const double* q_dot, const 
   const double t5 = sqrt(t4);
   const double t6 = 2.0*(beta_hat[2] + prm->g)*t2*t5;
   const double t7 = asinh(q[0]/prm->L);
-  const double t8 = (1.4142135623730951*t0 - t7*prm->kp)*t3;
-  const double t9 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
-  const double t10 = 1.4142135623730951*p[1];
-  const double t11 = p[0]*t5;
-  const double t12 = t10 - t11;
-  const double t13 = 1.0/(t4*t5);
-  u0[0] = -0.5*((((1.4142135623730951*(t0*q[0] + t1) - t6 - t7*prm->kp*q[0])*q[0] + 2.0*t8 - t9)*q[0] + (1.4142135623730951*t1 - t6)*t3 - (t10 + 2.0*t11)*p[1])*q[0] + (t8 - t9)*t3 + 2.0*t12*prm->kv)*t13;
+  const double t8 = (1.4142135623730951*(t0*q[0] + t1) - t6 - t7*prm->kp*q[0])*q[0];
+  const double t9 = (1.4142135623730951*t0 - t7*prm->kp)*t3;
+  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
+  const double t11 = t8 + 2.0*t9 - t10;
+  const double t12 = t11*q[0];
+  const double t13 = 1.4142135623730951*p[1];
+  const double t14 = p[0]*t5;
+  const double t15 = t12 + (1.4142135623730951*t1 - t6)*t3 - (t13 + 2.0*t14)*p[1];
+  const double t16 = t15*q[0];
+  const double t17 = t13 - t14;
+  const double t18 = t16 + (t9 - t10)*t3 + 2.0*t17*prm->kv;
+  const double t19 = 1.0/(t4*t5);
+  u0[0] = -0.5*t18*t19;
   U1[0] = 0.0;
   U1[1] = beta_hat[3];
   b0[0] = 0.0;
-  b0[1] = -t12*prm->gamma[1]*q_dot[1]*t13;
-  b0[2] = -t12*t2*prm->gamma[2]*q[0]*t13;
-  b0[3] = -t12*prm->gamma[3]*q_dot[1]*t13;
+  b0[1] = -t17*prm->gamma[1]*q_dot[1]*t19;
+  b0[2] = -t17*t2*prm->gamma[2]*q[0]*t19;
+  b0[3] = -t17*prm->gamma[3]*q_dot[1]*t19;
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -179,12 +272,154 @@ void ball_and_beam_adaptive_matched(const double* q, const double* q_dot, const 
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -t12*prm->gamma[3]*t13;
+  B1[7] = -t17*prm->gamma[3]*t19;
+}
+
+/* One control step of standard IDA-PBC from the measured state.
+ * Implements u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention). */
+void ball_and_beam_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const ball_and_beam_params* prm,
+                                 double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
+  const double t0 = prm->L*prm->L;
+  const double t1 = q[0]*q[0];
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = sqrt(t4);
+  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
+  const double t7 = q_dot[0]*q_dot[0];
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
+  const double t12 = t4*t5;
+  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t3*t0*prm->g*t5;
+  const double t14 = t13*q[0];
+  const double t15 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
+  const double t16 = t14 - t15 - 2.0*(1.4142135623730951*t4*q_dot[1] - q_dot[0]*t5)*prm->kv;
+  u[0] = 0.5*t16/t12;
+}
+
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void ball_and_beam_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                              const ball_and_beam_params* prm,
+                              double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                              double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                              double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
+  const double t0 = prm->L*prm->L;
+  const double t1 = q[0]*q[0];
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = sqrt(t4);
+  const double t6 = sin(q[1]);
+  const double t7 = 2.0*prm->g*t6 + prm->kp*q[1];
+  const double t8 = q_dot[0]*q_dot[0];
+  const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t0);
+  const double t10 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t9;
+  const double t11 = t10*q[0];
+  const double t12 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t8);
+  const double t13 = t4*t5;
+  const double t14 = t11 + t12 + 2.0*t13*q_dot[0]*q_dot[1] + 2.0*t3*t0*prm->g*t5;
+  const double t15 = t14*q[0];
+  const double t16 = (1.4142135623730951*t7 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
+  const double t17 = q_dot[0]*t5;
+  const double t18 = 1.4142135623730951*t4*q_dot[1] - t17;
+  const double t19 = t15 - t16 - 2.0*t18*prm->kv;
+  const double t20 = 1.0/t13;
+  const double t21 = 0.5*t19*t20;
+  const double t22 = q_ddot[1] + q_dot[1];
+  const double t23 = (t13*q_dot[1] - 1.4142135623730951*t4*q_dot[0])*prm->gamma[0]*q_dot[0];
+  const double t24 = (t3*t4*q_dot[1] + q[0]*q_dot[0]*t6)*q[0] + t0*q_dot[0]*t6;
+  const double t25 = 1.4142135623730951*t24;
+  const double t26 = t13*q_dot[1]*t6 + t3*q[0]*q_dot[0]*t5 - t25;
+  const double t27 = t26*prm->gamma[2];
+  const double t28 = (1.4142135623730951*t4*t22 - t17)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
+  const double t29 = t28*prm->gamma[3];
+  u[0] = t21 + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + beta_hat[3]*t22;
+  beta_hat_dot[0] = t23*t20;
+  beta_hat_dot[1] = -t18*prm->gamma[1]*q_dot[1]*t20;
+  beta_hat_dot[2] = t27*t20;
+  beta_hat_dot[3] = -t29*t20;
+  U1[0] = 0.0;
+  U1[1] = beta_hat[3];
+  B1[0] = 0.0;
+  B1[4] = 0.0;
+  B1[1] = 0.0;
+  B1[5] = 0.0;
+  B1[2] = 0.0;
+  B1[6] = 0.0;
+  B1[3] = 0.0;
+  B1[7] = -t18*prm->gamma[3]*t20;
+}
+
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void ball_and_beam_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                const ball_and_beam_params* prm,
+                                double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
+  const double t0 = prm->L*prm->L;
+  const double t1 = q[0]*q[0];
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = cos(q[1]);
+  const double t4 = t0 + t1;
+  const double t5 = sqrt(t4);
+  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
+  const double t7 = q_dot[0]*q_dot[0];
+  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
+  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
+  const double t10 = t9*q[0];
+  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
+  const double t12 = t4*t5;
+  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t3*t0*prm->g*t5;
+  const double t14 = t13*q[0];
+  const double t15 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
+  const double t16 = q_dot[0]*t5;
+  const double t17 = 1.4142135623730951*t4*q_dot[1] - t16;
+  const double t18 = t14 - t15 - 2.0*t17*prm->kv;
+  const double t19 = 1.0/t12;
+  const double t20 = 0.5*t18*t19;
+  const double t21 = q_ddot[1] + q_dot[1];
+  const double t22 = (1.4142135623730951*t4*t21 - t16)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
+  const double t23 = t22*prm->gamma[3];
+  u[0] = t20 + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + beta_hat[3]*t21;
+  beta_hat_dot[0] = 0.0;
+  beta_hat_dot[1] = -t17*prm->gamma[1]*q_dot[1]*t19;
+  beta_hat_dot[2] = -t17*t3*prm->gamma[2]*q[0]*t19;
+  beta_hat_dot[3] = -t23*t19;
+  U1[0] = 0.0;
+  U1[1] = beta_hat[3];
+  B1[0] = 0.0;
+  B1[4] = 0.0;
+  B1[1] = 0.0;
+  B1[5] = 0.0;
+  B1[2] = 0.0;
+  B1[6] = 0.0;
+  B1[3] = 0.0;
+  B1[7] = -t17*prm->gamma[3]*t19;
 }
 
 /* Desired energy and its derivatives.
  * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1). */
-void ball_and_beam_energy(const double* q, const double* p, const ball_and_beam_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p) {
+void ball_and_beam_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const ball_and_beam_params* prm,
+                          double H_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                          double y_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                          double grad_q_Hd[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          double Md_inv_p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   const double t0 = 1.4142135623730951*asinh(q[0]/prm->L) - 2.0*q[1];
   const double t1 = prm->L*prm->L;
   const double t2 = q[0]*q[0];
@@ -194,44 +429,72 @@ void ball_and_beam_energy(const double* q, const double* p, const ball_and_beam_
   const double t6 = 1.4142135623730951*p[0]/t4 - p[1]*t5;
   const double t7 = 1.0/(t3*t4);
   const double t8 = 1.4142135623730951*p[1]*t7 - p[0]*t5;
-  const double t9 = t0*prm->kp;
-  const double t10 = t3*t3;
-  const double t11 = 1.0/t10;
-  *H_d = 0.125*t0*t0*prm->kp + 0.5*t6*p[0] + 0.5*t8*p[1] - (cos(q[1]) - 1.0)*prm->g;
+  const double t9 = (cos(q[1]) - 1.0)*prm->g;
+  const double t10 = t0*prm->kp;
+  const double t11 = t3*t3;
+  const double t12 = 1.0/t11;
+  const double t13 = 0.5*(2.0*p[0]*t12 - 4.242640687119285*p[1]/(t11*t4))*p[1]*q[0];
+  const double t14 = 0.5*(1.4142135623730951*p[0]*t7 - 2.0*p[1]*t12)*p[0]*q[0];
+  *H_d = 0.125*t0*t0*prm->kp + 0.5*t6*p[0] + 0.5*t8*p[1] - t9;
   y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)*t7;
-  grad_q_Hd[0] = 0.3535533905932738*t9/(prm->L*sqrt(t2/t1 + 1.0)) + 0.5*(2.0*p[0]*t11 - 4.242640687119285*p[1]/(t10*t4))*p[1]*q[0] - 0.5*(1.4142135623730951*p[0]*t7 - 2.0*p[1]*t11)*p[0]*q[0];
-  grad_q_Hd[1] = prm->g*sin(q[1]) - 0.5*t9;
+  grad_q_Hd[0] = 0.3535533905932738*t10/(prm->L*sqrt(t2/t1 + 1.0)) + t13 - t14;
+  grad_q_Hd[1] = prm->g*sin(q[1]) - 0.5*t10;
   Md_inv_p[0] = t6;
   Md_inv_p[1] = t8;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1). */
-double ball_and_beam_dHd_star_dt_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const ball_and_beam_params* prm) {
+double ball_and_beam_dHd_star_dt_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                       const ball_and_beam_params* prm) {
   (void)q_ddot;
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
   const double t2 = t0 + t1;
   const double t3 = sqrt(t2);
-  const double t4 = sin(q[1]);
-  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6)) + ((beta_hat[0]*q_dot[0] + beta_hat[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t4)*p[0])/(t2*t3);
+  const double t4 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv;
+  const double t5 = t4/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6));
+  const double t6 = sin(q[1]);
+  const double t7 = 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t6)*p[0];
+  const double t8 = (beta_hat[0]*q_dot[0] + beta_hat[2]*t6)*p[1]*t3 - t7;
+  const double t9 = t8/(t2*t3);
+  return t5 + t9;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1). */
-double ball_and_beam_dHd_star_dt_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const ball_and_beam_params* prm) {
+double ball_and_beam_dHd_star_dt_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                         const ball_and_beam_params* prm) {
   (void)q_ddot;
   const double t0 = prm->L*prm->L;
   const double t1 = q[0]*q[0];
   const double t2 = t0 + t1;
   const double t3 = sqrt(t2);
-  const double t4 = sin(q[1]);
-  return ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6)) + ((beta[0]*q_dot[0] + beta[2]*t4)*p[1]*t3 - 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t4)*p[0])/(t2*t3);
+  const double t4 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv;
+  const double t5 = t4/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6));
+  const double t6 = sin(q[1]);
+  const double t7 = 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t6)*p[0];
+  const double t8 = (beta[0]*q_dot[0] + beta[2]*t6)*p[1]*t3 - t7;
+  const double t9 = t8/(t2*t3);
+  return t5 + t9;
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1). */
-double ball_and_beam_dHd_dt_standard(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const ball_and_beam_params* prm) {
+double ball_and_beam_dHd_dt_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                     const ball_and_beam_params* prm) {
   const double t0 = beta[1]*q_dot[1];
   const double t1 = cos(q[1]);
   const double t2 = beta[3]*(q_ddot[1] + q_dot[1]);
@@ -241,31 +504,60 @@ double ball_and_beam_dHd_dt_standard(const double* q, const double* q_dot, const
   const double t6 = sqrt(t4 + t5);
   const double t7 = 3.0*t4 + t5;
   const double t8 = sin(q[1]);
-  const double t9 = t0 + t2;
-  const double t10 = beta[0]*q_dot[0] + beta[2]*t8;
-  const double t11 = p[0]*t6;
-  const double t12 = 2.8284271247461903*p[1] - t11;
-  const double t13 = 2.0*t4 + t5;
-  return ((((((t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0] + 2.0*beta[2]*t1*t4*t6)*q[0] + (2.0*t9*t6 - 4.242640687119285*t10*t4)*t4 + t12*prm->kv)*p[0] + ((t13*beta[0]*q_dot[0] + t13*beta[2]*t8)*t6 - 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t1*t4)*q[0] + 2.0*t9*t4))*p[1])*q[0] - (1.4142135623730951*p[1] - t11)*beta[2]*t1*prm->L*prm->L*prm->L*prm->L)*q[0] + (((t10*p[1] + t9*p[0])*t6 - 1.4142135623730951*(t10*p[0]*t4 + t9*p[1]))*t4 + t12*p[0]*prm->kv)*t4 - 2.0*p[1]*p[1]*prm->kv*t6)/((((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + pow(q[0], 6))*t6);
+  const double t9 = (t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0];
+  const double t10 = t9 + 2.0*beta[2]*t1*t4*t6;
+  const double t11 = t10*q[0];
+  const double t12 = t0 + t2;
+  const double t13 = beta[0]*q_dot[0] + beta[2]*t8;
+  const double t14 = p[0]*t6;
+  const double t15 = 2.8284271247461903*p[1] - t14;
+  const double t16 = t11 + (2.0*t12*t6 - 4.242640687119285*t13*t4)*t4 + t15*prm->kv;
+  const double t17 = t16*p[0];
+  const double t18 = 2.0*t4 + t5;
+  const double t19 = 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t1*t4)*q[0] + 2.0*t12*t4);
+  const double t20 = (t18*beta[0]*q_dot[0] + t18*beta[2]*t8)*t6 - t19;
+  const double t21 = t20*p[1];
+  const double t22 = t17 + t21;
+  const double t23 = t22*q[0];
+  const double t24 = (1.4142135623730951*p[1] - t14)*beta[2]*t1*prm->L*prm->L*prm->L*prm->L;
+  const double t25 = t23 - t24;
+  const double t26 = t25*q[0];
+  const double t27 = (t13*p[1] + t12*p[0])*t6 - 1.4142135623730951*(t13*p[0]*t4 + t12*p[1]);
+  const double t28 = t27*t4;
+  const double t29 = t28 + t15*p[0]*prm->kv;
+  const double t30 = t29*t4;
+  const double t31 = t26 + t30 - 2.0*p[1]*p[1]*prm->kv*t6;
+  return t31/((((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + pow(q[0], 6))*t6);
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
  * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant). */
-void ball_and_beam_plant_dynamics(const double* q, const double* q_dot, const double* beta, const ball_and_beam_params* prm, double* mass, double* force, double* G) {
+void ball_and_beam_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  const ball_and_beam_params* prm,
+                                  double mass[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  double force[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  double G[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   const double t0 = beta[2] + prm->g;
+  const double t1 = (t0*cos(q[1]) + 2.0*q_dot[0]*q_dot[1])*q[0];
   mass[0] = 1.0;
   mass[2] = 0.0;
   mass[1] = 0.0;
   mass[3] = beta[3] + prm->L*prm->L + q[0]*q[0];
   force[0] = q[0]*q_dot[1]*q_dot[1] - t0*sin(q[1]) - beta[0]*q_dot[0];
-  force[1] = -(t0*cos(q[1]) + 2.0*q_dot[0]*q_dot[1])*q[0] - (beta[1] + beta[3])*q_dot[1];
+  force[1] = -t1 - (beta[1] + beta[3])*q_dot[1];
   G[0] = 0.0;
   G[1] = 1.0;
 }
 
 /* Rate of the momentum along a motion.
  * Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1). */
-void ball_and_beam_momentum_rate(const double* q, const double* q_dot, const double* q_ddot, const ball_and_beam_params* prm, double* p_dot) {
+void ball_and_beam_momentum_rate(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const ball_and_beam_params* prm,
+                                 double p_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   p_dot[0] = q_ddot[0];
   p_dot[1] = (2.0*q_dot[0]*q_dot[1] + q[0]*q_ddot[1])*q[0] + prm->L*prm->L*q_ddot[1];
 }

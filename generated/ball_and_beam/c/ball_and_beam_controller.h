@@ -4,8 +4,23 @@
 // Ball and beam: the IDA-PBC controller, its adaptive extension, the monitored
 // quantities and the true plant as plain C99 on double arrays: no heap, no
 // Eigen, no C++. Matrices are column-major. Link with -lm.
+//
+// Array parameters say their length and that they do not overlap, in C99's
+// syntax `q[restrict static 2]` (IDAPBC_RESTRICT, IDAPBC_LENGTH; both empty
+// in C++, which has neither): pass arrays of at least that many elements,
+// outputs distinct from inputs.
 #ifndef IDAPBC_BALL_AND_BEAM_CONTROLLER_H
 #define IDAPBC_BALL_AND_BEAM_CONTROLLER_H
+
+#ifndef IDAPBC_RESTRICT
+#ifdef __cplusplus
+#define IDAPBC_RESTRICT
+#define IDAPBC_LENGTH(n)
+#else
+#define IDAPBC_RESTRICT restrict
+#define IDAPBC_LENGTH(n) static n
+#endif
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -30,67 +45,178 @@ ball_and_beam_params ball_and_beam_default_params(void);
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (DESIGN.md 1, momentum convention). */
-void ball_and_beam_momentum(const double* q, const double* q_dot, const ball_and_beam_params* prm, double* p);
+void ball_and_beam_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const ball_and_beam_params* prm,
+                            double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]);
 
 /* Energy-shaping control of standard IDA-PBC.
  * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws). */
-void ball_and_beam_u_es(const double* q, const double* p, const ball_and_beam_params* prm, double* u_es);
+void ball_and_beam_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const ball_and_beam_params* prm,
+                        double u_es[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]);
 
 /* Damping injection of standard IDA-PBC.
  * Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws). */
-void ball_and_beam_u_di(const double* q, const double* p, const ball_and_beam_params* prm, double* u_di);
+void ball_and_beam_u_di(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const ball_and_beam_params* prm,
+                        double u_di[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]);
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
  * Implements u = u_es + u_di (DESIGN.md 1, control laws). */
-void ball_and_beam_u_standard(const double* q, const double* p, const ball_and_beam_params* prm, double* u);
+void ball_and_beam_u_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const ball_and_beam_params* prm,
+                              double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]);
 
 /* Adaptive compensation of the matched uncertainty.
  * Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*). */
-void ball_and_beam_compensation(const double* q, const double* q_dot, const double* q_ddot, const double* beta_hat, const ball_and_beam_params* prm, double* u_c);
+void ball_and_beam_compensation(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                const ball_and_beam_params* prm,
+                                double u_c[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]);
 
 /* Adaptive IDA-PBC control.
  * Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws). */
-void ball_and_beam_u_star(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u);
+void ball_and_beam_u_star(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                          const ball_and_beam_params* prm,
+                          double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]);
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
  * Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law). */
-void ball_and_beam_beta_hat_dot_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const ball_and_beam_params* prm, double* beta_hat_dot);
+void ball_and_beam_beta_hat_dot_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                      const ball_and_beam_params* prm,
+                                      double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)]);
 
 /* Adaptive law "matched".
  * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law). */
-void ball_and_beam_beta_hat_dot_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const ball_and_beam_params* prm, double* beta_hat_dot);
+void ball_and_beam_beta_hat_dot_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                        const ball_and_beam_params* prm,
+                                        double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)]);
 
 /* u* and the "paper" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void ball_and_beam_adaptive_paper(const double* q, const double* q_dot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u0, double* U1, double* b0, double* B1);
+void ball_and_beam_adaptive_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  const ball_and_beam_params* prm,
+                                  double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                  double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]);
 
 /* u* and the "matched" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void ball_and_beam_adaptive_matched(const double* q, const double* q_dot, const double* p, const double* beta_hat, const ball_and_beam_params* prm, double* u0, double* U1, double* b0, double* B1);
+void ball_and_beam_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                    const ball_and_beam_params* prm,
+                                    double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                    double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                    double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]);
+
+/* One control step of standard IDA-PBC from the measured state.
+ * Implements u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention). */
+void ball_and_beam_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const ball_and_beam_params* prm,
+                                 double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]);
+
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void ball_and_beam_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                              const ball_and_beam_params* prm,
+                              double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                              double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                              double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]);
+
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void ball_and_beam_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                const ball_and_beam_params* prm,
+                                double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]);
 
 /* Desired energy and its derivatives.
  * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1). */
-void ball_and_beam_energy(const double* q, const double* p, const ball_and_beam_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p);
+void ball_and_beam_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const ball_and_beam_params* prm,
+                          double H_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                          double y_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                          double grad_q_Hd[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          double Md_inv_p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]);
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1). */
-double ball_and_beam_dHd_star_dt_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const ball_and_beam_params* prm);
+double ball_and_beam_dHd_star_dt_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                       const ball_and_beam_params* prm);
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1). */
-double ball_and_beam_dHd_star_dt_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const ball_and_beam_params* prm);
+double ball_and_beam_dHd_star_dt_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                         const ball_and_beam_params* prm);
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1). */
-double ball_and_beam_dHd_dt_standard(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const ball_and_beam_params* prm);
+double ball_and_beam_dHd_dt_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                     const ball_and_beam_params* prm);
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
  * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant). */
-void ball_and_beam_plant_dynamics(const double* q, const double* q_dot, const double* beta, const ball_and_beam_params* prm, double* mass, double* force, double* G);
+void ball_and_beam_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  const ball_and_beam_params* prm,
+                                  double mass[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                  double force[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  double G[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]);
 
 /* Rate of the momentum along a motion.
  * Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1). */
-void ball_and_beam_momentum_rate(const double* q, const double* q_dot, const double* q_ddot, const ball_and_beam_params* prm, double* p_dot);
+void ball_and_beam_momentum_rate(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const ball_and_beam_params* prm,
+                                 double p_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]);
 
 #ifdef __cplusplus
 }

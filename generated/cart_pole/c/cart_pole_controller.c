@@ -26,7 +26,10 @@ cart_pole_params cart_pole_default_params(void) {
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (DESIGN.md 1, momentum convention). */
-void cart_pole_momentum(const double* q, const double* q_dot, const cart_pole_params* prm, double* p) {
+void cart_pole_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        const cart_pole_params* prm,
+                        double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   const double t0 = cos(q[0]);
   p[0] = t0*prm->lp*prm->mp*q_dot[1] + prm->Jp*q_dot[0];
   p[1] = (prm->mc + prm->mp)*q_dot[1] + t0*prm->lp*prm->mp*q_dot[0];
@@ -34,84 +37,281 @@ void cart_pole_momentum(const double* q, const double* q_dot, const cart_pole_pa
 
 /* Energy-shaping control of standard IDA-PBC.
  * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws). */
-void cart_pole_u_es(const double* q, const double* p, const cart_pole_params* prm, double* u_es) {
+void cart_pole_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                    const cart_pole_params* prm,
+                    double u_es[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = tan(q[0]);
   const double t1 = t0*t0 + 1.0;
   const double t2 = asinh(t0);
   const double t3 = sqrt(t1);
   const double t4 = cos(q[0]);
-  const double t5 = prm->Jp*prm->g*t0*t1;
-  const double t6 = prm->kd*prm->kp*q[1]*t3;
-  const double t7 = 2.0*t5 + t6;
-  const double t8 = prm->mc + prm->mp;
-  const double t9 = t4*t3 - 1.0;
-  const double t10 = prm->mc*prm->mc;
-  const double t11 = prm->Jp*prm->md*t3;
-  const double t12 = 12.0*t11;
-  const double t13 = prm->mp*prm->mp;
-  const double t14 = (2.0*prm->mp + prm->mc)*prm->mc + t13;
-  const double t15 = prm->lp*prm->lp;
-  const double t16 = sin(q[0]);
-  const double t17 = 2.0*prm->mc;
-  const double t18 = prm->Jp*prm->Jp;
-  const double t19 = p[0]*p[0];
-  const double t20 = p[1]*p[1];
-  const double t21 = 2.0*t18*prm->kp*prm->md*q[1];
-  const double t22 = prm->mc*t1;
-  const double t23 = prm->mp*t1;
-  const double t24 = t9*prm->kd*t10;
-  const double t25 = 4.0*prm->Jp*prm->md;
-  const double t26 = 4.0*t11;
-  const double t27 = prm->Jp*prm->Jp*prm->Jp;
-  const double t28 = t4*t4;
-  u_es[0] = 0.25*((((((((((((((((((((((((2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4 - 3.0*t2*prm->kd*prm->kp)*t4*prm->lp - 10.0*t5 - 5.0*t6)*prm->mp - 5.0*t7*prm->mc)*t4 + 5.0*prm->kd*prm->kp*t8*q[1])*prm->lp - 15.0*t2*t9*prm->Jp*prm->kd*prm->kp)*t4*prm->lp + 7.0*t7*prm->Jp)*prm->mp + ((14.0*q[1]*t3 - 15.0*t2*t4*t9*prm->lp)*prm->kd*prm->kp + 28.0*t5)*prm->Jp*prm->mc)*prm->mp + 7.0*t7*prm->Jp*t10)*t4 + (t12 - 7.0*t14*prm->kd)*prm->Jp*prm->kp*q[1] - 4.0*p[0]*p[1]*t15*t13*t16)*prm->lp + 21.0*((t17 + prm->mp)*t4*t3 - t17 - prm->mp)*t2*t18*prm->kd*prm->kp)*t4 + 2.0*((2.0*t19*t8 + t20*prm->Jp)*prm->lp*prm->mp*t16 - t21)*prm->lp)*prm->lp - 3.0*((3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3 + 2.0*(3.0*t22 + t23)*prm->Jp*prm->g*t0)*t18)*prm->mp + 3.0*((((t12 + 7.0*t24)*t4 - t25)*t2*prm->lp - 3.0*prm->kd*t10*q[1]*t3)*prm->kp - 6.0*prm->Jp*prm->g*t10*t0*t1)*t18)*t4 + 3.0*((3.0*prm->mc*t8 + t13)*prm->kd - t26)*t18*prm->kp*q[1])*prm->mp - 3.0*((t7*t4 - prm->kd*prm->kp*q[1])*t10 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3)*t18*prm->mc)*prm->lp - 9.0*((t9*t13 + 3.0*(t4*t8*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t26)*t2*t27*prm->kp)*t4 - 2.0*((((t14*t19 + 3.0*t20*prm->Jp*t8)*prm->lp*t16 - t21)*prm->mp - 2.0*t18*prm->kp*prm->mc*prm->md*q[1])*prm->lp - 6.0*t2*t27*prm->kp*prm->md)*prm->Jp)*prm->kd + 24.0*t4*(t28*t15*t13*t1 - prm->Jp*(t22 + t23))*t27*prm->g*prm->lp*prm->md*t0)*prm->mp - 3.0*(3.0*(t24 + t26)*t4 - t25)*t2*t27*prm->kd*prm->kp*prm->mc)*t4 + 12.0*t14*p[0]*p[1]*t18*prm->kd*prm->lp*prm->mp*t16)*t4 - 6.0*((((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t13)*prm->mc + prm->mp*prm->mp*prm->mp)*p[0]*prm->kd - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp)*p[0]*t18*t16)*prm->Jp + t9*pow(t4, 9)*pow(prm->lp, 7)*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1])*t4 - 12.0*t19*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t8*prm->md*t16)/(((((2.0*t28*t15*t8 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp - prm->Jp*t10)*prm->Jp - t4*t4*t4*t4*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t4*t4*t4*t18*prm->kd*prm->lp*prm->mp);
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4*prm->lp;
+  const double t21 = t20 + 7.0*t12*prm->Jp;
+  const double t22 = t21*prm->mp;
+  const double t23 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t24 = t23*prm->Jp*prm->mc;
+  const double t25 = t22 + t24;
+  const double t26 = t25*prm->mp;
+  const double t27 = prm->mc*prm->mc;
+  const double t28 = t26 + 7.0*t12*prm->Jp*t27;
+  const double t29 = t28*t4;
+  const double t30 = prm->Jp*prm->md*t3;
+  const double t31 = 12.0*t30;
+  const double t32 = prm->mp*prm->mp;
+  const double t33 = (2.0*prm->mp + prm->mc)*prm->mc + t32;
+  const double t34 = (t31 - 7.0*t33*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t35 = prm->lp*prm->lp;
+  const double t36 = sin(q[0]);
+  const double t37 = t29 + t34 - 4.0*p[0]*p[1]*t35*t32*t36;
+  const double t38 = t37*prm->lp;
+  const double t39 = 2.0*prm->mc;
+  const double t40 = prm->Jp*prm->Jp;
+  const double t41 = t38 + 21.0*((t39 + prm->mp)*t4*t3 - t39 - prm->mp)*t2*t40*prm->kd*prm->kp;
+  const double t42 = t41*t4;
+  const double t43 = p[0]*p[0];
+  const double t44 = p[1]*p[1];
+  const double t45 = 2.0*t40*prm->kp*prm->md*q[1];
+  const double t46 = t42 + 2.0*((2.0*t43*t15 + t44*prm->Jp)*prm->lp*prm->mp*t36 - t45)*prm->lp;
+  const double t47 = t46*prm->lp;
+  const double t48 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t49 = prm->mc*t1;
+  const double t50 = prm->mp*t1;
+  const double t51 = t48 + 2.0*(3.0*t49 + t50)*prm->Jp*prm->g*t0;
+  const double t52 = t51*t40;
+  const double t53 = 3.0*t52;
+  const double t54 = t47 - t53;
+  const double t55 = t54*prm->mp;
+  const double t56 = t18*prm->kd*t27;
+  const double t57 = 4.0*prm->Jp*prm->md;
+  const double t58 = (((t31 + 7.0*t56)*t4 - t57)*t2*prm->lp - 3.0*prm->kd*t27*q[1]*t3)*prm->kp;
+  const double t59 = t58 - 6.0*prm->Jp*prm->g*t27*t0*t1;
+  const double t60 = t59*t40;
+  const double t61 = 3.0*t60;
+  const double t62 = t55 + t61;
+  const double t63 = t62*t4;
+  const double t64 = 4.0*t30;
+  const double t65 = t63 + 3.0*((3.0*prm->mc*t15 + t32)*prm->kd - t64)*t40*prm->kp*q[1];
+  const double t66 = t65*prm->mp;
+  const double t67 = (t12*t4 - prm->kd*prm->kp*q[1])*t27 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t68 = t67*t40*prm->mc;
+  const double t69 = 3.0*t68;
+  const double t70 = t66 - t69;
+  const double t71 = t70*prm->lp;
+  const double t72 = (t18*t32 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t64;
+  const double t73 = prm->Jp*prm->Jp*prm->Jp;
+  const double t74 = t72*t2*t73*prm->kp;
+  const double t75 = 9.0*t74;
+  const double t76 = t71 - t75;
+  const double t77 = t76*t4;
+  const double t78 = ((t33*t43 + 3.0*t44*prm->Jp*t15)*prm->lp*t36 - t45)*prm->mp;
+  const double t79 = t78 - 2.0*t40*prm->kp*prm->mc*prm->md*q[1];
+  const double t80 = t79*prm->lp;
+  const double t81 = t80 - 6.0*t2*t73*prm->kp*prm->md;
+  const double t82 = t81*prm->Jp;
+  const double t83 = 2.0*t82;
+  const double t84 = t77 - t83;
+  const double t85 = t84*prm->kd;
+  const double t86 = t4*t4;
+  const double t87 = t4*(t86*t35*t32*t1 - prm->Jp*(t49 + t50))*t73*prm->g*prm->lp*prm->md*t0;
+  const double t88 = 24.0*t87;
+  const double t89 = t85 + t88;
+  const double t90 = t89*prm->mp;
+  const double t91 = t90 - 3.0*(3.0*(t56 + t64)*t4 - t57)*t2*t73*prm->kd*prm->kp*prm->mc;
+  const double t92 = t91*t4;
+  const double t93 = t92 + 12.0*t33*p[0]*p[1]*t40*prm->kd*prm->lp*prm->mp*t36;
+  const double t94 = t93*t4;
+  const double t95 = ((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t32)*prm->mc;
+  const double t96 = t95 + prm->mp*prm->mp*prm->mp;
+  const double t97 = t96*p[0]*prm->kd;
+  const double t98 = t97 - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t99 = t98*p[0]*t40*t36;
+  const double t100 = 6.0*t99;
+  const double t101 = t94 - t100;
+  const double t102 = t101*prm->Jp;
+  const double t103 = pow(prm->lp, 7);
+  const double t104 = t18*pow(t4, 9)*t103*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1];
+  const double t105 = t102 + t104;
+  const double t106 = t105*t4;
+  const double t107 = t106 - 12.0*t43*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*prm->md*t36;
+  const double t108 = ((2.0*t86*t35*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t109 = t108 - prm->Jp*t27;
+  const double t110 = t109*prm->Jp;
+  const double t111 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t112 = t4*t4*t4*t4*t111*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t113 = t110 - t112;
+  const double t114 = t113*t4*t4*t4*t40*prm->kd*prm->lp*prm->mp;
+  const double t115 = 1.0/t114;
+  u_es[0] = 0.25*t107*t115;
 }
 
 /* Damping injection of standard IDA-PBC.
  * Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws). */
-void cart_pole_u_di(const double* q, const double* p, const cart_pole_params* prm, double* u_di) {
+void cart_pole_u_di(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                    const cart_pole_params* prm,
+                    double u_di[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = cos(q[0]);
-  u_di[0] = 0.5*((3.0*prm->Jp*(prm->mc + prm->mp) - t0*t0*prm->lp*prm->lp*prm->mp*prm->mp)*p[0] - 2.0*t0*p[1]*prm->Jp*prm->lp*prm->mp)*prm->kv/(t0*prm->Jp*prm->lp*prm->md*prm->mp);
+  const double t1 = 3.0*prm->Jp*(prm->mc + prm->mp) - t0*t0*prm->lp*prm->lp*prm->mp*prm->mp;
+  const double t2 = t1*p[0];
+  const double t3 = t2 - 2.0*t0*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t4 = t3*prm->kv;
+  u_di[0] = 0.5*t4/(t0*prm->Jp*prm->lp*prm->md*prm->mp);
 }
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
  * Implements u = u_es + u_di (DESIGN.md 1, control laws). */
-void cart_pole_u_standard(const double* q, const double* p, const cart_pole_params* prm, double* u) {
+void cart_pole_u_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const cart_pole_params* prm,
+                          double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = tan(q[0]);
   const double t1 = t0*t0 + 1.0;
   const double t2 = asinh(t0);
   const double t3 = sqrt(t1);
   const double t4 = cos(q[0]);
-  const double t5 = prm->Jp*prm->g*t0*t1;
-  const double t6 = prm->kd*prm->kp*q[1]*t3;
-  const double t7 = 2.0*t5 + t6;
-  const double t8 = prm->mc + prm->mp;
-  const double t9 = t4*t3 - 1.0;
-  const double t10 = prm->mc*prm->mc;
-  const double t11 = prm->Jp*prm->md*t3;
-  const double t12 = 12.0*t11;
-  const double t13 = prm->mp*prm->mp;
-  const double t14 = (2.0*prm->mp + prm->mc)*prm->mc + t13;
-  const double t15 = prm->lp*prm->lp;
-  const double t16 = sin(q[0]);
-  const double t17 = 2.0*prm->mc;
-  const double t18 = prm->Jp*prm->Jp;
-  const double t19 = p[0]*p[0];
-  const double t20 = p[1]*p[1];
-  const double t21 = 2.0*t18*prm->kp*prm->md*q[1];
-  const double t22 = prm->mc*t1;
-  const double t23 = prm->mp*t1;
-  const double t24 = t9*prm->kd*t10;
-  const double t25 = 4.0*prm->Jp*prm->md;
-  const double t26 = 4.0*t11;
-  const double t27 = prm->Jp*prm->Jp*prm->Jp;
-  const double t28 = t4*t4;
-  u[0] = 0.25*((((((((((((((((((((((((2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4 - 3.0*t2*prm->kd*prm->kp)*t4*prm->lp - 10.0*t5 - 5.0*t6)*prm->mp - 5.0*t7*prm->mc)*t4 + 5.0*prm->kd*prm->kp*t8*q[1])*prm->lp - 15.0*t2*t9*prm->Jp*prm->kd*prm->kp)*t4*prm->lp + 7.0*t7*prm->Jp)*prm->mp + ((14.0*q[1]*t3 - 15.0*t2*t4*t9*prm->lp)*prm->kd*prm->kp + 28.0*t5)*prm->Jp*prm->mc)*prm->mp + 7.0*t7*prm->Jp*t10)*t4 + (t12 - 7.0*t14*prm->kd)*prm->Jp*prm->kp*q[1] - 4.0*p[0]*p[1]*t15*t13*t16)*prm->lp + 21.0*((t17 + prm->mp)*t4*t3 - t17 - prm->mp)*t2*t18*prm->kd*prm->kp)*t4 + 2.0*((2.0*t19*t8 + t20*prm->Jp)*prm->lp*prm->mp*t16 - t21)*prm->lp)*prm->lp - 3.0*((3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3 + 2.0*(3.0*t22 + t23)*prm->Jp*prm->g*t0)*t18)*prm->mp + 3.0*((((t12 + 7.0*t24)*t4 - t25)*t2*prm->lp - 3.0*prm->kd*t10*q[1]*t3)*prm->kp - 6.0*prm->Jp*prm->g*t10*t0*t1)*t18)*t4 + 3.0*((3.0*prm->mc*t8 + t13)*prm->kd - t26)*t18*prm->kp*q[1])*prm->mp - 3.0*((t7*t4 - prm->kd*prm->kp*q[1])*t10 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3)*t18*prm->mc)*prm->lp - 9.0*((t9*t13 + 3.0*(t4*t8*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t26)*t2*t27*prm->kp)*t4 - 2.0*((((t14*t19 + 3.0*t20*prm->Jp*t8)*prm->lp*t16 - t21)*prm->mp - 2.0*t18*prm->kp*prm->mc*prm->md*q[1])*prm->lp - 6.0*t2*t27*prm->kp*prm->md)*prm->Jp)*prm->kd + 24.0*t4*(t28*t15*t13*t1 - prm->Jp*(t22 + t23))*t27*prm->g*prm->lp*prm->md*t0)*prm->mp - 3.0*(3.0*(t24 + t26)*t4 - t25)*t2*t27*prm->kd*prm->kp*prm->mc)*t4 + 12.0*t14*p[0]*p[1]*t18*prm->kd*prm->lp*prm->mp*t16)*t4 - 6.0*((((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t13)*prm->mc + prm->mp*prm->mp*prm->mp)*p[0]*prm->kd - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp)*p[0]*t18*t16)*prm->Jp + t9*pow(t4, 9)*pow(prm->lp, 7)*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1])*t4 - 12.0*t19*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t8*prm->md*t16)/(((((2.0*t28*t15*t8 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp - prm->Jp*t10)*prm->Jp - t4*t4*t4*t4*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t4*t4*t4*t18*prm->kd*prm->lp*prm->mp) + 0.5*((3.0*prm->Jp*t8 - t28*t15*t13)*p[0] - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp)*prm->kv/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4*prm->lp;
+  const double t21 = t20 + 7.0*t12*prm->Jp;
+  const double t22 = t21*prm->mp;
+  const double t23 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t24 = t23*prm->Jp*prm->mc;
+  const double t25 = t22 + t24;
+  const double t26 = t25*prm->mp;
+  const double t27 = prm->mc*prm->mc;
+  const double t28 = t26 + 7.0*t12*prm->Jp*t27;
+  const double t29 = t28*t4;
+  const double t30 = prm->Jp*prm->md*t3;
+  const double t31 = 12.0*t30;
+  const double t32 = prm->mp*prm->mp;
+  const double t33 = (2.0*prm->mp + prm->mc)*prm->mc + t32;
+  const double t34 = (t31 - 7.0*t33*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t35 = prm->lp*prm->lp;
+  const double t36 = sin(q[0]);
+  const double t37 = t29 + t34 - 4.0*p[0]*p[1]*t35*t32*t36;
+  const double t38 = t37*prm->lp;
+  const double t39 = 2.0*prm->mc;
+  const double t40 = prm->Jp*prm->Jp;
+  const double t41 = t38 + 21.0*((t39 + prm->mp)*t4*t3 - t39 - prm->mp)*t2*t40*prm->kd*prm->kp;
+  const double t42 = t41*t4;
+  const double t43 = p[0]*p[0];
+  const double t44 = p[1]*p[1];
+  const double t45 = 2.0*t40*prm->kp*prm->md*q[1];
+  const double t46 = t42 + 2.0*((2.0*t43*t15 + t44*prm->Jp)*prm->lp*prm->mp*t36 - t45)*prm->lp;
+  const double t47 = t46*prm->lp;
+  const double t48 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t49 = prm->mc*t1;
+  const double t50 = prm->mp*t1;
+  const double t51 = t48 + 2.0*(3.0*t49 + t50)*prm->Jp*prm->g*t0;
+  const double t52 = t51*t40;
+  const double t53 = 3.0*t52;
+  const double t54 = t47 - t53;
+  const double t55 = t54*prm->mp;
+  const double t56 = t18*prm->kd*t27;
+  const double t57 = 4.0*prm->Jp*prm->md;
+  const double t58 = (((t31 + 7.0*t56)*t4 - t57)*t2*prm->lp - 3.0*prm->kd*t27*q[1]*t3)*prm->kp;
+  const double t59 = t58 - 6.0*prm->Jp*prm->g*t27*t0*t1;
+  const double t60 = t59*t40;
+  const double t61 = 3.0*t60;
+  const double t62 = t55 + t61;
+  const double t63 = t62*t4;
+  const double t64 = 4.0*t30;
+  const double t65 = t63 + 3.0*((3.0*prm->mc*t15 + t32)*prm->kd - t64)*t40*prm->kp*q[1];
+  const double t66 = t65*prm->mp;
+  const double t67 = (t12*t4 - prm->kd*prm->kp*q[1])*t27 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t68 = t67*t40*prm->mc;
+  const double t69 = 3.0*t68;
+  const double t70 = t66 - t69;
+  const double t71 = t70*prm->lp;
+  const double t72 = (t18*t32 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t64;
+  const double t73 = prm->Jp*prm->Jp*prm->Jp;
+  const double t74 = t72*t2*t73*prm->kp;
+  const double t75 = 9.0*t74;
+  const double t76 = t71 - t75;
+  const double t77 = t76*t4;
+  const double t78 = ((t33*t43 + 3.0*t44*prm->Jp*t15)*prm->lp*t36 - t45)*prm->mp;
+  const double t79 = t78 - 2.0*t40*prm->kp*prm->mc*prm->md*q[1];
+  const double t80 = t79*prm->lp;
+  const double t81 = t80 - 6.0*t2*t73*prm->kp*prm->md;
+  const double t82 = t81*prm->Jp;
+  const double t83 = 2.0*t82;
+  const double t84 = t77 - t83;
+  const double t85 = t84*prm->kd;
+  const double t86 = t4*t4;
+  const double t87 = t4*(t86*t35*t32*t1 - prm->Jp*(t49 + t50))*t73*prm->g*prm->lp*prm->md*t0;
+  const double t88 = 24.0*t87;
+  const double t89 = t85 + t88;
+  const double t90 = t89*prm->mp;
+  const double t91 = t90 - 3.0*(3.0*(t56 + t64)*t4 - t57)*t2*t73*prm->kd*prm->kp*prm->mc;
+  const double t92 = t91*t4;
+  const double t93 = t92 + 12.0*t33*p[0]*p[1]*t40*prm->kd*prm->lp*prm->mp*t36;
+  const double t94 = t93*t4;
+  const double t95 = ((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t32)*prm->mc;
+  const double t96 = t95 + prm->mp*prm->mp*prm->mp;
+  const double t97 = t96*p[0]*prm->kd;
+  const double t98 = t97 - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t99 = t98*p[0]*t40*t36;
+  const double t100 = 6.0*t99;
+  const double t101 = t94 - t100;
+  const double t102 = t101*prm->Jp;
+  const double t103 = pow(prm->lp, 7);
+  const double t104 = t18*pow(t4, 9)*t103*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1];
+  const double t105 = t102 + t104;
+  const double t106 = t105*t4;
+  const double t107 = t106 - 12.0*t43*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*prm->md*t36;
+  const double t108 = ((2.0*t86*t35*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t109 = t108 - prm->Jp*t27;
+  const double t110 = t109*prm->Jp;
+  const double t111 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t112 = t4*t4*t4*t4*t111*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t113 = t110 - t112;
+  const double t114 = t113*t4*t4*t4*t40*prm->kd*prm->lp*prm->mp;
+  const double t115 = 1.0/t114;
+  const double t116 = 0.25*t107*t115;
+  const double t117 = (3.0*prm->Jp*t15 - t86*t35*t32)*p[0];
+  const double t118 = t117 - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t119 = t118*prm->kv;
+  const double t120 = 0.5*t119/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  u[0] = t116 + t120;
 }
 
 /* Adaptive compensation of the matched uncertainty.
  * Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*). */
-void cart_pole_compensation(const double* q, const double* q_dot, const double* q_ddot, const double* beta_hat, const cart_pole_params* prm, double* u_c) {
+void cart_pole_compensation(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            const cart_pole_params* prm,
+                            double u_c[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   (void)q;
   (void)prm;
   u_c[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q_ddot[1];
@@ -119,256 +319,1158 @@ void cart_pole_compensation(const double* q, const double* q_dot, const double* 
 
 /* Adaptive IDA-PBC control.
  * Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws). */
-void cart_pole_u_star(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const cart_pole_params* prm, double* u) {
+void cart_pole_u_star(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      const cart_pole_params* prm,
+                      double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = tan(q[0]);
   const double t1 = t0*t0 + 1.0;
   const double t2 = asinh(t0);
   const double t3 = sqrt(t1);
   const double t4 = cos(q[0]);
-  const double t5 = prm->Jp*prm->g*t0*t1;
-  const double t6 = prm->kd*prm->kp*q[1]*t3;
-  const double t7 = 2.0*t5 + t6;
-  const double t8 = prm->mc + prm->mp;
-  const double t9 = t4*t3 - 1.0;
-  const double t10 = prm->mc*prm->mc;
-  const double t11 = prm->Jp*prm->md*t3;
-  const double t12 = 12.0*t11;
-  const double t13 = prm->mp*prm->mp;
-  const double t14 = (2.0*prm->mp + prm->mc)*prm->mc + t13;
-  const double t15 = prm->lp*prm->lp;
-  const double t16 = sin(q[0]);
-  const double t17 = 2.0*prm->mc;
-  const double t18 = prm->Jp*prm->Jp;
-  const double t19 = p[0]*p[0];
-  const double t20 = p[1]*p[1];
-  const double t21 = 2.0*t18*prm->kp*prm->md*q[1];
-  const double t22 = prm->mc*t1;
-  const double t23 = prm->mp*t1;
-  const double t24 = t9*prm->kd*t10;
-  const double t25 = 4.0*prm->Jp*prm->md;
-  const double t26 = 4.0*t11;
-  const double t27 = prm->Jp*prm->Jp*prm->Jp;
-  const double t28 = t4*t4;
-  u[0] = 0.25*((((((((((((((((((((((((2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4 - 3.0*t2*prm->kd*prm->kp)*t4*prm->lp - 10.0*t5 - 5.0*t6)*prm->mp - 5.0*t7*prm->mc)*t4 + 5.0*prm->kd*prm->kp*t8*q[1])*prm->lp - 15.0*t2*t9*prm->Jp*prm->kd*prm->kp)*t4*prm->lp + 7.0*t7*prm->Jp)*prm->mp + ((14.0*q[1]*t3 - 15.0*t2*t4*t9*prm->lp)*prm->kd*prm->kp + 28.0*t5)*prm->Jp*prm->mc)*prm->mp + 7.0*t7*prm->Jp*t10)*t4 + (t12 - 7.0*t14*prm->kd)*prm->Jp*prm->kp*q[1] - 4.0*p[0]*p[1]*t15*t13*t16)*prm->lp + 21.0*((t17 + prm->mp)*t4*t3 - t17 - prm->mp)*t2*t18*prm->kd*prm->kp)*t4 + 2.0*((2.0*t19*t8 + t20*prm->Jp)*prm->lp*prm->mp*t16 - t21)*prm->lp)*prm->lp - 3.0*((3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3 + 2.0*(3.0*t22 + t23)*prm->Jp*prm->g*t0)*t18)*prm->mp + 3.0*((((t12 + 7.0*t24)*t4 - t25)*t2*prm->lp - 3.0*prm->kd*t10*q[1]*t3)*prm->kp - 6.0*prm->Jp*prm->g*t10*t0*t1)*t18)*t4 + 3.0*((3.0*prm->mc*t8 + t13)*prm->kd - t26)*t18*prm->kp*q[1])*prm->mp - 3.0*((t7*t4 - prm->kd*prm->kp*q[1])*t10 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3)*t18*prm->mc)*prm->lp - 9.0*((t9*t13 + 3.0*(t4*t8*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t26)*t2*t27*prm->kp)*t4 - 2.0*((((t14*t19 + 3.0*t20*prm->Jp*t8)*prm->lp*t16 - t21)*prm->mp - 2.0*t18*prm->kp*prm->mc*prm->md*q[1])*prm->lp - 6.0*t2*t27*prm->kp*prm->md)*prm->Jp)*prm->kd + 24.0*t4*(t28*t15*t13*t1 - prm->Jp*(t22 + t23))*t27*prm->g*prm->lp*prm->md*t0)*prm->mp - 3.0*(3.0*(t24 + t26)*t4 - t25)*t2*t27*prm->kd*prm->kp*prm->mc)*t4 + 12.0*t14*p[0]*p[1]*t18*prm->kd*prm->lp*prm->mp*t16)*t4 - 6.0*((((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t13)*prm->mc + prm->mp*prm->mp*prm->mp)*p[0]*prm->kd - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp)*p[0]*t18*t16)*prm->Jp + t9*pow(t4, 9)*pow(prm->lp, 7)*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1])*t4 - 12.0*t19*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t8*prm->md*t16)/(((((2.0*t28*t15*t8 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp - prm->Jp*t10)*prm->Jp - t4*t4*t4*t4*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t4*t4*t4*t18*prm->kd*prm->lp*prm->mp) + 0.5*((3.0*prm->Jp*t8 - t28*t15*t13)*p[0] - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp)*prm->kv/(t4*prm->Jp*prm->lp*prm->md*prm->mp) + beta_hat[1]*q_dot[1] + beta_hat[2]*q_ddot[1];
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4*prm->lp;
+  const double t21 = t20 + 7.0*t12*prm->Jp;
+  const double t22 = t21*prm->mp;
+  const double t23 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t24 = t23*prm->Jp*prm->mc;
+  const double t25 = t22 + t24;
+  const double t26 = t25*prm->mp;
+  const double t27 = prm->mc*prm->mc;
+  const double t28 = t26 + 7.0*t12*prm->Jp*t27;
+  const double t29 = t28*t4;
+  const double t30 = prm->Jp*prm->md*t3;
+  const double t31 = 12.0*t30;
+  const double t32 = prm->mp*prm->mp;
+  const double t33 = (2.0*prm->mp + prm->mc)*prm->mc + t32;
+  const double t34 = (t31 - 7.0*t33*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t35 = prm->lp*prm->lp;
+  const double t36 = sin(q[0]);
+  const double t37 = t29 + t34 - 4.0*p[0]*p[1]*t35*t32*t36;
+  const double t38 = t37*prm->lp;
+  const double t39 = 2.0*prm->mc;
+  const double t40 = prm->Jp*prm->Jp;
+  const double t41 = t38 + 21.0*((t39 + prm->mp)*t4*t3 - t39 - prm->mp)*t2*t40*prm->kd*prm->kp;
+  const double t42 = t41*t4;
+  const double t43 = p[0]*p[0];
+  const double t44 = p[1]*p[1];
+  const double t45 = 2.0*t40*prm->kp*prm->md*q[1];
+  const double t46 = t42 + 2.0*((2.0*t43*t15 + t44*prm->Jp)*prm->lp*prm->mp*t36 - t45)*prm->lp;
+  const double t47 = t46*prm->lp;
+  const double t48 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t49 = prm->mc*t1;
+  const double t50 = prm->mp*t1;
+  const double t51 = t48 + 2.0*(3.0*t49 + t50)*prm->Jp*prm->g*t0;
+  const double t52 = t51*t40;
+  const double t53 = 3.0*t52;
+  const double t54 = t47 - t53;
+  const double t55 = t54*prm->mp;
+  const double t56 = t18*prm->kd*t27;
+  const double t57 = 4.0*prm->Jp*prm->md;
+  const double t58 = (((t31 + 7.0*t56)*t4 - t57)*t2*prm->lp - 3.0*prm->kd*t27*q[1]*t3)*prm->kp;
+  const double t59 = t58 - 6.0*prm->Jp*prm->g*t27*t0*t1;
+  const double t60 = t59*t40;
+  const double t61 = 3.0*t60;
+  const double t62 = t55 + t61;
+  const double t63 = t62*t4;
+  const double t64 = 4.0*t30;
+  const double t65 = t63 + 3.0*((3.0*prm->mc*t15 + t32)*prm->kd - t64)*t40*prm->kp*q[1];
+  const double t66 = t65*prm->mp;
+  const double t67 = (t12*t4 - prm->kd*prm->kp*q[1])*t27 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t68 = t67*t40*prm->mc;
+  const double t69 = 3.0*t68;
+  const double t70 = t66 - t69;
+  const double t71 = t70*prm->lp;
+  const double t72 = (t18*t32 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t64;
+  const double t73 = prm->Jp*prm->Jp*prm->Jp;
+  const double t74 = t72*t2*t73*prm->kp;
+  const double t75 = 9.0*t74;
+  const double t76 = t71 - t75;
+  const double t77 = t76*t4;
+  const double t78 = ((t33*t43 + 3.0*t44*prm->Jp*t15)*prm->lp*t36 - t45)*prm->mp;
+  const double t79 = t78 - 2.0*t40*prm->kp*prm->mc*prm->md*q[1];
+  const double t80 = t79*prm->lp;
+  const double t81 = t80 - 6.0*t2*t73*prm->kp*prm->md;
+  const double t82 = t81*prm->Jp;
+  const double t83 = 2.0*t82;
+  const double t84 = t77 - t83;
+  const double t85 = t84*prm->kd;
+  const double t86 = t4*t4;
+  const double t87 = t4*(t86*t35*t32*t1 - prm->Jp*(t49 + t50))*t73*prm->g*prm->lp*prm->md*t0;
+  const double t88 = 24.0*t87;
+  const double t89 = t85 + t88;
+  const double t90 = t89*prm->mp;
+  const double t91 = t90 - 3.0*(3.0*(t56 + t64)*t4 - t57)*t2*t73*prm->kd*prm->kp*prm->mc;
+  const double t92 = t91*t4;
+  const double t93 = t92 + 12.0*t33*p[0]*p[1]*t40*prm->kd*prm->lp*prm->mp*t36;
+  const double t94 = t93*t4;
+  const double t95 = ((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t32)*prm->mc;
+  const double t96 = t95 + prm->mp*prm->mp*prm->mp;
+  const double t97 = t96*p[0]*prm->kd;
+  const double t98 = t97 - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t99 = t98*p[0]*t40*t36;
+  const double t100 = 6.0*t99;
+  const double t101 = t94 - t100;
+  const double t102 = t101*prm->Jp;
+  const double t103 = pow(prm->lp, 7);
+  const double t104 = t18*pow(t4, 9)*t103*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1];
+  const double t105 = t102 + t104;
+  const double t106 = t105*t4;
+  const double t107 = t106 - 12.0*t43*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*prm->md*t36;
+  const double t108 = ((2.0*t86*t35*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t109 = t108 - prm->Jp*t27;
+  const double t110 = t109*prm->Jp;
+  const double t111 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t112 = t4*t4*t4*t4*t111*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t113 = t110 - t112;
+  const double t114 = t113*t4*t4*t4*t40*prm->kd*prm->lp*prm->mp;
+  const double t115 = 1.0/t114;
+  const double t116 = 0.25*t107*t115;
+  const double t117 = (3.0*prm->Jp*t15 - t86*t35*t32)*p[0];
+  const double t118 = t117 - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t119 = t118*prm->kv;
+  const double t120 = 0.5*t119/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  u[0] = t116 + t120 + beta_hat[1]*q_dot[1] + beta_hat[2]*q_ddot[1];
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
  * Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law). */
-void cart_pole_beta_hat_dot_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const cart_pole_params* prm, double* beta_hat_dot) {
+void cart_pole_beta_hat_dot_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                  const cart_pole_params* prm,
+                                  double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   const double t0 = prm->mc + prm->mp;
   const double t1 = cos(q[0]);
-  const double t2 = prm->lp*prm->lp;
-  const double t3 = prm->mp*prm->mp;
-  const double t4 = (3.0*prm->Jp*t0 - t1*t1*t2*t3)*p[0] - 2.0*t1*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t5 = 1.0/(t1*prm->Jp*prm->lp*prm->md*prm->mp);
-  beta_hat_dot[0] = 0.25*((((2.0*(((3.0*p[0]*t0 - t1*p[1]*prm->lp*prm->mp)*t1*prm->lp + 3.0*p[1]*prm->Jp)*prm->mp + 3.0*p[1]*prm->Jp*prm->mc)*t1*prm->lp - 9.0*(2.0*prm->mc + prm->mp)*p[0]*prm->Jp)*prm->mp - 9.0*p[0]*prm->Jp*prm->mc*prm->mc)*prm->Jp - t1*t1*t1*t1*p[0]*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t1*prm->kd - 12.0*p[0]*prm->Jp*prm->Jp*prm->Jp*prm->md)*prm->gamma[0]*q_dot[0]/(t1*t1*t1*prm->Jp*prm->Jp*prm->kd*t2*prm->md*t3);
-  beta_hat_dot[1] = 0.5*t4*prm->gamma[1]*q_dot[1]*t5;
-  beta_hat_dot[2] = 0.5*t4*prm->gamma[2]*q_ddot[1]*t5;
+  const double t2 = (3.0*p[0]*t0 - t1*p[1]*prm->lp*prm->mp)*t1*prm->lp + 3.0*p[1]*prm->Jp;
+  const double t3 = t2*prm->mp;
+  const double t4 = t3 + 3.0*p[1]*prm->Jp*prm->mc;
+  const double t5 = t4*t1*prm->lp;
+  const double t6 = 2.0*t5;
+  const double t7 = t6 - 9.0*(2.0*prm->mc + prm->mp)*p[0]*prm->Jp;
+  const double t8 = t7*prm->mp;
+  const double t9 = t8 - 9.0*p[0]*prm->Jp*prm->mc*prm->mc;
+  const double t10 = t9*prm->Jp;
+  const double t11 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t12 = t1*t1*t1*t1*p[0]*t11*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t13 = t10 - t12;
+  const double t14 = t13*t1*prm->kd;
+  const double t15 = t14 - 12.0*p[0]*prm->Jp*prm->Jp*prm->Jp*prm->md;
+  const double t16 = t15*prm->gamma[0]*q_dot[0];
+  const double t17 = prm->lp*prm->lp;
+  const double t18 = prm->mp*prm->mp;
+  const double t19 = (3.0*prm->Jp*t0 - t1*t1*t17*t18)*p[0];
+  const double t20 = t19 - 2.0*t1*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t21 = 1.0/(t1*prm->Jp*prm->lp*prm->md*prm->mp);
+  beta_hat_dot[0] = 0.25*t16/(t1*t1*t1*prm->Jp*prm->Jp*prm->kd*t17*prm->md*t18);
+  beta_hat_dot[1] = 0.5*t20*prm->gamma[1]*q_dot[1]*t21;
+  beta_hat_dot[2] = 0.5*t20*prm->gamma[2]*q_ddot[1]*t21;
 }
 
 /* Adaptive law "matched".
  * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law). */
-void cart_pole_beta_hat_dot_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const cart_pole_params* prm, double* beta_hat_dot) {
+void cart_pole_beta_hat_dot_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                    const cart_pole_params* prm,
+                                    double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   const double t0 = cos(q[0]);
-  const double t1 = (3.0*prm->Jp*(prm->mc + prm->mp) - t0*t0*prm->lp*prm->lp*prm->mp*prm->mp)*p[0] - 2.0*t0*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t2 = 1.0/(t0*prm->Jp*prm->lp*prm->md*prm->mp);
+  const double t1 = 3.0*prm->Jp*(prm->mc + prm->mp) - t0*t0*prm->lp*prm->lp*prm->mp*prm->mp;
+  const double t2 = t1*p[0];
+  const double t3 = t2 - 2.0*t0*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t4 = 1.0/(t0*prm->Jp*prm->lp*prm->md*prm->mp);
   beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = 0.5*t1*prm->gamma[1]*q_dot[1]*t2;
-  beta_hat_dot[2] = 0.5*t1*prm->gamma[2]*q_ddot[1]*t2;
+  beta_hat_dot[1] = 0.5*t3*prm->gamma[1]*q_dot[1]*t4;
+  beta_hat_dot[2] = 0.5*t3*prm->gamma[2]*q_ddot[1]*t4;
 }
 
 /* u* and the "paper" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void cart_pole_adaptive_paper(const double* q, const double* q_dot, const double* p, const double* beta_hat, const cart_pole_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void cart_pole_adaptive_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                              const cart_pole_params* prm,
+                              double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                              double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                              double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
   const double t0 = tan(q[0]);
   const double t1 = t0*t0 + 1.0;
   const double t2 = asinh(t0);
   const double t3 = sqrt(t1);
   const double t4 = cos(q[0]);
-  const double t5 = prm->Jp*prm->g*t0*t1;
-  const double t6 = prm->kd*prm->kp*q[1]*t3;
-  const double t7 = 2.0*t5 + t6;
-  const double t8 = prm->mc + prm->mp;
-  const double t9 = t4*t3 - 1.0;
-  const double t10 = prm->mc*prm->mc;
-  const double t11 = prm->Jp*prm->md*t3;
-  const double t12 = 12.0*t11;
-  const double t13 = 2.0*prm->mp + prm->mc;
-  const double t14 = prm->mp*prm->mp;
-  const double t15 = t13*prm->mc + t14;
-  const double t16 = prm->lp*prm->lp;
-  const double t17 = sin(q[0]);
-  const double t18 = prm->kp*prm->md*q[1];
-  const double t19 = p[1]*p[1];
-  const double t20 = p[0]*p[0];
-  const double t21 = 2.0*prm->mc;
-  const double t22 = t21 + prm->mp;
-  const double t23 = prm->Jp*prm->Jp;
-  const double t24 = prm->mc*t1;
-  const double t25 = prm->mp*t1;
-  const double t26 = t9*prm->kd*t10;
-  const double t27 = 4.0*prm->Jp*prm->md;
-  const double t28 = t4*p[1]*prm->lp*prm->mp;
-  const double t29 = p[0]*t8;
-  const double t30 = p[1]*prm->Jp;
-  const double t31 = p[1]*prm->Jp*prm->mc;
-  const double t32 = t4*t4*t4;
-  const double t33 = prm->mp*prm->mp*prm->mp;
-  const double t34 = 4.0*t11;
-  const double t35 = prm->Jp*prm->Jp*prm->Jp;
-  const double t36 = t4*t4;
-  const double t37 = prm->md*prm->md;
-  const double t38 = t4*t4*t4*t4;
-  const double t39 = prm->lp*prm->lp*prm->lp*prm->lp;
-  const double t40 = prm->mp*prm->mp*prm->mp*prm->mp;
-  const double t41 = (3.0*prm->Jp*t8 - t36*t16*t14)*p[0] - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t42 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
-  u0[0] = 0.25*((((((((((((((((((((((((((2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4 - 3.0*t2*prm->kd*prm->kp)*t4*prm->lp - 10.0*t5 - 5.0*t6)*prm->mp - 5.0*t7*prm->mc)*t4 + 5.0*prm->kd*prm->kp*t8*q[1])*prm->lp - 15.0*t2*t9*prm->Jp*prm->kd*prm->kp)*t4 - 4.0*beta_hat[1]*prm->Jp*prm->lp*q_dot[1])*prm->lp + 7.0*t7*prm->Jp)*prm->mp + ((14.0*q[1]*t3 - 15.0*t2*t4*t9*prm->lp)*prm->kd*prm->kp + 28.0*t5)*prm->Jp*prm->mc)*prm->mp + 7.0*t7*prm->Jp*t10)*t4 + (t12 - 7.0*t15*prm->kd)*prm->Jp*prm->kp*q[1] - 4.0*p[0]*p[1]*t16*t14*t17)*t4 + 2.0*(2.0*(2.0*beta_hat[1]*t8*q_dot[1] - t18)*prm->Jp + t19*prm->lp*prm->mp*t17)*prm->Jp + 4.0*t20*prm->lp*t8*prm->mp*t17)*prm->lp + 21.0*(t22*t4*t3 - t21 - prm->mp)*t2*t4*t23*prm->kd*prm->kp)*prm->lp - 3.0*((3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3 + 2.0*(3.0*t24 + t25)*prm->Jp*prm->g*t0)*t23)*prm->mp + 3.0*((((t12 + 7.0*t26)*t4 - t27)*t2*prm->lp - 3.0*prm->kd*t10*q[1]*t3)*prm->kp - 6.0*prm->Jp*prm->g*t10*t0*t1)*t23)*prm->md + 2.0*((((2.0*t28 - 5.0*t29)*t4*prm->lp - 4.0*t30)*prm->mp - 4.0*t31)*prm->Jp + t32*p[0]*prm->lp*prm->lp*prm->lp*t33)*prm->kv*t16*prm->mp)*t4 + (14.0*t15*p[0]*prm->kv*prm->lp + 3.0*((3.0*prm->mc*t8 + t14)*prm->kd - t34)*prm->kp*prm->md*q[1])*t23)*t4 - 2.0*((t15*t20*prm->lp*t17 + (2.0*(t22*beta_hat[1]*q_dot[1] - t18)*prm->Jp + 3.0*t19*prm->lp*t8*t17)*prm->Jp)*prm->md - 2.0*t22*p[1]*t23*prm->kv)*prm->Jp)*prm->mp - ((3.0*((t7*t4 - prm->kd*prm->kp*q[1])*t10 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3)*t4 + 4.0*(beta_hat[1]*prm->mc*q_dot[1] - t18)*prm->Jp)*prm->md - 4.0*p[1]*prm->Jp*prm->kv*prm->mc)*t23*prm->mc)*prm->lp - 3.0*(3.0*((t9*t14 + 3.0*(t4*t8*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t34)*t4 - t27)*t2*t35*prm->kp*prm->md)*prm->kd + 24.0*t4*(t36*t16*t14*t1 - prm->Jp*(t24 + t25))*t35*prm->g*prm->lp*t37*t0)*t4 + 6.0*((2.0*t13*p[1]*prm->lp*prm->md*t17 - 3.0*prm->Jp*prm->kv*t8)*prm->mc + (2.0*p[1]*prm->lp*prm->md*t17 - prm->Jp*prm->kv)*t14)*p[0]*t23*prm->kd)*prm->mp - 3.0*((3.0*(t26 + t34)*t4 - t27)*t2*t4*prm->kp*prm->md + 2.0*p[0]*prm->kv*t10)*t35*prm->kd*prm->mc)*t4 - 6.0*((((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t14)*prm->mc + t33)*p[0]*prm->kd - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp)*p[0]*t23*prm->md*t17)*prm->Jp + t9*pow(t4, 9)*pow(prm->lp, 7)*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*prm->md*q[1])*t4 - 12.0*t20*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t8*t37*t17)/(((((2.0*t36*t16*t8 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp - prm->Jp*t10)*prm->Jp - t38*t39*t40)*t32*t23*prm->kd*prm->lp*prm->md*prm->mp);
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4;
+  const double t21 = t20 - 4.0*beta_hat[1]*prm->Jp*prm->lp*q_dot[1];
+  const double t22 = t21*prm->lp;
+  const double t23 = t22 + 7.0*t12*prm->Jp;
+  const double t24 = t23*prm->mp;
+  const double t25 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t26 = t25*prm->Jp*prm->mc;
+  const double t27 = t24 + t26;
+  const double t28 = t27*prm->mp;
+  const double t29 = prm->mc*prm->mc;
+  const double t30 = t28 + 7.0*t12*prm->Jp*t29;
+  const double t31 = t30*t4;
+  const double t32 = prm->Jp*prm->md*t3;
+  const double t33 = 12.0*t32;
+  const double t34 = 2.0*prm->mp + prm->mc;
+  const double t35 = prm->mp*prm->mp;
+  const double t36 = t34*prm->mc + t35;
+  const double t37 = (t33 - 7.0*t36*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t38 = prm->lp*prm->lp;
+  const double t39 = sin(q[0]);
+  const double t40 = t31 + t37 - 4.0*p[0]*p[1]*t38*t35*t39;
+  const double t41 = t40*t4;
+  const double t42 = prm->kp*prm->md*q[1];
+  const double t43 = 2.0*(2.0*beta_hat[1]*t15*q_dot[1] - t42)*prm->Jp;
+  const double t44 = p[1]*p[1];
+  const double t45 = t43 + t44*prm->lp*prm->mp*t39;
+  const double t46 = t45*prm->Jp;
+  const double t47 = 2.0*t46;
+  const double t48 = p[0]*p[0];
+  const double t49 = t41 + t47 + 4.0*t48*prm->lp*t15*prm->mp*t39;
+  const double t50 = t49*prm->lp;
+  const double t51 = 2.0*prm->mc;
+  const double t52 = t51 + prm->mp;
+  const double t53 = prm->Jp*prm->Jp;
+  const double t54 = t50 + 21.0*(t52*t4*t3 - t51 - prm->mp)*t2*t4*t53*prm->kd*prm->kp;
+  const double t55 = t54*prm->lp;
+  const double t56 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t57 = prm->mc*t1;
+  const double t58 = prm->mp*t1;
+  const double t59 = t56 + 2.0*(3.0*t57 + t58)*prm->Jp*prm->g*t0;
+  const double t60 = t59*t53;
+  const double t61 = 3.0*t60;
+  const double t62 = t55 - t61;
+  const double t63 = t62*prm->mp;
+  const double t64 = t18*prm->kd*t29;
+  const double t65 = 4.0*prm->Jp*prm->md;
+  const double t66 = (((t33 + 7.0*t64)*t4 - t65)*t2*prm->lp - 3.0*prm->kd*t29*q[1]*t3)*prm->kp;
+  const double t67 = t66 - 6.0*prm->Jp*prm->g*t29*t0*t1;
+  const double t68 = t67*t53;
+  const double t69 = 3.0*t68;
+  const double t70 = t63 + t69;
+  const double t71 = t70*prm->md;
+  const double t72 = t4*p[1]*prm->lp*prm->mp;
+  const double t73 = p[0]*t15;
+  const double t74 = p[1]*prm->Jp;
+  const double t75 = p[1]*prm->Jp*prm->mc;
+  const double t76 = (((2.0*t72 - 5.0*t73)*t4*prm->lp - 4.0*t74)*prm->mp - 4.0*t75)*prm->Jp;
+  const double t77 = t4*t4*t4;
+  const double t78 = prm->mp*prm->mp*prm->mp;
+  const double t79 = t76 + t77*p[0]*prm->lp*prm->lp*prm->lp*t78;
+  const double t80 = t79*prm->kv*t38*prm->mp;
+  const double t81 = 2.0*t80;
+  const double t82 = t71 + t81;
+  const double t83 = t82*t4;
+  const double t84 = 4.0*t32;
+  const double t85 = 3.0*((3.0*prm->mc*t15 + t35)*prm->kd - t84)*prm->kp*prm->md*q[1];
+  const double t86 = 14.0*t36*p[0]*prm->kv*prm->lp + t85;
+  const double t87 = t86*t53;
+  const double t88 = t83 + t87;
+  const double t89 = t88*t4;
+  const double t90 = 2.0*(t52*beta_hat[1]*q_dot[1] - t42)*prm->Jp + 3.0*t44*prm->lp*t15*t39;
+  const double t91 = t90*prm->Jp;
+  const double t92 = t36*t48*prm->lp*t39 + t91;
+  const double t93 = t92*prm->md;
+  const double t94 = t93 - 2.0*t52*p[1]*t53*prm->kv;
+  const double t95 = t94*prm->Jp;
+  const double t96 = 2.0*t95;
+  const double t97 = t89 - t96;
+  const double t98 = t97*prm->mp;
+  const double t99 = (t12*t4 - prm->kd*prm->kp*q[1])*t29 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t100 = t99*t4;
+  const double t101 = 3.0*t100;
+  const double t102 = t101 + 4.0*(beta_hat[1]*prm->mc*q_dot[1] - t42)*prm->Jp;
+  const double t103 = t102*prm->md;
+  const double t104 = t103 - 4.0*p[1]*prm->Jp*prm->kv*prm->mc;
+  const double t105 = t104*t53*prm->mc;
+  const double t106 = t98 - t105;
+  const double t107 = t106*prm->lp;
+  const double t108 = (t18*t35 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t84;
+  const double t109 = t108*t4;
+  const double t110 = 3.0*t109;
+  const double t111 = t110 - t65;
+  const double t112 = prm->Jp*prm->Jp*prm->Jp;
+  const double t113 = t111*t2*t112*prm->kp*prm->md;
+  const double t114 = 3.0*t113;
+  const double t115 = t107 - t114;
+  const double t116 = t115*prm->kd;
+  const double t117 = t4*t4;
+  const double t118 = prm->md*prm->md;
+  const double t119 = t4*(t117*t38*t35*t1 - prm->Jp*(t57 + t58))*t112*prm->g*prm->lp*t118*t0;
+  const double t120 = 24.0*t119;
+  const double t121 = t116 + t120;
+  const double t122 = t121*t4;
+  const double t123 = (2.0*t34*p[1]*prm->lp*prm->md*t39 - 3.0*prm->Jp*prm->kv*t15)*prm->mc;
+  const double t124 = t123 + (2.0*p[1]*prm->lp*prm->md*t39 - prm->Jp*prm->kv)*t35;
+  const double t125 = t124*p[0]*t53*prm->kd;
+  const double t126 = 6.0*t125;
+  const double t127 = t122 + t126;
+  const double t128 = t127*prm->mp;
+  const double t129 = (3.0*(t64 + t84)*t4 - t65)*t2*t4*prm->kp*prm->md + 2.0*p[0]*prm->kv*t29;
+  const double t130 = t129*t112*prm->kd*prm->mc;
+  const double t131 = 3.0*t130;
+  const double t132 = t128 - t131;
+  const double t133 = t132*t4;
+  const double t134 = (((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t35)*prm->mc + t78)*p[0]*prm->kd;
+  const double t135 = t134 - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t136 = t135*p[0]*t53*prm->md*t39;
+  const double t137 = 6.0*t136;
+  const double t138 = t133 - t137;
+  const double t139 = t138*prm->Jp;
+  const double t140 = pow(prm->lp, 7);
+  const double t141 = t18*pow(t4, 9)*t140*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*prm->md*q[1];
+  const double t142 = t139 + t141;
+  const double t143 = t142*t4;
+  const double t144 = t143 - 12.0*t48*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*t118*t39;
+  const double t145 = ((2.0*t117*t38*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t146 = t145 - prm->Jp*t29;
+  const double t147 = t146*prm->Jp;
+  const double t148 = t4*t4*t4*t4;
+  const double t149 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t150 = prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t151 = t147 - t148*t149*t150;
+  const double t152 = t151*t77*t53*prm->kd*prm->lp*prm->md*prm->mp;
+  const double t153 = 1.0/t152;
+  const double t154 = 2.0*(((3.0*t73 - t72)*t4*prm->lp + 3.0*t74)*prm->mp + 3.0*t75)*t4*prm->lp;
+  const double t155 = t154 - 9.0*t52*p[0]*prm->Jp;
+  const double t156 = t155*prm->mp;
+  const double t157 = t156 - 9.0*p[0]*prm->Jp*t29;
+  const double t158 = t157*prm->Jp;
+  const double t159 = t158 - t148*p[0]*t149*t150;
+  const double t160 = t159*t4*prm->kd;
+  const double t161 = t160 - 12.0*p[0]*t112*prm->md;
+  const double t162 = t161*prm->gamma[0]*q_dot[0];
+  const double t163 = (3.0*prm->Jp*t15 - t117*t38*t35)*p[0];
+  const double t164 = t163 - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t165 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  u0[0] = 0.25*t144*t153;
   U1[0] = 0.0;
   U1[1] = beta_hat[2];
-  b0[0] = 0.25*((((2.0*(((3.0*t29 - t28)*t4*prm->lp + 3.0*t30)*prm->mp + 3.0*t31)*t4*prm->lp - 9.0*t22*p[0]*prm->Jp)*prm->mp - 9.0*p[0]*prm->Jp*t10)*prm->Jp - t38*p[0]*t39*t40)*t4*prm->kd - 12.0*p[0]*t35*prm->md)*prm->gamma[0]*q_dot[0]/(t32*t23*prm->kd*t16*prm->md*t14);
-  b0[1] = 0.5*t41*prm->gamma[1]*q_dot[1]*t42;
+  b0[0] = 0.25*t162/(t77*t53*prm->kd*t38*prm->md*t35);
+  b0[1] = 0.5*t164*prm->gamma[1]*q_dot[1]*t165;
   b0[2] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
   B1[4] = 0.0;
   B1[2] = 0.0;
-  B1[5] = 0.5*t41*prm->gamma[2]*t42;
+  B1[5] = 0.5*t164*prm->gamma[2]*t165;
 }
 
 /* u* and the "matched" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void cart_pole_adaptive_matched(const double* q, const double* q_dot, const double* p, const double* beta_hat, const cart_pole_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void cart_pole_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                const cart_pole_params* prm,
+                                double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
   const double t0 = tan(q[0]);
   const double t1 = t0*t0 + 1.0;
   const double t2 = asinh(t0);
   const double t3 = sqrt(t1);
   const double t4 = cos(q[0]);
-  const double t5 = prm->Jp*prm->g*t0*t1;
-  const double t6 = prm->kd*prm->kp*q[1]*t3;
-  const double t7 = 2.0*t5 + t6;
-  const double t8 = prm->mc + prm->mp;
-  const double t9 = t4*t3 - 1.0;
-  const double t10 = prm->mc*prm->mc;
-  const double t11 = prm->Jp*prm->md*t3;
-  const double t12 = 12.0*t11;
-  const double t13 = 2.0*prm->mp + prm->mc;
-  const double t14 = prm->mp*prm->mp;
-  const double t15 = t13*prm->mc + t14;
-  const double t16 = prm->lp*prm->lp;
-  const double t17 = sin(q[0]);
-  const double t18 = prm->kp*prm->md*q[1];
-  const double t19 = p[1]*p[1];
-  const double t20 = p[0]*p[0];
-  const double t21 = 2.0*prm->mc;
-  const double t22 = t21 + prm->mp;
-  const double t23 = prm->Jp*prm->Jp;
-  const double t24 = prm->mc*t1;
-  const double t25 = prm->mp*t1;
-  const double t26 = t9*prm->kd*t10;
-  const double t27 = 4.0*prm->Jp*prm->md;
-  const double t28 = t4*t4*t4;
-  const double t29 = prm->mp*prm->mp*prm->mp;
-  const double t30 = 4.0*t11;
-  const double t31 = prm->Jp*prm->Jp*prm->Jp;
-  const double t32 = t4*t4;
-  const double t33 = prm->md*prm->md;
-  const double t34 = (3.0*prm->Jp*t8 - t32*t16*t14)*p[0] - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
-  const double t35 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
-  u0[0] = 0.25*((((((((((((((((((((((((((2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4 - 3.0*t2*prm->kd*prm->kp)*t4*prm->lp - 10.0*t5 - 5.0*t6)*prm->mp - 5.0*t7*prm->mc)*t4 + 5.0*prm->kd*prm->kp*t8*q[1])*prm->lp - 15.0*t2*t9*prm->Jp*prm->kd*prm->kp)*t4 - 4.0*beta_hat[1]*prm->Jp*prm->lp*q_dot[1])*prm->lp + 7.0*t7*prm->Jp)*prm->mp + ((14.0*q[1]*t3 - 15.0*t2*t4*t9*prm->lp)*prm->kd*prm->kp + 28.0*t5)*prm->Jp*prm->mc)*prm->mp + 7.0*t7*prm->Jp*t10)*t4 + (t12 - 7.0*t15*prm->kd)*prm->Jp*prm->kp*q[1] - 4.0*p[0]*p[1]*t16*t14*t17)*t4 + 2.0*(2.0*(2.0*beta_hat[1]*t8*q_dot[1] - t18)*prm->Jp + t19*prm->lp*prm->mp*t17)*prm->Jp + 4.0*t20*prm->lp*t8*prm->mp*t17)*prm->lp + 21.0*(t22*t4*t3 - t21 - prm->mp)*t2*t4*t23*prm->kd*prm->kp)*prm->lp - 3.0*((3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3 + 2.0*(3.0*t24 + t25)*prm->Jp*prm->g*t0)*t23)*prm->mp + 3.0*((((t12 + 7.0*t26)*t4 - t27)*t2*prm->lp - 3.0*prm->kd*t10*q[1]*t3)*prm->kp - 6.0*prm->Jp*prm->g*t10*t0*t1)*t23)*prm->md + 2.0*((((2.0*t4*p[1]*prm->lp*prm->mp - 5.0*p[0]*t8)*t4*prm->lp - 4.0*p[1]*prm->Jp)*prm->mp - 4.0*p[1]*prm->Jp*prm->mc)*prm->Jp + t28*p[0]*prm->lp*prm->lp*prm->lp*t29)*prm->kv*t16*prm->mp)*t4 + (14.0*t15*p[0]*prm->kv*prm->lp + 3.0*((3.0*prm->mc*t8 + t14)*prm->kd - t30)*prm->kp*prm->md*q[1])*t23)*t4 - 2.0*((t15*t20*prm->lp*t17 + (2.0*(t22*beta_hat[1]*q_dot[1] - t18)*prm->Jp + 3.0*t19*prm->lp*t8*t17)*prm->Jp)*prm->md - 2.0*t22*p[1]*t23*prm->kv)*prm->Jp)*prm->mp - ((3.0*((t7*t4 - prm->kd*prm->kp*q[1])*t10 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3)*t4 + 4.0*(beta_hat[1]*prm->mc*q_dot[1] - t18)*prm->Jp)*prm->md - 4.0*p[1]*prm->Jp*prm->kv*prm->mc)*t23*prm->mc)*prm->lp - 3.0*(3.0*((t9*t14 + 3.0*(t4*t8*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t30)*t4 - t27)*t2*t31*prm->kp*prm->md)*prm->kd + 24.0*t4*(t32*t16*t14*t1 - prm->Jp*(t24 + t25))*t31*prm->g*prm->lp*t33*t0)*t4 + 6.0*((2.0*t13*p[1]*prm->lp*prm->md*t17 - 3.0*prm->Jp*prm->kv*t8)*prm->mc + (2.0*p[1]*prm->lp*prm->md*t17 - prm->Jp*prm->kv)*t14)*p[0]*t23*prm->kd)*prm->mp - 3.0*((3.0*(t26 + t30)*t4 - t27)*t2*t4*prm->kp*prm->md + 2.0*p[0]*prm->kv*t10)*t31*prm->kd*prm->mc)*t4 - 6.0*((((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t14)*prm->mc + t29)*p[0]*prm->kd - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp)*p[0]*t23*prm->md*t17)*prm->Jp + t9*pow(t4, 9)*pow(prm->lp, 7)*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*prm->md*q[1])*t4 - 12.0*t20*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t8*t33*t17)/(((((2.0*t32*t16*t8 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp - prm->Jp*t10)*prm->Jp - t4*t4*t4*t4*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t28*t23*prm->kd*prm->lp*prm->md*prm->mp);
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4;
+  const double t21 = t20 - 4.0*beta_hat[1]*prm->Jp*prm->lp*q_dot[1];
+  const double t22 = t21*prm->lp;
+  const double t23 = t22 + 7.0*t12*prm->Jp;
+  const double t24 = t23*prm->mp;
+  const double t25 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t26 = t25*prm->Jp*prm->mc;
+  const double t27 = t24 + t26;
+  const double t28 = t27*prm->mp;
+  const double t29 = prm->mc*prm->mc;
+  const double t30 = t28 + 7.0*t12*prm->Jp*t29;
+  const double t31 = t30*t4;
+  const double t32 = prm->Jp*prm->md*t3;
+  const double t33 = 12.0*t32;
+  const double t34 = 2.0*prm->mp + prm->mc;
+  const double t35 = prm->mp*prm->mp;
+  const double t36 = t34*prm->mc + t35;
+  const double t37 = (t33 - 7.0*t36*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t38 = prm->lp*prm->lp;
+  const double t39 = sin(q[0]);
+  const double t40 = t31 + t37 - 4.0*p[0]*p[1]*t38*t35*t39;
+  const double t41 = t40*t4;
+  const double t42 = prm->kp*prm->md*q[1];
+  const double t43 = 2.0*(2.0*beta_hat[1]*t15*q_dot[1] - t42)*prm->Jp;
+  const double t44 = p[1]*p[1];
+  const double t45 = t43 + t44*prm->lp*prm->mp*t39;
+  const double t46 = t45*prm->Jp;
+  const double t47 = 2.0*t46;
+  const double t48 = p[0]*p[0];
+  const double t49 = t41 + t47 + 4.0*t48*prm->lp*t15*prm->mp*t39;
+  const double t50 = t49*prm->lp;
+  const double t51 = 2.0*prm->mc;
+  const double t52 = t51 + prm->mp;
+  const double t53 = prm->Jp*prm->Jp;
+  const double t54 = t50 + 21.0*(t52*t4*t3 - t51 - prm->mp)*t2*t4*t53*prm->kd*prm->kp;
+  const double t55 = t54*prm->lp;
+  const double t56 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t57 = prm->mc*t1;
+  const double t58 = prm->mp*t1;
+  const double t59 = t56 + 2.0*(3.0*t57 + t58)*prm->Jp*prm->g*t0;
+  const double t60 = t59*t53;
+  const double t61 = 3.0*t60;
+  const double t62 = t55 - t61;
+  const double t63 = t62*prm->mp;
+  const double t64 = t18*prm->kd*t29;
+  const double t65 = 4.0*prm->Jp*prm->md;
+  const double t66 = (((t33 + 7.0*t64)*t4 - t65)*t2*prm->lp - 3.0*prm->kd*t29*q[1]*t3)*prm->kp;
+  const double t67 = t66 - 6.0*prm->Jp*prm->g*t29*t0*t1;
+  const double t68 = t67*t53;
+  const double t69 = 3.0*t68;
+  const double t70 = t63 + t69;
+  const double t71 = t70*prm->md;
+  const double t72 = (2.0*t4*p[1]*prm->lp*prm->mp - 5.0*p[0]*t15)*t4*prm->lp;
+  const double t73 = t72 - 4.0*p[1]*prm->Jp;
+  const double t74 = t73*prm->mp;
+  const double t75 = t74 - 4.0*p[1]*prm->Jp*prm->mc;
+  const double t76 = t75*prm->Jp;
+  const double t77 = t4*t4*t4;
+  const double t78 = prm->mp*prm->mp*prm->mp;
+  const double t79 = t76 + t77*p[0]*prm->lp*prm->lp*prm->lp*t78;
+  const double t80 = t79*prm->kv*t38*prm->mp;
+  const double t81 = 2.0*t80;
+  const double t82 = t71 + t81;
+  const double t83 = t82*t4;
+  const double t84 = 4.0*t32;
+  const double t85 = 3.0*((3.0*prm->mc*t15 + t35)*prm->kd - t84)*prm->kp*prm->md*q[1];
+  const double t86 = 14.0*t36*p[0]*prm->kv*prm->lp + t85;
+  const double t87 = t86*t53;
+  const double t88 = t83 + t87;
+  const double t89 = t88*t4;
+  const double t90 = 2.0*(t52*beta_hat[1]*q_dot[1] - t42)*prm->Jp + 3.0*t44*prm->lp*t15*t39;
+  const double t91 = t90*prm->Jp;
+  const double t92 = t36*t48*prm->lp*t39 + t91;
+  const double t93 = t92*prm->md;
+  const double t94 = t93 - 2.0*t52*p[1]*t53*prm->kv;
+  const double t95 = t94*prm->Jp;
+  const double t96 = 2.0*t95;
+  const double t97 = t89 - t96;
+  const double t98 = t97*prm->mp;
+  const double t99 = (t12*t4 - prm->kd*prm->kp*q[1])*t29 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t100 = t99*t4;
+  const double t101 = 3.0*t100;
+  const double t102 = t101 + 4.0*(beta_hat[1]*prm->mc*q_dot[1] - t42)*prm->Jp;
+  const double t103 = t102*prm->md;
+  const double t104 = t103 - 4.0*p[1]*prm->Jp*prm->kv*prm->mc;
+  const double t105 = t104*t53*prm->mc;
+  const double t106 = t98 - t105;
+  const double t107 = t106*prm->lp;
+  const double t108 = (t18*t35 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t84;
+  const double t109 = t108*t4;
+  const double t110 = 3.0*t109;
+  const double t111 = t110 - t65;
+  const double t112 = prm->Jp*prm->Jp*prm->Jp;
+  const double t113 = t111*t2*t112*prm->kp*prm->md;
+  const double t114 = 3.0*t113;
+  const double t115 = t107 - t114;
+  const double t116 = t115*prm->kd;
+  const double t117 = t4*t4;
+  const double t118 = prm->md*prm->md;
+  const double t119 = t4*(t117*t38*t35*t1 - prm->Jp*(t57 + t58))*t112*prm->g*prm->lp*t118*t0;
+  const double t120 = 24.0*t119;
+  const double t121 = t116 + t120;
+  const double t122 = t121*t4;
+  const double t123 = (2.0*t34*p[1]*prm->lp*prm->md*t39 - 3.0*prm->Jp*prm->kv*t15)*prm->mc;
+  const double t124 = t123 + (2.0*p[1]*prm->lp*prm->md*t39 - prm->Jp*prm->kv)*t35;
+  const double t125 = t124*p[0]*t53*prm->kd;
+  const double t126 = 6.0*t125;
+  const double t127 = t122 + t126;
+  const double t128 = t127*prm->mp;
+  const double t129 = (3.0*(t64 + t84)*t4 - t65)*t2*t4*prm->kp*prm->md + 2.0*p[0]*prm->kv*t29;
+  const double t130 = t129*t112*prm->kd*prm->mc;
+  const double t131 = 3.0*t130;
+  const double t132 = t128 - t131;
+  const double t133 = t132*t4;
+  const double t134 = (((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t35)*prm->mc + t78)*p[0]*prm->kd;
+  const double t135 = t134 - 2.0*p[1]*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t136 = t135*p[0]*t53*prm->md*t39;
+  const double t137 = 6.0*t136;
+  const double t138 = t133 - t137;
+  const double t139 = t138*prm->Jp;
+  const double t140 = pow(prm->lp, 7);
+  const double t141 = t18*pow(t4, 9)*t140*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*prm->md*q[1];
+  const double t142 = t139 + t141;
+  const double t143 = t142*t4;
+  const double t144 = t143 - 12.0*t48*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*t118*t39;
+  const double t145 = ((2.0*t117*t38*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t146 = t145 - prm->Jp*t29;
+  const double t147 = t146*prm->Jp;
+  const double t148 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t149 = t4*t4*t4*t4*t148*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t150 = t147 - t149;
+  const double t151 = t150*t77*t53*prm->kd*prm->lp*prm->md*prm->mp;
+  const double t152 = 1.0/t151;
+  const double t153 = (3.0*prm->Jp*t15 - t117*t38*t35)*p[0];
+  const double t154 = t153 - 2.0*t4*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t155 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  u0[0] = 0.25*t144*t152;
   U1[0] = 0.0;
   U1[1] = beta_hat[2];
   b0[0] = 0.0;
-  b0[1] = 0.5*t34*prm->gamma[1]*q_dot[1]*t35;
+  b0[1] = 0.5*t154*prm->gamma[1]*q_dot[1]*t155;
   b0[2] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
   B1[4] = 0.0;
   B1[2] = 0.0;
-  B1[5] = 0.5*t34*prm->gamma[2]*t35;
+  B1[5] = 0.5*t154*prm->gamma[2]*t155;
+}
+
+/* One control step of standard IDA-PBC from the measured state.
+ * Implements u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention). */
+void cart_pole_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                             const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                             const cart_pole_params* prm,
+                             double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
+  const double t0 = tan(q[0]);
+  const double t1 = t0*t0 + 1.0;
+  const double t2 = asinh(t0);
+  const double t3 = sqrt(t1);
+  const double t4 = cos(q[0]);
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4*prm->lp;
+  const double t21 = t20 + 7.0*t12*prm->Jp;
+  const double t22 = t21*prm->mp;
+  const double t23 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t24 = t23*prm->Jp*prm->mc;
+  const double t25 = t22 + t24;
+  const double t26 = t25*prm->mp;
+  const double t27 = prm->mc*prm->mc;
+  const double t28 = t26 + 7.0*t12*prm->Jp*t27;
+  const double t29 = t28*t4;
+  const double t30 = prm->Jp*prm->md*t3;
+  const double t31 = 12.0*t30;
+  const double t32 = prm->mp*prm->mp;
+  const double t33 = (2.0*prm->mp + prm->mc)*prm->mc + t32;
+  const double t34 = (t31 - 7.0*t33*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t35 = t15*q_dot[1] + t4*prm->lp*prm->mp*q_dot[0];
+  const double t36 = t4*prm->lp*prm->mp*q_dot[1] + prm->Jp*q_dot[0];
+  const double t37 = prm->lp*prm->lp;
+  const double t38 = sin(q[0]);
+  const double t39 = t29 + t34 - 4.0*t35*t36*t37*t32*t38;
+  const double t40 = t39*prm->lp;
+  const double t41 = 2.0*prm->mc;
+  const double t42 = prm->Jp*prm->Jp;
+  const double t43 = t40 + 21.0*((t41 + prm->mp)*t4*t3 - t41 - prm->mp)*t2*t42*prm->kd*prm->kp;
+  const double t44 = t43*t4;
+  const double t45 = t35*t35;
+  const double t46 = t36*t36;
+  const double t47 = 2.0*t42*prm->kp*prm->md*q[1];
+  const double t48 = t44 + 2.0*((t45*prm->Jp + 2.0*t46*t15)*prm->lp*prm->mp*t38 - t47)*prm->lp;
+  const double t49 = t48*prm->lp;
+  const double t50 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t51 = prm->mc*t1;
+  const double t52 = prm->mp*t1;
+  const double t53 = t50 + 2.0*(3.0*t51 + t52)*prm->Jp*prm->g*t0;
+  const double t54 = t53*t42;
+  const double t55 = 3.0*t54;
+  const double t56 = t49 - t55;
+  const double t57 = t56*prm->mp;
+  const double t58 = t18*prm->kd*t27;
+  const double t59 = 4.0*prm->Jp*prm->md;
+  const double t60 = (((t31 + 7.0*t58)*t4 - t59)*t2*prm->lp - 3.0*prm->kd*t27*q[1]*t3)*prm->kp;
+  const double t61 = t60 - 6.0*prm->Jp*prm->g*t27*t0*t1;
+  const double t62 = t61*t42;
+  const double t63 = 3.0*t62;
+  const double t64 = t57 + t63;
+  const double t65 = t64*t4;
+  const double t66 = 4.0*t30;
+  const double t67 = t65 + 3.0*((3.0*prm->mc*t15 + t32)*prm->kd - t66)*t42*prm->kp*q[1];
+  const double t68 = t67*prm->mp;
+  const double t69 = (t12*t4 - prm->kd*prm->kp*q[1])*t27 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t70 = t69*t42*prm->mc;
+  const double t71 = 3.0*t70;
+  const double t72 = t68 - t71;
+  const double t73 = t72*prm->lp;
+  const double t74 = (t18*t32 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t66;
+  const double t75 = prm->Jp*prm->Jp*prm->Jp;
+  const double t76 = t74*t2*t75*prm->kp;
+  const double t77 = 9.0*t76;
+  const double t78 = t73 - t77;
+  const double t79 = t78*t4;
+  const double t80 = ((t33*t46 + 3.0*t45*prm->Jp*t15)*prm->lp*t38 - t47)*prm->mp;
+  const double t81 = t80 - 2.0*t42*prm->kp*prm->mc*prm->md*q[1];
+  const double t82 = t81*prm->lp;
+  const double t83 = t82 - 6.0*t2*t75*prm->kp*prm->md;
+  const double t84 = t83*prm->Jp;
+  const double t85 = 2.0*t84;
+  const double t86 = t79 - t85;
+  const double t87 = t86*prm->kd;
+  const double t88 = t4*t4;
+  const double t89 = t4*(t88*t37*t32*t1 - prm->Jp*(t51 + t52))*t75*prm->g*prm->lp*prm->md*t0;
+  const double t90 = 24.0*t89;
+  const double t91 = t87 + t90;
+  const double t92 = t91*prm->mp;
+  const double t93 = t92 - 3.0*(3.0*(t58 + t66)*t4 - t59)*t2*t75*prm->kd*prm->kp*prm->mc;
+  const double t94 = t93*t4;
+  const double t95 = t94 + 12.0*t33*t35*t36*t42*prm->kd*prm->lp*prm->mp*t38;
+  const double t96 = t95*t4;
+  const double t97 = ((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t32)*prm->mc;
+  const double t98 = t97 + prm->mp*prm->mp*prm->mp;
+  const double t99 = t98*t36*prm->kd;
+  const double t100 = t99 - 2.0*t35*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t101 = t100*t36*t42*t38;
+  const double t102 = 6.0*t101;
+  const double t103 = t96 - t102;
+  const double t104 = t103*prm->Jp;
+  const double t105 = pow(prm->lp, 7);
+  const double t106 = t18*pow(t4, 9)*t105*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1];
+  const double t107 = t104 + t106;
+  const double t108 = t107*t4;
+  const double t109 = t108 - 12.0*t46*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*prm->md*t38;
+  const double t110 = ((2.0*t88*t37*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t111 = t110 - prm->Jp*t27;
+  const double t112 = t111*prm->Jp;
+  const double t113 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t114 = t4*t4*t4*t4*t113*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t115 = t112 - t114;
+  const double t116 = t115*t4*t4*t4*t42*prm->kd*prm->lp*prm->mp;
+  const double t117 = 1.0/t116;
+  const double t118 = 0.25*t109*t117;
+  const double t119 = (3.0*prm->Jp*t15 - t88*t37*t32)*t36 - 2.0*t35*t4*prm->Jp*prm->lp*prm->mp;
+  const double t120 = t119*prm->kv;
+  const double t121 = 0.5*t120/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  u[0] = t118 + t121;
+}
+
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void cart_pole_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const cart_pole_params* prm,
+                          double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                          double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
+  const double t0 = tan(q[0]);
+  const double t1 = t0*t0 + 1.0;
+  const double t2 = asinh(t0);
+  const double t3 = sqrt(t1);
+  const double t4 = cos(q[0]);
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4*prm->lp;
+  const double t21 = t20 + 7.0*t12*prm->Jp;
+  const double t22 = t21*prm->mp;
+  const double t23 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t24 = t23*prm->Jp*prm->mc;
+  const double t25 = t22 + t24;
+  const double t26 = t25*prm->mp;
+  const double t27 = prm->mc*prm->mc;
+  const double t28 = t26 + 7.0*t12*prm->Jp*t27;
+  const double t29 = t28*t4;
+  const double t30 = prm->Jp*prm->md*t3;
+  const double t31 = 12.0*t30;
+  const double t32 = prm->mp*prm->mp;
+  const double t33 = (2.0*prm->mp + prm->mc)*prm->mc + t32;
+  const double t34 = (t31 - 7.0*t33*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t35 = t15*q_dot[1] + t4*prm->lp*prm->mp*q_dot[0];
+  const double t36 = t4*prm->lp*prm->mp*q_dot[1] + prm->Jp*q_dot[0];
+  const double t37 = prm->lp*prm->lp;
+  const double t38 = sin(q[0]);
+  const double t39 = t29 + t34 - 4.0*t35*t36*t37*t32*t38;
+  const double t40 = t39*prm->lp;
+  const double t41 = 2.0*prm->mc;
+  const double t42 = t41 + prm->mp;
+  const double t43 = prm->Jp*prm->Jp;
+  const double t44 = t40 + 21.0*(t42*t4*t3 - t41 - prm->mp)*t2*t43*prm->kd*prm->kp;
+  const double t45 = t44*t4;
+  const double t46 = t35*t35;
+  const double t47 = t36*t36;
+  const double t48 = 2.0*t43*prm->kp*prm->md*q[1];
+  const double t49 = t45 + 2.0*((t46*prm->Jp + 2.0*t47*t15)*prm->lp*prm->mp*t38 - t48)*prm->lp;
+  const double t50 = t49*prm->lp;
+  const double t51 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t52 = prm->mc*t1;
+  const double t53 = prm->mp*t1;
+  const double t54 = t51 + 2.0*(3.0*t52 + t53)*prm->Jp*prm->g*t0;
+  const double t55 = t54*t43;
+  const double t56 = 3.0*t55;
+  const double t57 = t50 - t56;
+  const double t58 = t57*prm->mp;
+  const double t59 = t18*prm->kd*t27;
+  const double t60 = 4.0*prm->Jp*prm->md;
+  const double t61 = (((t31 + 7.0*t59)*t4 - t60)*t2*prm->lp - 3.0*prm->kd*t27*q[1]*t3)*prm->kp;
+  const double t62 = t61 - 6.0*prm->Jp*prm->g*t27*t0*t1;
+  const double t63 = t62*t43;
+  const double t64 = 3.0*t63;
+  const double t65 = t58 + t64;
+  const double t66 = t65*t4;
+  const double t67 = 4.0*t30;
+  const double t68 = t66 + 3.0*((3.0*prm->mc*t15 + t32)*prm->kd - t67)*t43*prm->kp*q[1];
+  const double t69 = t68*prm->mp;
+  const double t70 = (t12*t4 - prm->kd*prm->kp*q[1])*t27 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t71 = t70*t43*prm->mc;
+  const double t72 = 3.0*t71;
+  const double t73 = t69 - t72;
+  const double t74 = t73*prm->lp;
+  const double t75 = (t18*t32 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t67;
+  const double t76 = prm->Jp*prm->Jp*prm->Jp;
+  const double t77 = t75*t2*t76*prm->kp;
+  const double t78 = 9.0*t77;
+  const double t79 = t74 - t78;
+  const double t80 = t79*t4;
+  const double t81 = ((t33*t47 + 3.0*t46*prm->Jp*t15)*prm->lp*t38 - t48)*prm->mp;
+  const double t82 = t81 - 2.0*t43*prm->kp*prm->mc*prm->md*q[1];
+  const double t83 = t82*prm->lp;
+  const double t84 = t83 - 6.0*t2*t76*prm->kp*prm->md;
+  const double t85 = t84*prm->Jp;
+  const double t86 = 2.0*t85;
+  const double t87 = t80 - t86;
+  const double t88 = t87*prm->kd;
+  const double t89 = t4*t4;
+  const double t90 = t4*(t89*t37*t32*t1 - prm->Jp*(t52 + t53))*t76*prm->g*prm->lp*prm->md*t0;
+  const double t91 = 24.0*t90;
+  const double t92 = t88 + t91;
+  const double t93 = t92*prm->mp;
+  const double t94 = t93 - 3.0*(3.0*(t59 + t67)*t4 - t60)*t2*t76*prm->kd*prm->kp*prm->mc;
+  const double t95 = t94*t4;
+  const double t96 = t95 + 12.0*t33*t35*t36*t43*prm->kd*prm->lp*prm->mp*t38;
+  const double t97 = t96*t4;
+  const double t98 = ((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t32)*prm->mc;
+  const double t99 = t98 + prm->mp*prm->mp*prm->mp;
+  const double t100 = t99*t36*prm->kd;
+  const double t101 = t100 - 2.0*t35*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t102 = t101*t36*t43*t38;
+  const double t103 = 6.0*t102;
+  const double t104 = t97 - t103;
+  const double t105 = t104*prm->Jp;
+  const double t106 = pow(prm->lp, 7);
+  const double t107 = t18*pow(t4, 9)*t106*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1];
+  const double t108 = t105 + t107;
+  const double t109 = t108*t4;
+  const double t110 = t109 - 12.0*t47*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*prm->md*t38;
+  const double t111 = ((2.0*t89*t37*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t112 = t111 - prm->Jp*t27;
+  const double t113 = t112*prm->Jp;
+  const double t114 = t4*t4*t4*t4;
+  const double t115 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t116 = prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t117 = t113 - t114*t115*t116;
+  const double t118 = t4*t4*t4;
+  const double t119 = t117*t118*t43*prm->kd*prm->lp*prm->mp;
+  const double t120 = 1.0/t119;
+  const double t121 = 0.25*t110*t120;
+  const double t122 = (3.0*prm->Jp*t15 - t89*t37*t32)*t36 - 2.0*t35*t4*prm->Jp*prm->lp*prm->mp;
+  const double t123 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  const double t124 = 0.5*t122*prm->kv*t123;
+  const double t125 = (t35*t4*prm->lp*prm->mp - 3.0*t36*t15)*t4*prm->lp - 3.0*t35*prm->Jp;
+  const double t126 = t125*prm->mp;
+  const double t127 = t126 - 3.0*t35*prm->Jp*prm->mc;
+  const double t128 = t127*t4*prm->lp;
+  const double t129 = 2.0*t128;
+  const double t130 = t129 + 9.0*t42*t36*prm->Jp;
+  const double t131 = t130*prm->mp;
+  const double t132 = t131 + 9.0*t36*prm->Jp*t27;
+  const double t133 = t132*prm->Jp;
+  const double t134 = t133 + t114*t36*t115*t116;
+  const double t135 = t134*t4*prm->kd;
+  const double t136 = t135 + 12.0*t36*t76*prm->md;
+  const double t137 = t136*prm->gamma[0]*q_dot[0];
+  u[0] = t121 + t124 + beta_hat[1]*q_dot[1] + beta_hat[2]*q_ddot[1];
+  beta_hat_dot[0] = -0.25*t137/(t118*t43*prm->kd*t37*prm->md*t32);
+  beta_hat_dot[1] = 0.5*t122*prm->gamma[1]*q_dot[1]*t123;
+  beta_hat_dot[2] = 0.5*t122*prm->gamma[2]*q_ddot[1]*t123;
+  U1[0] = 0.0;
+  U1[1] = beta_hat[2];
+  B1[0] = 0.0;
+  B1[3] = 0.0;
+  B1[1] = 0.0;
+  B1[4] = 0.0;
+  B1[2] = 0.0;
+  B1[5] = 0.5*t122*prm->gamma[2]*t123;
+}
+
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void cart_pole_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            const cart_pole_params* prm,
+                            double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                            double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
+  const double t0 = tan(q[0]);
+  const double t1 = t0*t0 + 1.0;
+  const double t2 = asinh(t0);
+  const double t3 = sqrt(t1);
+  const double t4 = cos(q[0]);
+  const double t5 = (2.0*prm->g*prm->lp*prm->mp*t0*t1 + 3.0*t2*prm->kd*prm->kp*t3)*t4;
+  const double t6 = t5 - 3.0*t2*prm->kd*prm->kp;
+  const double t7 = t6*t4*prm->lp;
+  const double t8 = prm->Jp*prm->g*t0*t1;
+  const double t9 = prm->kd*prm->kp*q[1]*t3;
+  const double t10 = t7 - 10.0*t8 - 5.0*t9;
+  const double t11 = t10*prm->mp;
+  const double t12 = 2.0*t8 + t9;
+  const double t13 = t11 - 5.0*t12*prm->mc;
+  const double t14 = t13*t4;
+  const double t15 = prm->mc + prm->mp;
+  const double t16 = t14 + 5.0*prm->kd*prm->kp*t15*q[1];
+  const double t17 = t16*prm->lp;
+  const double t18 = t4*t3 - 1.0;
+  const double t19 = t17 - 15.0*t2*t18*prm->Jp*prm->kd*prm->kp;
+  const double t20 = t19*t4*prm->lp;
+  const double t21 = t20 + 7.0*t12*prm->Jp;
+  const double t22 = t21*prm->mp;
+  const double t23 = (14.0*q[1]*t3 - 15.0*t2*t4*t18*prm->lp)*prm->kd*prm->kp + 28.0*t8;
+  const double t24 = t23*prm->Jp*prm->mc;
+  const double t25 = t22 + t24;
+  const double t26 = t25*prm->mp;
+  const double t27 = prm->mc*prm->mc;
+  const double t28 = t26 + 7.0*t12*prm->Jp*t27;
+  const double t29 = t28*t4;
+  const double t30 = prm->Jp*prm->md*t3;
+  const double t31 = 12.0*t30;
+  const double t32 = prm->mp*prm->mp;
+  const double t33 = (2.0*prm->mp + prm->mc)*prm->mc + t32;
+  const double t34 = (t31 - 7.0*t33*prm->kd)*prm->Jp*prm->kp*q[1];
+  const double t35 = t15*q_dot[1] + t4*prm->lp*prm->mp*q_dot[0];
+  const double t36 = t4*prm->lp*prm->mp*q_dot[1] + prm->Jp*q_dot[0];
+  const double t37 = prm->lp*prm->lp;
+  const double t38 = sin(q[0]);
+  const double t39 = t29 + t34 - 4.0*t35*t36*t37*t32*t38;
+  const double t40 = t39*prm->lp;
+  const double t41 = 2.0*prm->mc;
+  const double t42 = prm->Jp*prm->Jp;
+  const double t43 = t40 + 21.0*((t41 + prm->mp)*t4*t3 - t41 - prm->mp)*t2*t42*prm->kd*prm->kp;
+  const double t44 = t43*t4;
+  const double t45 = t35*t35;
+  const double t46 = t36*t36;
+  const double t47 = 2.0*t42*prm->kp*prm->md*q[1];
+  const double t48 = t44 + 2.0*((t45*prm->Jp + 2.0*t46*t15)*prm->lp*prm->mp*t38 - t47)*prm->lp;
+  const double t49 = t48*prm->lp;
+  const double t50 = (3.0*prm->mc + prm->mp)*prm->kd*prm->kp*q[1]*t3;
+  const double t51 = prm->mc*t1;
+  const double t52 = prm->mp*t1;
+  const double t53 = t50 + 2.0*(3.0*t51 + t52)*prm->Jp*prm->g*t0;
+  const double t54 = t53*t42;
+  const double t55 = 3.0*t54;
+  const double t56 = t49 - t55;
+  const double t57 = t56*prm->mp;
+  const double t58 = t18*prm->kd*t27;
+  const double t59 = 4.0*prm->Jp*prm->md;
+  const double t60 = (((t31 + 7.0*t58)*t4 - t59)*t2*prm->lp - 3.0*prm->kd*t27*q[1]*t3)*prm->kp;
+  const double t61 = t60 - 6.0*prm->Jp*prm->g*t27*t0*t1;
+  const double t62 = t61*t42;
+  const double t63 = 3.0*t62;
+  const double t64 = t57 + t63;
+  const double t65 = t64*t4;
+  const double t66 = 4.0*t30;
+  const double t67 = t65 + 3.0*((3.0*prm->mc*t15 + t32)*prm->kd - t66)*t42*prm->kp*q[1];
+  const double t68 = t67*prm->mp;
+  const double t69 = (t12*t4 - prm->kd*prm->kp*q[1])*t27 + 4.0*prm->Jp*prm->kp*prm->md*q[1]*t3;
+  const double t70 = t69*t42*prm->mc;
+  const double t71 = 3.0*t70;
+  const double t72 = t68 - t71;
+  const double t73 = t72*prm->lp;
+  const double t74 = (t18*t32 + 3.0*(t4*t15*t3 - prm->mc - prm->mp)*prm->mc)*prm->kd + t66;
+  const double t75 = prm->Jp*prm->Jp*prm->Jp;
+  const double t76 = t74*t2*t75*prm->kp;
+  const double t77 = 9.0*t76;
+  const double t78 = t73 - t77;
+  const double t79 = t78*t4;
+  const double t80 = ((t33*t46 + 3.0*t45*prm->Jp*t15)*prm->lp*t38 - t47)*prm->mp;
+  const double t81 = t80 - 2.0*t42*prm->kp*prm->mc*prm->md*q[1];
+  const double t82 = t81*prm->lp;
+  const double t83 = t82 - 6.0*t2*t75*prm->kp*prm->md;
+  const double t84 = t83*prm->Jp;
+  const double t85 = 2.0*t84;
+  const double t86 = t79 - t85;
+  const double t87 = t86*prm->kd;
+  const double t88 = t4*t4;
+  const double t89 = t4*(t88*t37*t32*t1 - prm->Jp*(t51 + t52))*t75*prm->g*prm->lp*prm->md*t0;
+  const double t90 = 24.0*t89;
+  const double t91 = t87 + t90;
+  const double t92 = t91*prm->mp;
+  const double t93 = t92 - 3.0*(3.0*(t58 + t66)*t4 - t59)*t2*t75*prm->kd*prm->kp*prm->mc;
+  const double t94 = t93*t4;
+  const double t95 = t94 + 12.0*t33*t35*t36*t42*prm->kd*prm->lp*prm->mp*t38;
+  const double t96 = t95*t4;
+  const double t97 = ((3.0*prm->mp + prm->mc)*prm->mc + 3.0*t32)*prm->mc;
+  const double t98 = t97 + prm->mp*prm->mp*prm->mp;
+  const double t99 = t98*t36*prm->kd;
+  const double t100 = t99 - 2.0*t35*prm->Jp*prm->lp*prm->md*prm->mp;
+  const double t101 = t100*t36*t42*t38;
+  const double t102 = 6.0*t101;
+  const double t103 = t96 - t102;
+  const double t104 = t103*prm->Jp;
+  const double t105 = pow(prm->lp, 7);
+  const double t106 = t18*pow(t4, 9)*t105*pow(prm->mp, 7)*prm->kd*prm->kd*prm->kp*q[1];
+  const double t107 = t104 + t106;
+  const double t108 = t107*t4;
+  const double t109 = t108 - 12.0*t46*prm->Jp*prm->Jp*prm->Jp*prm->Jp*t15*prm->md*t38;
+  const double t110 = ((2.0*t88*t37*t15 - prm->Jp)*prm->mp - 2.0*prm->Jp*prm->mc)*prm->mp;
+  const double t111 = t110 - prm->Jp*t27;
+  const double t112 = t111*prm->Jp;
+  const double t113 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t114 = t4*t4*t4*t4*t113*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t115 = t112 - t114;
+  const double t116 = t115*t4*t4*t4*t42*prm->kd*prm->lp*prm->mp;
+  const double t117 = 1.0/t116;
+  const double t118 = 0.25*t109*t117;
+  const double t119 = (3.0*prm->Jp*t15 - t88*t37*t32)*t36 - 2.0*t35*t4*prm->Jp*prm->lp*prm->mp;
+  const double t120 = 1.0/(t4*prm->Jp*prm->lp*prm->md*prm->mp);
+  const double t121 = 0.5*t119*prm->kv*t120;
+  u[0] = t118 + t121 + beta_hat[1]*q_dot[1] + beta_hat[2]*q_ddot[1];
+  beta_hat_dot[0] = 0.0;
+  beta_hat_dot[1] = 0.5*t119*prm->gamma[1]*q_dot[1]*t120;
+  beta_hat_dot[2] = 0.5*t119*prm->gamma[2]*q_ddot[1]*t120;
+  U1[0] = 0.0;
+  U1[1] = beta_hat[2];
+  B1[0] = 0.0;
+  B1[3] = 0.0;
+  B1[1] = 0.0;
+  B1[4] = 0.0;
+  B1[2] = 0.0;
+  B1[5] = 0.5*t119*prm->gamma[2]*t120;
 }
 
 /* Desired energy and its derivatives.
  * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1). */
-void cart_pole_energy(const double* q, const double* p, const cart_pole_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p) {
+void cart_pole_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      const cart_pole_params* prm,
+                      double H_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                      double y_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                      double grad_q_Hd[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      double Md_inv_p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   const double t0 = tan(q[0]);
   const double t1 = prm->lp*prm->mp;
   const double t2 = 1.0/t1;
   const double t3 = 3.0*asinh(t0)*prm->Jp*t2 + q[1];
   const double t4 = prm->Jp*prm->Jp;
   const double t5 = t0*t0;
-  const double t6 = cos(q[0]);
-  const double t7 = t6*t6;
-  const double t8 = prm->lp*prm->lp;
-  const double t9 = prm->mc + prm->mp;
-  const double t10 = 2.0*t7*t8*t9;
-  const double t11 = prm->Jp*prm->mc;
-  const double t12 = prm->Jp*prm->mc*prm->mc;
-  const double t13 = t6*t6*t6*t6;
-  const double t14 = t13*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp;
-  const double t15 = ((3.0*(((t10 - 3.0*prm->Jp)*prm->mp - 6.0*t11)*prm->mp - 3.0*t12)*prm->Jp - t14)*t6*prm->kd - 12.0*prm->Jp*prm->Jp*prm->Jp*prm->md)*p[0];
-  const double t16 = t6*t6*t6;
-  const double t17 = prm->mp*prm->mp;
-  const double t18 = 3.0*prm->Jp*t9 - t7*t8*t17;
-  const double t19 = 1.0/(t6*prm->Jp*prm->lp*prm->mp);
-  const double t20 = t15/(t16*t4*prm->kd*t8*t17) + 2.0*t18*p[1]*t19;
-  const double t21 = 1.0/prm->md;
-  const double t22 = t18*p[0];
-  const double t23 = t22*t19 - 2.0*p[1];
-  const double t24 = t5 + 1.0;
-  const double t25 = t18/(t7*prm->lp*prm->mp) + 2.0*t1;
-  const double t26 = sin(q[0]);
-  *H_d = 0.5*t3*t3*prm->kp + 3.0*t4*prm->g*t5/(prm->kd*prm->lp*prm->mp) - 0.125*t20*p[0]*t21 - 0.25*t23*p[1]*t21;
-  y_d[0] = -0.5*(t22 - 2.0*t6*p[1]*prm->Jp*prm->lp*prm->mp)/(t6*prm->Jp*prm->lp*prm->md*prm->mp);
-  grad_q_Hd[0] = 3.0*(t3*prm->kp*sqrt(t24) + 2.0*prm->Jp*prm->g*t0*t24/prm->kd)*prm->Jp*t2 - 0.125*((2.0*t25*p[1]/prm->Jp + 3.0*t15/(t13*t4*prm->kd*t8*t17))*t26 + (5.0*t14 - 9.0*(((t10 - prm->Jp)*prm->mp - 2.0*t11)*prm->mp - t12)*prm->Jp)*p[0]*t26/(t16*t4*t8*t17))*p[0]*t21 - 0.25*t25*p[0]*p[1]*t26/(prm->Jp*prm->md);
+  const double t6 = 3.0*t4*prm->g*t5/(prm->kd*prm->lp*prm->mp);
+  const double t7 = cos(q[0]);
+  const double t8 = t7*t7;
+  const double t9 = prm->lp*prm->lp;
+  const double t10 = prm->mc + prm->mp;
+  const double t11 = 2.0*t8*t9*t10;
+  const double t12 = prm->Jp*prm->mc;
+  const double t13 = prm->Jp*prm->mc*prm->mc;
+  const double t14 = 3.0*(((t11 - 3.0*prm->Jp)*prm->mp - 6.0*t12)*prm->mp - 3.0*t13)*prm->Jp;
+  const double t15 = t7*t7*t7*t7;
+  const double t16 = t15*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t17 = t14 - t16;
+  const double t18 = t17*t7*prm->kd;
+  const double t19 = t18 - 12.0*prm->Jp*prm->Jp*prm->Jp*prm->md;
+  const double t20 = t19*p[0];
+  const double t21 = t7*t7*t7;
+  const double t22 = prm->mp*prm->mp;
+  const double t23 = 3.0*prm->Jp*t10 - t8*t9*t22;
+  const double t24 = 1.0/(t7*prm->Jp*prm->lp*prm->mp);
+  const double t25 = t20/(t21*t4*prm->kd*t9*t22) + 2.0*t23*p[1]*t24;
+  const double t26 = 1.0/prm->md;
+  const double t27 = t23*p[0];
+  const double t28 = t27*t24 - 2.0*p[1];
+  const double t29 = t27 - 2.0*t7*p[1]*prm->Jp*prm->lp*prm->mp;
+  const double t30 = t5 + 1.0;
+  const double t31 = 3.0*(t3*prm->kp*sqrt(t30) + 2.0*prm->Jp*prm->g*t0*t30/prm->kd)*prm->Jp*t2;
+  const double t32 = t23/(t8*prm->lp*prm->mp) + 2.0*t1;
+  const double t33 = sin(q[0]);
+  const double t34 = 5.0*t16 - 9.0*(((t11 - prm->Jp)*prm->mp - 2.0*t12)*prm->mp - t13)*prm->Jp;
+  const double t35 = t34*p[0]*t33;
+  const double t36 = t35/(t21*t4*t9*t22);
+  const double t37 = (2.0*t32*p[1]/prm->Jp + 3.0*t20/(t15*t4*prm->kd*t9*t22))*t33 + t36;
+  const double t38 = t37*p[0];
+  const double t39 = 0.125*t38*t26;
+  *H_d = 0.5*t3*t3*prm->kp + t6 - 0.125*t25*p[0]*t26 - 0.25*t28*p[1]*t26;
+  y_d[0] = -0.5*t29/(t7*prm->Jp*prm->lp*prm->md*prm->mp);
+  grad_q_Hd[0] = t31 - t39 - 0.25*t32*p[0]*p[1]*t33/(prm->Jp*prm->md);
   grad_q_Hd[1] = t3*prm->kp;
-  Md_inv_p[0] = -0.25*t20*t21;
-  Md_inv_p[1] = -0.5*t23*t21;
+  Md_inv_p[0] = -0.25*t25*t26;
+  Md_inv_p[1] = -0.5*t28*t26;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1). */
-double cart_pole_dHd_star_dt_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const cart_pole_params* prm) {
+double cart_pole_dHd_star_dt_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                   const cart_pole_params* prm) {
   (void)q_ddot;
   const double t0 = cos(q[0]);
   const double t1 = t0*p[1]*prm->lp*prm->mp;
   const double t2 = 3.0*p[0]*(prm->mc + prm->mp);
   const double t3 = p[1]*prm->Jp;
   const double t4 = p[1]*prm->Jp*prm->mc;
-  const double t5 = 9.0*(2.0*prm->mc + prm->mp)*p[0]*prm->Jp;
-  const double t6 = 9.0*p[0]*prm->Jp*prm->mc*prm->mc;
-  const double t7 = t0*t0*t0*t0*p[0]*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp;
-  const double t8 = t0*t0;
-  const double t9 = prm->Jp*prm->Jp;
-  const double t10 = prm->lp*prm->lp;
-  const double t11 = prm->mp*prm->mp;
-  return -0.25*(((((2.0*(((2.0*t1 - t2)*t0*prm->lp - 6.0*t3)*prm->mp - 6.0*t4)*t0*prm->lp + t5)*prm->mp + t6)*prm->Jp + t7)*p[0] + 4.0*t8*p[1]*p[1]*t9*t10*t11)*prm->kv/(t8*prm->md*prm->md) - ((((2.0*(((t2 - t1)*t0*prm->lp + 3.0*t3)*prm->mp + 3.0*t4)*t0*prm->lp - t5)*prm->mp - t6)*prm->Jp - t7)*t0*prm->kd - 12.0*p[0]*prm->Jp*prm->Jp*prm->Jp*prm->md)*beta_hat[0]*q_dot[0]/(t0*t0*t0*prm->kd*prm->md))/(t9*t10*t11);
+  const double t5 = 2.0*(((2.0*t1 - t2)*t0*prm->lp - 6.0*t3)*prm->mp - 6.0*t4)*t0*prm->lp;
+  const double t6 = 9.0*(2.0*prm->mc + prm->mp)*p[0]*prm->Jp;
+  const double t7 = t5 + t6;
+  const double t8 = t7*prm->mp;
+  const double t9 = 9.0*p[0]*prm->Jp*prm->mc*prm->mc;
+  const double t10 = t8 + t9;
+  const double t11 = t10*prm->Jp;
+  const double t12 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t13 = t0*t0*t0*t0*p[0]*t12*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t14 = t11 + t13;
+  const double t15 = t14*p[0];
+  const double t16 = t0*t0;
+  const double t17 = prm->Jp*prm->Jp;
+  const double t18 = prm->lp*prm->lp;
+  const double t19 = prm->mp*prm->mp;
+  const double t20 = t15 + 4.0*t16*p[1]*p[1]*t17*t18*t19;
+  const double t21 = t20*prm->kv;
+  const double t22 = t21/(t16*prm->md*prm->md);
+  const double t23 = 2.0*(((t2 - t1)*t0*prm->lp + 3.0*t3)*prm->mp + 3.0*t4)*t0*prm->lp - t6;
+  const double t24 = t23*prm->mp;
+  const double t25 = t24 - t9;
+  const double t26 = t25*prm->Jp;
+  const double t27 = t26 - t13;
+  const double t28 = t27*t0*prm->kd;
+  const double t29 = t28 - 12.0*p[0]*prm->Jp*prm->Jp*prm->Jp*prm->md;
+  const double t30 = t29*beta_hat[0]*q_dot[0];
+  const double t31 = t30/(t0*t0*t0*prm->kd*prm->md);
+  const double t32 = t22 - t31;
+  return -0.25*t32/(t17*t18*t19);
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1). */
-double cart_pole_dHd_star_dt_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const cart_pole_params* prm) {
+double cart_pole_dHd_star_dt_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                     const cart_pole_params* prm) {
   (void)q_ddot;
   const double t0 = cos(q[0]);
   const double t1 = t0*p[1]*prm->lp*prm->mp;
   const double t2 = 3.0*p[0]*(prm->mc + prm->mp);
   const double t3 = p[1]*prm->Jp;
   const double t4 = p[1]*prm->Jp*prm->mc;
-  const double t5 = 9.0*(2.0*prm->mc + prm->mp)*p[0]*prm->Jp;
-  const double t6 = 9.0*p[0]*prm->Jp*prm->mc*prm->mc;
-  const double t7 = t0*t0*t0*t0*p[0]*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp;
-  const double t8 = t0*t0;
-  const double t9 = prm->Jp*prm->Jp;
-  const double t10 = prm->lp*prm->lp;
-  const double t11 = prm->mp*prm->mp;
-  return -0.25*(((((2.0*(((2.0*t1 - t2)*t0*prm->lp - 6.0*t3)*prm->mp - 6.0*t4)*t0*prm->lp + t5)*prm->mp + t6)*prm->Jp + t7)*p[0] + 4.0*t8*p[1]*p[1]*t9*t10*t11)*prm->kv/(t8*prm->md*prm->md) - ((((2.0*(((t2 - t1)*t0*prm->lp + 3.0*t3)*prm->mp + 3.0*t4)*t0*prm->lp - t5)*prm->mp - t6)*prm->Jp - t7)*t0*prm->kd - 12.0*p[0]*prm->Jp*prm->Jp*prm->Jp*prm->md)*beta[0]*q_dot[0]/(t0*t0*t0*prm->kd*prm->md))/(t9*t10*t11);
+  const double t5 = 2.0*(((2.0*t1 - t2)*t0*prm->lp - 6.0*t3)*prm->mp - 6.0*t4)*t0*prm->lp;
+  const double t6 = 9.0*(2.0*prm->mc + prm->mp)*p[0]*prm->Jp;
+  const double t7 = t5 + t6;
+  const double t8 = t7*prm->mp;
+  const double t9 = 9.0*p[0]*prm->Jp*prm->mc*prm->mc;
+  const double t10 = t8 + t9;
+  const double t11 = t10*prm->Jp;
+  const double t12 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t13 = t0*t0*t0*t0*p[0]*t12*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t14 = t11 + t13;
+  const double t15 = t14*p[0];
+  const double t16 = t0*t0;
+  const double t17 = prm->Jp*prm->Jp;
+  const double t18 = prm->lp*prm->lp;
+  const double t19 = prm->mp*prm->mp;
+  const double t20 = t15 + 4.0*t16*p[1]*p[1]*t17*t18*t19;
+  const double t21 = t20*prm->kv;
+  const double t22 = t21/(t16*prm->md*prm->md);
+  const double t23 = 2.0*(((t2 - t1)*t0*prm->lp + 3.0*t3)*prm->mp + 3.0*t4)*t0*prm->lp - t6;
+  const double t24 = t23*prm->mp;
+  const double t25 = t24 - t9;
+  const double t26 = t25*prm->Jp;
+  const double t27 = t26 - t13;
+  const double t28 = t27*t0*prm->kd;
+  const double t29 = t28 - 12.0*p[0]*prm->Jp*prm->Jp*prm->Jp*prm->md;
+  const double t30 = t29*beta[0]*q_dot[0];
+  const double t31 = t30/(t0*t0*t0*prm->kd*prm->md);
+  const double t32 = t22 - t31;
+  return -0.25*t32/(t17*t18*t19);
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1). */
-double cart_pole_dHd_dt_standard(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const cart_pole_params* prm) {
+double cart_pole_dHd_dt_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                 const cart_pole_params* prm) {
   const double t0 = (beta[1]*q_dot[1] + beta[2]*q_ddot[1])*prm->md;
   const double t1 = p[1]*prm->kv;
   const double t2 = t0 + 2.0*t1;
@@ -376,15 +1478,41 @@ double cart_pole_dHd_dt_standard(const double* q, const double* q_dot, const dou
   const double t4 = beta[0]*prm->md*q_dot[0];
   const double t5 = p[0]*prm->kv;
   const double t6 = t4 + t5;
-  const double t7 = t2*p[0] + beta[0]*p[1]*prm->md*q_dot[0];
-  const double t8 = 2.0*prm->mc + prm->mp;
-  const double t9 = prm->md*prm->md;
-  return -0.25*((((2.0*(((((t2*t3*prm->lp - 3.0*t4 - 3.0*t5)*prm->mp - 3.0*t6*prm->mc)*p[0] + (2.0*(t0 + t1)*prm->Jp + beta[0]*t3*prm->lp*prm->md*prm->mp*q_dot[0])*p[1])*t3*prm->lp - 3.0*t7*prm->Jp)*prm->mp - 3.0*t7*prm->Jp*prm->mc)*t3*prm->lp + 9.0*(t8*beta[0]*prm->md*q_dot[0] + t8*p[0]*prm->kv)*p[0]*prm->Jp)*prm->mp + 9.0*t6*p[0]*prm->Jp*prm->mc*prm->mc)*prm->Jp + t6*t3*t3*t3*t3*p[0]*prm->lp*prm->lp*prm->lp*prm->lp*prm->mp*prm->mp*prm->mp*prm->mp)*t3*prm->kd + 12.0*beta[0]*p[0]*prm->Jp*prm->Jp*prm->Jp*t9*q_dot[0])/(t3*t3*t3*prm->Jp*prm->Jp*prm->kd*prm->lp*prm->lp*t9*prm->mp*prm->mp);
+  const double t7 = 2.0*(t0 + t1)*prm->Jp + beta[0]*t3*prm->lp*prm->md*prm->mp*q_dot[0];
+  const double t8 = t7*p[1];
+  const double t9 = ((t2*t3*prm->lp - 3.0*t4 - 3.0*t5)*prm->mp - 3.0*t6*prm->mc)*p[0] + t8;
+  const double t10 = t9*t3*prm->lp;
+  const double t11 = t2*p[0] + beta[0]*p[1]*prm->md*q_dot[0];
+  const double t12 = t10 - 3.0*t11*prm->Jp;
+  const double t13 = t12*prm->mp;
+  const double t14 = t13 - 3.0*t11*prm->Jp*prm->mc;
+  const double t15 = t14*t3*prm->lp;
+  const double t16 = 2.0*t15;
+  const double t17 = 2.0*prm->mc + prm->mp;
+  const double t18 = t16 + 9.0*(t17*beta[0]*prm->md*q_dot[0] + t17*p[0]*prm->kv)*p[0]*prm->Jp;
+  const double t19 = t18*prm->mp;
+  const double t20 = t19 + 9.0*t6*p[0]*prm->Jp*prm->mc*prm->mc;
+  const double t21 = t20*prm->Jp;
+  const double t22 = prm->lp*prm->lp*prm->lp*prm->lp;
+  const double t23 = t6*t3*t3*t3*t3*p[0]*t22*prm->mp*prm->mp*prm->mp*prm->mp;
+  const double t24 = t21 + t23;
+  const double t25 = t24*t3*prm->kd;
+  const double t26 = prm->md*prm->md;
+  const double t27 = t25 + 12.0*beta[0]*p[0]*prm->Jp*prm->Jp*prm->Jp*t26*q_dot[0];
+  const double t28 = t3*t3*t3*prm->Jp*prm->Jp*prm->kd*prm->lp*prm->lp*t26*prm->mp*prm->mp;
+  const double t29 = 1.0/t28;
+  return -0.25*t27*t29;
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
  * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant). */
-void cart_pole_plant_dynamics(const double* q, const double* q_dot, const double* beta, const cart_pole_params* prm, double* mass, double* force, double* G) {
+void cart_pole_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                              const cart_pole_params* prm,
+                              double mass[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                              double force[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                              double G[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   const double t0 = cos(q[0])*prm->lp*prm->mp;
   const double t1 = sin(q[0]);
   mass[0] = prm->Jp;
@@ -399,9 +1527,14 @@ void cart_pole_plant_dynamics(const double* q, const double* q_dot, const double
 
 /* Rate of the momentum along a motion.
  * Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1). */
-void cart_pole_momentum_rate(const double* q, const double* q_dot, const double* q_ddot, const cart_pole_params* prm, double* p_dot) {
+void cart_pole_momentum_rate(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                             const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                             const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                             const cart_pole_params* prm,
+                             double p_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   const double t0 = cos(q[0]);
   const double t1 = sin(q[0]);
+  const double t2 = ((t0*q_ddot[0] - q_dot[0]*q_dot[0]*t1)*prm->lp + q_ddot[1])*prm->mp;
   p_dot[0] = (t0*q_ddot[1] - q_dot[0]*q_dot[1]*t1)*prm->lp*prm->mp + prm->Jp*q_ddot[0];
-  p_dot[1] = ((t0*q_ddot[0] - q_dot[0]*q_dot[0]*t1)*prm->lp + q_ddot[1])*prm->mp + prm->mc*q_ddot[1];
+  p_dot[1] = t2 + prm->mc*q_ddot[1];
 }

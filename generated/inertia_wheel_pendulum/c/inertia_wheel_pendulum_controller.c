@@ -25,7 +25,10 @@ inertia_wheel_pendulum_params inertia_wheel_pendulum_default_params(void) {
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (DESIGN.md 1, momentum convention). */
-void inertia_wheel_pendulum_momentum(const double* q, const double* q_dot, const inertia_wheel_pendulum_params* prm, double* p) {
+void inertia_wheel_pendulum_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                     const inertia_wheel_pendulum_params* prm,
+                                     double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   (void)q;
   p[0] = prm->I1*q_dot[0] + prm->I2*q_dot[1];
   p[1] = prm->I2*(q_dot[0] + q_dot[1]);
@@ -33,34 +36,59 @@ void inertia_wheel_pendulum_momentum(const double* q, const double* q_dot, const
 
 /* Energy-shaping control of standard IDA-PBC.
  * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws). */
-void inertia_wheel_pendulum_u_es(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* u_es) {
+void inertia_wheel_pendulum_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const inertia_wheel_pendulum_params* prm,
+                                 double u_es[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   (void)p;
   const double t0 = q[0] + q[1];
   const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = prm->a2*prm->a2;
-  u_es[0] = ((((prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1)*prm->a1 + (t1 + t2*prm->kp*q[1])*prm->a2)*prm->I2 - prm->I1*(prm->a1*prm->a3 - t2)*prm->a2*prm->kp*q[0])/(((2.0*prm->a2 - prm->a1)*prm->a1 - t2)*prm->I2*prm->I2);
+  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
+  const double t3 = t2*prm->a1;
+  const double t4 = prm->a2*prm->a2;
+  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
+  const double t6 = t5*prm->I2;
+  const double t7 = t6 - prm->I1*(prm->a1*prm->a3 - t4)*prm->a2*prm->kp*q[0];
+  u_es[0] = t7/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
 }
 
 /* Damping injection of standard IDA-PBC.
  * Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws). */
-void inertia_wheel_pendulum_u_di(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* u_di) {
+void inertia_wheel_pendulum_u_di(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                 const inertia_wheel_pendulum_params* prm,
+                                 double u_di[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   (void)q;
   u_di[0] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/(prm->a1*prm->a3 - prm->a2*prm->a2);
 }
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
  * Implements u = u_es + u_di (DESIGN.md 1, control laws). */
-void inertia_wheel_pendulum_u_standard(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* u) {
+void inertia_wheel_pendulum_u_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const inertia_wheel_pendulum_params* prm,
+                                       double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = q[0] + q[1];
   const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = prm->a2*prm->a2;
-  const double t3 = prm->a1*prm->a3 - t2;
-  u[0] = ((((prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1)*prm->a1 + (t1 + t2*prm->kp*q[1])*prm->a2)*prm->I2 - prm->I1*t3*prm->a2*prm->kp*q[0])/(((2.0*prm->a2 - prm->a1)*prm->a1 - t2)*prm->I2*prm->I2) + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t3;
+  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
+  const double t3 = t2*prm->a1;
+  const double t4 = prm->a2*prm->a2;
+  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
+  const double t6 = t5*prm->I2;
+  const double t7 = prm->a1*prm->a3 - t4;
+  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
+  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
+  u[0] = t9 + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t7;
 }
 
 /* Adaptive compensation of the matched uncertainty.
  * Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*). */
-void inertia_wheel_pendulum_compensation(const double* q, const double* q_dot, const double* q_ddot, const double* beta_hat, const inertia_wheel_pendulum_params* prm, double* u_c) {
+void inertia_wheel_pendulum_compensation(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                         const inertia_wheel_pendulum_params* prm,
+                                         double u_c[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   (void)q;
   (void)q_ddot;
   (void)prm;
@@ -69,18 +97,36 @@ void inertia_wheel_pendulum_compensation(const double* q, const double* q_dot, c
 
 /* Adaptive IDA-PBC control.
  * Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws). */
-void inertia_wheel_pendulum_u_star(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm, double* u) {
+void inertia_wheel_pendulum_u_star(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                   const inertia_wheel_pendulum_params* prm,
+                                   double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   (void)q_ddot;
   const double t0 = q[0] + q[1];
   const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = prm->a2*prm->a2;
-  const double t3 = prm->a1*prm->a3 - t2;
-  u[0] = ((((prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1)*prm->a1 + (t1 + t2*prm->kp*q[1])*prm->a2)*prm->I2 - prm->I1*t3*prm->a2*prm->kp*q[0])/(((2.0*prm->a2 - prm->a1)*prm->a1 - t2)*prm->I2*prm->I2) + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t3 + beta_hat[1]*q_dot[1];
+  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
+  const double t3 = t2*prm->a1;
+  const double t4 = prm->a2*prm->a2;
+  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
+  const double t6 = t5*prm->I2;
+  const double t7 = prm->a1*prm->a3 - t4;
+  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
+  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
+  u[0] = t9 + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t7 + beta_hat[1]*q_dot[1];
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
  * Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law). */
-void inertia_wheel_pendulum_beta_hat_dot_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const inertia_wheel_pendulum_params* prm, double* beta_hat_dot) {
+void inertia_wheel_pendulum_beta_hat_dot_paper(
+    const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const inertia_wheel_pendulum_params* prm,
+    double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   (void)q_ddot;
   const double t0 = p[0]*prm->a3 - p[1]*prm->a2;
   const double t1 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
@@ -91,34 +137,78 @@ void inertia_wheel_pendulum_beta_hat_dot_paper(const double* q, const double* q_
 
 /* Adaptive law "matched".
  * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law). */
-void inertia_wheel_pendulum_beta_hat_dot_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const inertia_wheel_pendulum_params* prm, double* beta_hat_dot) {
+void inertia_wheel_pendulum_beta_hat_dot_matched(
+    const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const inertia_wheel_pendulum_params* prm,
+    double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   (void)q;
   (void)q_ddot;
+  const double t0 = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1];
   beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  beta_hat_dot[1] = t0/(prm->a1*prm->a3 - prm->a2*prm->a2);
   beta_hat_dot[2] = 0.0;
 }
 
 /* u* and the "paper" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void inertia_wheel_pendulum_adaptive_paper(const double* q, const double* q_dot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void inertia_wheel_pendulum_adaptive_paper(
+    const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+    const inertia_wheel_pendulum_params* prm,
+    double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+    double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+    double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
   const double t0 = beta_hat[1]*q_dot[1];
   const double t1 = sin(q[0]);
   const double t2 = prm->m3*t1;
-  const double t3 = 2.0*prm->a2 + prm->a3 - prm->a1;
-  const double t4 = prm->a3*prm->a3;
-  const double t5 = q[0] + q[1];
-  const double t6 = prm->a2*prm->a2;
-  const double t7 = prm->a1*prm->a3;
-  const double t8 = prm->a2*prm->a2*prm->a2*prm->a2;
-  const double t9 = p[0]*prm->a3 - p[1]*prm->a2;
-  const double t10 = 1.0/(t7 - t6);
-  u0[0] = -(((((((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1 + ((2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t3*beta_hat[1]*q_dot[1])*prm->a2 - t4*prm->m3*t1)*prm->I2 + (((2.0*prm->a3*q[1] + prm->a2*t5)*prm->a2 - 2.0*prm->a1*prm->a3*t5)*prm->a2 - prm->a1*t4*q[1])*prm->kp)*prm->a2 - (((beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t5)*prm->a3 - p[1]*prm->I2*prm->kv)*prm->a1 - prm->I2*t4*prm->m3*t1)*prm->a1)*prm->a1 + (((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2 - t6*prm->kp*q[1])*prm->a2*prm->a2*prm->a2)*prm->I2 + ((2.0*t6 - t7)*prm->a1*prm->a3 - t8)*prm->I1*prm->a2*prm->kp*q[0])/((((t3*prm->a2 - 2.0*t7)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t8)*prm->I2*prm->I2);
+  const double t3 = ((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1;
+  const double t4 = 2.0*prm->a2 + prm->a3 - prm->a1;
+  const double t5 = (2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t4*beta_hat[1]*q_dot[1];
+  const double t6 = t5*prm->a2;
+  const double t7 = prm->a3*prm->a3;
+  const double t8 = t3 + t6 - t7*prm->m3*t1;
+  const double t9 = t8*prm->I2;
+  const double t10 = q[0] + q[1];
+  const double t11 = (2.0*prm->a3*q[1] + prm->a2*t10)*prm->a2 - 2.0*prm->a1*prm->a3*t10;
+  const double t12 = t11*prm->a2;
+  const double t13 = t12 - prm->a1*t7*q[1];
+  const double t14 = t13*prm->kp;
+  const double t15 = t9 + t14;
+  const double t16 = t15*prm->a2;
+  const double t17 = (beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t10)*prm->a3;
+  const double t18 = t17 - p[1]*prm->I2*prm->kv;
+  const double t19 = t18*prm->a1;
+  const double t20 = t19 - prm->I2*t7*prm->m3*t1;
+  const double t21 = t20*prm->a1;
+  const double t22 = t16 - t21;
+  const double t23 = t22*prm->a1;
+  const double t24 = ((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2;
+  const double t25 = prm->a2*prm->a2;
+  const double t26 = t24 - t25*prm->kp*q[1];
+  const double t27 = t26*prm->a2*prm->a2*prm->a2;
+  const double t28 = t23 + t27;
+  const double t29 = t28*prm->I2;
+  const double t30 = prm->a1*prm->a3;
+  const double t31 = prm->a2*prm->a2*prm->a2*prm->a2;
+  const double t32 = ((2.0*t25 - t30)*prm->a1*prm->a3 - t31)*prm->I1*prm->a2*prm->kp*q[0];
+  const double t33 = t29 + t32;
+  const double t34 = ((t4*prm->a2 - 2.0*t30)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t31;
+  const double t35 = t34*prm->I2*prm->I2;
+  const double t36 = 1.0/t35;
+  const double t37 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t38 = 1.0/(t30 - t25);
+  u0[0] = -t33*t36;
   U1[0] = 0.0;
   U1[1] = 0.0;
-  b0[0] = -t9*prm->gamma[0]*q_dot[0]*t10;
-  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]*t10;
-  b0[2] = t9*prm->gamma[2]*t1*t10;
+  b0[0] = -t37*prm->gamma[0]*q_dot[0]*t38;
+  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]*t38;
+  b0[2] = t37*prm->gamma[2]*t1*t38;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
@@ -129,22 +219,163 @@ void inertia_wheel_pendulum_adaptive_paper(const double* q, const double* q_dot,
 
 /* u* and the "matched" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void inertia_wheel_pendulum_adaptive_matched(const double* q, const double* q_dot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void inertia_wheel_pendulum_adaptive_matched(
+    const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+    const inertia_wheel_pendulum_params* prm,
+    double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+    double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+    double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
   const double t0 = beta_hat[1]*q_dot[1];
   const double t1 = sin(q[0]);
   const double t2 = prm->m3*t1;
-  const double t3 = 2.0*prm->a2 + prm->a3 - prm->a1;
-  const double t4 = prm->a3*prm->a3;
-  const double t5 = q[0] + q[1];
-  const double t6 = prm->a2*prm->a2;
-  const double t7 = prm->a1*prm->a3;
-  const double t8 = prm->a2*prm->a2*prm->a2*prm->a2;
-  u0[0] = -(((((((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1 + ((2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t3*beta_hat[1]*q_dot[1])*prm->a2 - t4*prm->m3*t1)*prm->I2 + (((2.0*prm->a3*q[1] + prm->a2*t5)*prm->a2 - 2.0*prm->a1*prm->a3*t5)*prm->a2 - prm->a1*t4*q[1])*prm->kp)*prm->a2 - (((beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t5)*prm->a3 - p[1]*prm->I2*prm->kv)*prm->a1 - prm->I2*t4*prm->m3*t1)*prm->a1)*prm->a1 + (((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2 - t6*prm->kp*q[1])*prm->a2*prm->a2*prm->a2)*prm->I2 + ((2.0*t6 - t7)*prm->a1*prm->a3 - t8)*prm->I1*prm->a2*prm->kp*q[0])/((((t3*prm->a2 - 2.0*t7)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t8)*prm->I2*prm->I2);
+  const double t3 = ((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1;
+  const double t4 = 2.0*prm->a2 + prm->a3 - prm->a1;
+  const double t5 = (2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t4*beta_hat[1]*q_dot[1];
+  const double t6 = t5*prm->a2;
+  const double t7 = prm->a3*prm->a3;
+  const double t8 = t3 + t6 - t7*prm->m3*t1;
+  const double t9 = t8*prm->I2;
+  const double t10 = q[0] + q[1];
+  const double t11 = (2.0*prm->a3*q[1] + prm->a2*t10)*prm->a2 - 2.0*prm->a1*prm->a3*t10;
+  const double t12 = t11*prm->a2;
+  const double t13 = t12 - prm->a1*t7*q[1];
+  const double t14 = t13*prm->kp;
+  const double t15 = t9 + t14;
+  const double t16 = t15*prm->a2;
+  const double t17 = (beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t10)*prm->a3;
+  const double t18 = t17 - p[1]*prm->I2*prm->kv;
+  const double t19 = t18*prm->a1;
+  const double t20 = t19 - prm->I2*t7*prm->m3*t1;
+  const double t21 = t20*prm->a1;
+  const double t22 = t16 - t21;
+  const double t23 = t22*prm->a1;
+  const double t24 = ((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2;
+  const double t25 = prm->a2*prm->a2;
+  const double t26 = t24 - t25*prm->kp*q[1];
+  const double t27 = t26*prm->a2*prm->a2*prm->a2;
+  const double t28 = t23 + t27;
+  const double t29 = t28*prm->I2;
+  const double t30 = prm->a1*prm->a3;
+  const double t31 = prm->a2*prm->a2*prm->a2*prm->a2;
+  const double t32 = ((2.0*t25 - t30)*prm->a1*prm->a3 - t31)*prm->I1*prm->a2*prm->kp*q[0];
+  const double t33 = t29 + t32;
+  const double t34 = ((t4*prm->a2 - 2.0*t30)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t31;
+  const double t35 = t34*prm->I2*prm->I2;
+  const double t36 = 1.0/t35;
+  u0[0] = -t33*t36;
   U1[0] = 0.0;
   U1[1] = 0.0;
   b0[0] = 0.0;
-  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]/(t7 - t6);
+  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]/(t30 - t25);
   b0[2] = 0.0;
+  B1[0] = 0.0;
+  B1[3] = 0.0;
+  B1[1] = 0.0;
+  B1[4] = 0.0;
+  B1[2] = 0.0;
+  B1[5] = 0.0;
+}
+
+/* One control step of standard IDA-PBC from the measured state.
+ * Implements u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention). */
+void inertia_wheel_pendulum_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                          const inertia_wheel_pendulum_params* prm,
+                                          double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
+  const double t0 = q[0] + q[1];
+  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
+  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
+  const double t3 = t2*prm->a1;
+  const double t4 = prm->a2*prm->a2;
+  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
+  const double t6 = t5*prm->I2;
+  const double t7 = prm->a1*prm->a3 - t4;
+  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
+  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
+  const double t10 = (prm->I1*q_dot[0] + prm->I2*q_dot[1])*prm->a2;
+  const double t11 = t10 - prm->I2*prm->a1*(q_dot[0] + q_dot[1]);
+  const double t12 = t11*prm->kv;
+  const double t13 = t12/t7;
+  u[0] = t9 + t13;
+}
+
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void inertia_wheel_pendulum_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                       const inertia_wheel_pendulum_params* prm,
+                                       double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                       double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                       double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                       double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
+  (void)q_ddot;
+  const double t0 = q[0] + q[1];
+  const double t1 = sin(q[0]);
+  const double t2 = prm->I2*(prm->a2 - prm->a3)*prm->m3*t1;
+  const double t3 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t2;
+  const double t4 = t3*prm->a1;
+  const double t5 = prm->a2*prm->a2;
+  const double t6 = t4 + (t2 + t5*prm->kp*q[1])*prm->a2;
+  const double t7 = t6*prm->I2;
+  const double t8 = prm->a1*prm->a3 - t5;
+  const double t9 = t7 - prm->I1*t8*prm->a2*prm->kp*q[0];
+  const double t10 = t9/(((2.0*prm->a2 - prm->a1)*prm->a1 - t5)*prm->I2*prm->I2);
+  const double t11 = prm->I1*q_dot[0] + prm->I2*q_dot[1];
+  const double t12 = q_dot[0] + q_dot[1];
+  const double t13 = t11*prm->a2 - prm->I2*prm->a1*t12;
+  const double t14 = 1.0/t8;
+  const double t15 = t11*prm->a3 - prm->I2*prm->a2*t12;
+  u[0] = t10 + t13*prm->kv*t14 + beta_hat[1]*q_dot[1];
+  beta_hat_dot[0] = -t15*prm->gamma[0]*q_dot[0]*t14;
+  beta_hat_dot[1] = t13*prm->gamma[1]*q_dot[1]*t14;
+  beta_hat_dot[2] = t15*prm->gamma[2]*t1*t14;
+  U1[0] = 0.0;
+  U1[1] = 0.0;
+  B1[0] = 0.0;
+  B1[3] = 0.0;
+  B1[1] = 0.0;
+  B1[4] = 0.0;
+  B1[2] = 0.0;
+  B1[5] = 0.0;
+}
+
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void inertia_wheel_pendulum_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                         const inertia_wheel_pendulum_params* prm,
+                                         double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                         double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                         double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                         double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
+  (void)q_ddot;
+  const double t0 = q[0] + q[1];
+  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
+  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
+  const double t3 = t2*prm->a1;
+  const double t4 = prm->a2*prm->a2;
+  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
+  const double t6 = t5*prm->I2;
+  const double t7 = prm->a1*prm->a3 - t4;
+  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
+  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
+  const double t10 = (prm->I1*q_dot[0] + prm->I2*q_dot[1])*prm->a2;
+  const double t11 = t10 - prm->I2*prm->a1*(q_dot[0] + q_dot[1]);
+  const double t12 = 1.0/t7;
+  u[0] = t9 + t11*prm->kv*t12 + beta_hat[1]*q_dot[1];
+  beta_hat_dot[0] = 0.0;
+  beta_hat_dot[1] = t11*prm->gamma[1]*q_dot[1]*t12;
+  beta_hat_dot[2] = 0.0;
+  U1[0] = 0.0;
+  U1[1] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
@@ -155,57 +386,108 @@ void inertia_wheel_pendulum_adaptive_matched(const double* q, const double* q_do
 
 /* Desired energy and its derivatives.
  * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1). */
-void inertia_wheel_pendulum_energy(const double* q, const double* p, const inertia_wheel_pendulum_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p) {
+void inertia_wheel_pendulum_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   const inertia_wheel_pendulum_params* prm,
+                                   double H_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                   double y_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                                   double grad_q_Hd[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                   double Md_inv_p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   const double t0 = prm->I1 - prm->I2;
   const double t1 = prm->a1 - prm->a2;
   const double t2 = 1.0/t1;
-  const double t3 = prm->I1*prm->a2 - prm->I2*prm->a1;
-  const double t4 = t3*q[0]/(prm->I2*t1) - q[1];
-  const double t5 = p[0]*prm->a3 - p[1]*prm->a2;
-  const double t6 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
-  const double t7 = p[0]*prm->a2 - p[1]*prm->a1;
-  const double t8 = t7*t6;
-  *H_d = (cos(q[0]) - 1.0)*t0*prm->m3*t2 + 0.5*t4*t4*prm->kp + 0.5*p[0]*t5*t6 - 0.5*t7*p[1]*t6;
-  y_d[0] = -t8;
-  grad_q_Hd[0] = (t4*t3*prm->kp/prm->I2 - t0*prm->m3*sin(q[0]))*t2;
-  grad_q_Hd[1] = -t4*prm->kp;
-  Md_inv_p[0] = t5*t6;
-  Md_inv_p[1] = -t8;
+  const double t3 = (cos(q[0]) - 1.0)*t0*prm->m3*t2;
+  const double t4 = prm->I1*prm->a2 - prm->I2*prm->a1;
+  const double t5 = t4*q[0]/(prm->I2*t1) - q[1];
+  const double t6 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t7 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  const double t8 = p[0]*prm->a2 - p[1]*prm->a1;
+  const double t9 = t8*t7;
+  *H_d = t3 + 0.5*t5*t5*prm->kp + 0.5*p[0]*t6*t7 - 0.5*t8*p[1]*t7;
+  y_d[0] = -t9;
+  grad_q_Hd[0] = (t5*t4*prm->kp/prm->I2 - t0*prm->m3*sin(q[0]))*t2;
+  grad_q_Hd[1] = -t5*prm->kp;
+  Md_inv_p[0] = t6*t7;
+  Md_inv_p[1] = -t9;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1). */
-double inertia_wheel_pendulum_dHd_star_dt_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const inertia_wheel_pendulum_params* prm) {
+double inertia_wheel_pendulum_dHd_star_dt_paper(
+    const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+    const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
-  const double t0 = prm->a2*prm->a2;
-  const double t1 = prm->a1*prm->a3;
-  const double t2 = p[0]*prm->a3 - p[1]*prm->a2;
-  return -((2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2 - p[1]*p[1]*prm->a1*prm->a1)*prm->kv/((2.0*t0 - t1)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2) - (beta_hat[0]*t2*q_dot[0] - beta_hat[2]*t2*sin(q[0]))/(t1 - t0);
+  const double t0 = (2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2;
+  const double t1 = t0 - p[1]*p[1]*prm->a1*prm->a1;
+  const double t2 = t1*prm->kv;
+  const double t3 = prm->a2*prm->a2;
+  const double t4 = prm->a1*prm->a3;
+  const double t5 = t2/((2.0*t3 - t4)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2);
+  const double t6 = p[0]*prm->a3 - p[1]*prm->a2;
+  return -t5 - (beta_hat[0]*t6*q_dot[0] - beta_hat[2]*t6*sin(q[0]))/(t4 - t3);
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1). */
-double inertia_wheel_pendulum_dHd_star_dt_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const inertia_wheel_pendulum_params* prm) {
+double inertia_wheel_pendulum_dHd_star_dt_matched(
+    const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+    const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
-  const double t0 = prm->a2*prm->a2;
-  const double t1 = prm->a1*prm->a3;
-  const double t2 = p[0]*prm->a3 - p[1]*prm->a2;
-  return -((2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2 - p[1]*p[1]*prm->a1*prm->a1)*prm->kv/((2.0*t0 - t1)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2) - (beta[0]*t2*q_dot[0] - beta[2]*t2*sin(q[0]))/(t1 - t0);
+  const double t0 = (2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2;
+  const double t1 = t0 - p[1]*p[1]*prm->a1*prm->a1;
+  const double t2 = t1*prm->kv;
+  const double t3 = prm->a2*prm->a2;
+  const double t4 = prm->a1*prm->a3;
+  const double t5 = t2/((2.0*t3 - t4)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2);
+  const double t6 = p[0]*prm->a3 - p[1]*prm->a2;
+  return -t5 - (beta[0]*t6*q_dot[0] - beta[2]*t6*sin(q[0]))/(t4 - t3);
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1). */
-double inertia_wheel_pendulum_dHd_dt_standard(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const inertia_wheel_pendulum_params* prm) {
+double inertia_wheel_pendulum_dHd_dt_standard(
+    const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+    const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+    const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
   const double t0 = beta[0]*q_dot[0] - beta[2]*sin(q[0]);
-  const double t1 = t0*prm->a3;
-  const double t2 = p[0]*prm->kv;
-  return ((((t0*prm->a2 - beta[1]*prm->a1*q_dot[1])*p[1] - (t1 - beta[1]*prm->a2*q_dot[1] - t2)*p[0])*prm->a2 - ((t1 + 2.0*t2)*p[1] + beta[1]*p[0]*prm->a3*q_dot[1])*prm->a1)*prm->a2 + ((t0*p[0]*prm->a3 + beta[1]*p[1]*prm->a1*q_dot[1])*prm->a3 + p[1]*p[1]*prm->a1*prm->kv)*prm->a1)/((2.0*prm->a2*prm->a2 - prm->a1*prm->a3)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2);
+  const double t1 = (t0*prm->a2 - beta[1]*prm->a1*q_dot[1])*p[1];
+  const double t2 = t0*prm->a3;
+  const double t3 = p[0]*prm->kv;
+  const double t4 = t1 - (t2 - beta[1]*prm->a2*q_dot[1] - t3)*p[0];
+  const double t5 = t4*prm->a2;
+  const double t6 = t5 - ((t2 + 2.0*t3)*p[1] + beta[1]*p[0]*prm->a3*q_dot[1])*prm->a1;
+  const double t7 = t6*prm->a2;
+  const double t8 = (t0*p[0]*prm->a3 + beta[1]*p[1]*prm->a1*q_dot[1])*prm->a3;
+  const double t9 = t8 + p[1]*p[1]*prm->a1*prm->kv;
+  const double t10 = t9*prm->a1;
+  const double t11 = t7 + t10;
+  const double t12 = (2.0*prm->a2*prm->a2 - prm->a1*prm->a3)*prm->a1*prm->a3;
+  const double t13 = t12 - prm->a2*prm->a2*prm->a2*prm->a2;
+  const double t14 = 1.0/t13;
+  return t11*t14;
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
  * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant). */
-void inertia_wheel_pendulum_plant_dynamics(const double* q, const double* q_dot, const double* beta, const inertia_wheel_pendulum_params* prm, double* mass, double* force, double* G) {
+void inertia_wheel_pendulum_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                           const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                           const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                           const inertia_wheel_pendulum_params* prm,
+                                           double mass[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
+                                           double force[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                           double G[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   mass[0] = prm->I1;
   mass[2] = prm->I2;
   mass[1] = prm->I2;
@@ -218,7 +500,11 @@ void inertia_wheel_pendulum_plant_dynamics(const double* q, const double* q_dot,
 
 /* Rate of the momentum along a motion.
  * Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1). */
-void inertia_wheel_pendulum_momentum_rate(const double* q, const double* q_dot, const double* q_ddot, const inertia_wheel_pendulum_params* prm, double* p_dot) {
+void inertia_wheel_pendulum_momentum_rate(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                          const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                                          const inertia_wheel_pendulum_params* prm,
+                                          double p_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   (void)q;
   (void)q_dot;
   p_dot[0] = prm->I1*q_ddot[0] + prm->I2*q_ddot[1];

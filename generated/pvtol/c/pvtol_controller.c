@@ -13,7 +13,7 @@
 static void pvtol_spd_inverse(const double a[3 * 3],
                                    double inv[3 * 3]) {
   enum { N = 3 };
-  double l[N * N] = {0.0};
+  double l[N * N] = {0};
   for (int j = 0; j < N; ++j) {
     double d = a[j + j * N];
     for (int k = 0; k < j; ++k) d -= l[j + k * N] * l[j + k * N];
@@ -27,7 +27,7 @@ static void pvtol_spd_inverse(const double a[3 * 3],
   for (int c = 0; c < N; ++c) {
     double y[N];
     for (int i = 0; i < N; ++i) { /* L y = e_c */
-      double s = i == c ? 1.0 : 0.0;
+      double s = i == c ? 1 : 0;
       for (int k = 0; k < i; ++k) s -= l[i + k * N] * y[k];
       y[i] = s / l[i + i * N];
     }
@@ -59,7 +59,10 @@ pvtol_params pvtol_default_params(void) {
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (DESIGN.md 1, momentum convention). */
-void pvtol_momentum(const double* q, const double* q_dot, const pvtol_params* prm, double* p) {
+void pvtol_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                    const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                    const pvtol_params* prm,
+                    double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   (void)q;
   (void)prm;
   p[0] = q_dot[0];
@@ -69,7 +72,10 @@ void pvtol_momentum(const double* q, const double* q_dot, const pvtol_params* pr
 
 /* Energy-shaping control of standard IDA-PBC.
  * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws). */
-void pvtol_u_es(const double* q, const double* p, const pvtol_params* prm, double* u_es) {
+void pvtol_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                const pvtol_params* prm,
+                double u_es[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
   const double d0 = cos(q[2]);
@@ -92,55 +98,122 @@ void pvtol_u_es(const double* q, const double* p, const pvtol_params* prm, doubl
   const double t2 = M_d_inv[3]*p[0];
   const double t3 = M_d_inv[6]*p[2];
   const double t4 = M_d_inv[3]*p[1];
-  const double t5 = M_d_inv[0]*p[0];
-  const double t6 = M_d_inv[4]*p[1];
-  const double t7 = 2.0*t6;
-  const double t8 = ((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + (2.0*t3 + t4)*p[1])*M_d_inv[3] + ((2.0*t5 + t3)*M_d_inv[6] - (t7 + t0)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
-  const double t9 = cos(q[2]);
-  const double t10 = t5 + t4 + t3;
-  const double t11 = t10*p[0];
-  const double t12 = t6 + t0;
-  const double t13 = (t11 + t12*p[1])*M_d_inv[3];
-  const double t14 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t15 = (t12*M_d_inv[6] + t14)*p[2];
-  const double t16 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
-  const double t17 = t13 + t15 + t16;
-  const double t18 = sin(q[2]);
-  const double t19 = t8*t9 + 2.0*t17*t18;
-  const double t20 = M_d_inv[7]*p[1];
-  const double t21 = M_d_inv[8]*p[2];
-  const double t22 = t20 + t21;
-  const double t23 = t2 + t6 + t0;
-  const double t24 = M_d_inv[6]*p[0];
-  const double t25 = t24 + t21;
-  const double t26 = (t23*p[1] + t25*p[2])*M_d_inv[7];
-  const double t27 = (M_d_inv[3]*t25 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
-  const double t28 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
-  const double t29 = (t7 + t1 + t2)*M_d_inv[3]*p[0];
-  const double t30 = (t1 + t6)*M_d_inv[4]*p[1];
-  const double t31 = p[2]*p[2];
-  const double t32 = M_d_inv[7]*M_d_inv[7]*t31;
-  const double t33 = t29 + t30 + t32;
-  const double t34 = t4 + t3;
-  const double t35 = M_d_inv[7]*t18;
-  const double t36 = ((t10*t9 + t23*t18)*M_d_inv[6] + M_d_inv[0]*t22*t9 + M_d_inv[3]*t22*t18)*p[0] + ((t34*t9 + t12*t18)*M_d_inv[7] + (M_d_inv[3]*t9 + M_d_inv[4]*t18)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t9 + t35)*M_d_inv[8]*t31;
-  const double t37 = t9 - 1.0;
-  const double t38 = t37*prm->eps - q[1];
-  const double t39 = prm->k1*prm->k1;
-  const double t40 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3 + prm->eps*prm->k2*prm->kp2*q[1];
-  const double t41 = prm->eps*prm->k2;
-  const double t42 = t8*t18 - 2.0*t17*t9;
-  const double t43 = p[1]*t18 + p[2]*prm->eps;
-  const double t44 = ((t10*t18 - t23*t9)*M_d_inv[6] + M_d_inv[0]*t22*t18 - M_d_inv[3]*t22*t9)*p[0] + ((t34*t18 - t12*t9)*M_d_inv[7] + (M_d_inv[3]*t18 - M_d_inv[4]*t9)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t18 - M_d_inv[7]*t9)*M_d_inv[8]*t31;
-  const double t45 = t9*prm->kp1*q[0];
-  const double t46 = prm->kp2*q[1]*t18;
-  u_es[0] = -(((((((t19*prm->eps + (t11 + t22*p[2])*M_d_inv[6] + (t14 + M_d_inv[3]*t22)*p[1] + M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->k2 - 2.0*t19*prm->k1 - prm->kp2*q[1])*t9 + ((t26 + t27 + t28)*t18 + t33*prm->eps)*prm->k2 - 2.0*t33*prm->k1)*prm->eps - 2.0*t36*prm->k1)*prm->k2 + ((t19*t9 + t29 + t30 + t32)*prm->k1 - t38*t9*prm->kp2)*prm->k1 + 2.0*t9*t37*prm->k3*prm->kp2)*prm->eps + t36*t39 + t9*(prm->g - prm->k3*prm->kp2*q[1]) + prm->k3*prm->kp1*q[0]*t18)*prm->k1 + (t40*t9 - (prm->eps*prm->k2*q[0]*t18 + prm->k3)*prm->kp1)*prm->k3 - t9*prm->eps*prm->g*prm->k2)/(t41 - prm->k1);
-  u_es[1] = ((((((((t42*prm->eps - t26 - t27 - t28)*prm->k2 + prm->kp1*q[0] - 2.0*t42*prm->k1)*t9 + (((t23*prm->eps + (t24 + t20 + t21)*t18)*M_d_inv[0] + M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t43) + M_d_inv[6]*M_d_inv[6]*p[2]*t18)*p[0] + ((M_d_inv[4]*prm->eps + t35)*M_d_inv[6]*p[2] + M_d_inv[3]*(M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t43 + M_d_inv[8]*p[2]*t18))*p[1] + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t18)*t31)*prm->k2 - 2.0*t17*prm->k1)*prm->eps - 2.0*t44*prm->k1)*prm->k2 + ((t42*t9 + t13 + t15 + t16)*prm->k1 - 2.0*t45 - t46)*prm->k1 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t18)*prm->eps + t44*t39 + prm->g*t18 - (t45 + t46)*prm->k3)*prm->k2 - (((t38*prm->k1 - t37*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t18 - t9*prm->k1*prm->kp1*q[0])*prm->k1)*prm->k1 + ((t40*t18 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3 - prm->eps*prm->g*prm->k2*t18)*prm->k2)/((2.0*prm->k1 - t41)*prm->eps*prm->k2 - t39);
+  const double t5 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + (2.0*t3 + t4)*p[1];
+  const double t6 = t5*M_d_inv[3];
+  const double t7 = M_d_inv[0]*p[0];
+  const double t8 = M_d_inv[4]*p[1];
+  const double t9 = 2.0*t8;
+  const double t10 = ((2.0*t7 + t3)*M_d_inv[6] - (t9 + t0)*M_d_inv[7])*p[2];
+  const double t11 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t12 = t6 + t10 + t11 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t13 = cos(q[2]);
+  const double t14 = t7 + t4 + t3;
+  const double t15 = t14*p[0];
+  const double t16 = t8 + t0;
+  const double t17 = (t15 + t16*p[1])*M_d_inv[3];
+  const double t18 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t19 = (t16*M_d_inv[6] + t18)*p[2];
+  const double t20 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t21 = t17 + t19 + t20;
+  const double t22 = sin(q[2]);
+  const double t23 = t12*t13 + 2.0*t21*t22;
+  const double t24 = M_d_inv[7]*p[1];
+  const double t25 = M_d_inv[8]*p[2];
+  const double t26 = t24 + t25;
+  const double t27 = (t15 + t26*p[2])*M_d_inv[6];
+  const double t28 = M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t29 = t23*prm->eps + t27 + (t18 + M_d_inv[3]*t26)*p[1] + t28;
+  const double t30 = t29*prm->k2;
+  const double t31 = t30 - 2.0*t23*prm->k1 - prm->kp2*q[1];
+  const double t32 = t31*t13;
+  const double t33 = t2 + t8 + t0;
+  const double t34 = M_d_inv[6]*p[0];
+  const double t35 = t34 + t25;
+  const double t36 = (t33*p[1] + t35*p[2])*M_d_inv[7];
+  const double t37 = (M_d_inv[3]*t35 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t38 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t39 = (t9 + t1 + t2)*M_d_inv[3]*p[0];
+  const double t40 = (t1 + t8)*M_d_inv[4]*p[1];
+  const double t41 = p[2]*p[2];
+  const double t42 = M_d_inv[7]*M_d_inv[7]*t41;
+  const double t43 = t39 + t40 + t42;
+  const double t44 = t32 + ((t36 + t37 + t38)*t22 + t43*prm->eps)*prm->k2 - 2.0*t43*prm->k1;
+  const double t45 = t44*prm->eps;
+  const double t46 = (t14*t13 + t33*t22)*M_d_inv[6] + M_d_inv[0]*t26*t13 + M_d_inv[3]*t26*t22;
+  const double t47 = t46*p[0];
+  const double t48 = t4 + t3;
+  const double t49 = (M_d_inv[3]*t13 + M_d_inv[4]*t22)*M_d_inv[8]*p[2];
+  const double t50 = (t48*t13 + t16*t22)*M_d_inv[7] + t49;
+  const double t51 = t50*p[1];
+  const double t52 = M_d_inv[7]*t22;
+  const double t53 = t47 + t51 + (M_d_inv[6]*t13 + t52)*M_d_inv[8]*t41;
+  const double t54 = t45 - 2.0*t53*prm->k1;
+  const double t55 = t54*prm->k2;
+  const double t56 = t13 - 1.0;
+  const double t57 = t56*prm->eps - q[1];
+  const double t58 = ((t23*t13 + t39 + t40 + t42)*prm->k1 - t57*t13*prm->kp2)*prm->k1;
+  const double t59 = t55 + t58 + 2.0*t13*t56*prm->k3*prm->kp2;
+  const double t60 = t59*prm->eps;
+  const double t61 = prm->k1*prm->k1;
+  const double t62 = t13*(prm->g - prm->k3*prm->kp2*q[1]);
+  const double t63 = t60 + t53*t61 + t62 + prm->k3*prm->kp1*q[0]*t22;
+  const double t64 = t63*prm->k1;
+  const double t65 = (t13*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3;
+  const double t66 = t65 + prm->eps*prm->k2*prm->kp2*q[1];
+  const double t67 = (t66*t13 - (prm->eps*prm->k2*q[0]*t22 + prm->k3)*prm->kp1)*prm->k3;
+  const double t68 = t64 + t67 - t13*prm->eps*prm->g*prm->k2;
+  const double t69 = prm->eps*prm->k2;
+  const double t70 = t12*t22 - 2.0*t21*t13;
+  const double t71 = (t70*prm->eps - t36 - t37 - t38)*prm->k2;
+  const double t72 = t71 + prm->kp1*q[0] - 2.0*t70*prm->k1;
+  const double t73 = t72*t13;
+  const double t74 = (t33*prm->eps + (t34 + t24 + t25)*t22)*M_d_inv[0];
+  const double t75 = p[1]*t22 + p[2]*prm->eps;
+  const double t76 = M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t75);
+  const double t77 = t74 + t76 + M_d_inv[6]*M_d_inv[6]*p[2]*t22;
+  const double t78 = t77*p[0];
+  const double t79 = M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t75 + M_d_inv[8]*p[2]*t22;
+  const double t80 = M_d_inv[3]*t79;
+  const double t81 = (M_d_inv[4]*prm->eps + t52)*M_d_inv[6]*p[2] + t80;
+  const double t82 = t81*p[1];
+  const double t83 = t78 + t82 + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t22)*t41;
+  const double t84 = t83*prm->k2;
+  const double t85 = t73 + t84 - 2.0*t21*prm->k1;
+  const double t86 = t85*prm->eps;
+  const double t87 = (t14*t22 - t33*t13)*M_d_inv[6] + M_d_inv[0]*t26*t22 - M_d_inv[3]*t26*t13;
+  const double t88 = t87*p[0];
+  const double t89 = (M_d_inv[3]*t22 - M_d_inv[4]*t13)*M_d_inv[8]*p[2];
+  const double t90 = (t48*t22 - t16*t13)*M_d_inv[7] + t89;
+  const double t91 = t90*p[1];
+  const double t92 = t88 + t91 + (M_d_inv[6]*t22 - M_d_inv[7]*t13)*M_d_inv[8]*t41;
+  const double t93 = t86 - 2.0*t92*prm->k1;
+  const double t94 = t93*prm->k2;
+  const double t95 = t13*prm->kp1*q[0];
+  const double t96 = prm->kp2*q[1]*t22;
+  const double t97 = ((t70*t13 + t17 + t19 + t20)*prm->k1 - 2.0*t95 - t96)*prm->k1;
+  const double t98 = t94 + t97 + (t13*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t22;
+  const double t99 = t98*prm->eps;
+  const double t100 = t99 + t92*t61 + prm->g*t22 - (t95 + t96)*prm->k3;
+  const double t101 = t100*prm->k2;
+  const double t102 = ((t57*prm->k1 - t56*prm->k3)*prm->kp2 + t13*prm->k3*prm->kp1)*t22;
+  const double t103 = t102 - t13*prm->k1*prm->kp1*q[0];
+  const double t104 = t103*prm->k1;
+  const double t105 = t101 - t104;
+  const double t106 = t105*prm->k1;
+  const double t107 = (t66*t22 + t13*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3;
+  const double t108 = t107 - prm->eps*prm->g*prm->k2*t22;
+  const double t109 = t108*prm->k2;
+  const double t110 = t106 + t109;
+  u_es[0] = -t68/(t69 - prm->k1);
+  u_es[1] = t110/((2.0*prm->k1 - t69)*prm->eps*prm->k2 - t61);
 }
 
 /* Damping injection of standard IDA-PBC.
  * Implements u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws). */
-void pvtol_u_di(const double* q, const double* p, const pvtol_params* prm, double* u_di) {
+void pvtol_u_di(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                const pvtol_params* prm,
+                double u_di[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
   const double d0 = cos(q[2]);
@@ -162,13 +235,18 @@ void pvtol_u_di(const double* q, const double* p, const pvtol_params* prm, doubl
   const double t1 = sin(q[2]);
   const double t2 = M_d_inv[3]*p[0] + M_d_inv[4]*p[1] + M_d_inv[7]*p[2];
   const double t3 = cos(q[2]);
+  const double t4 = (t0*t3 + t2*t1)*prm->eps;
+  const double t5 = t4 + M_d_inv[6]*p[0] + M_d_inv[7]*p[1] + M_d_inv[8]*p[2];
   u_di[0] = (t0*t1 - t2*t3)*prm->kv1;
-  u_di[1] = -((t0*t3 + t2*t1)*prm->eps + M_d_inv[6]*p[0] + M_d_inv[7]*p[1] + M_d_inv[8]*p[2])*prm->kv2;
+  u_di[1] = -t5*prm->kv2;
 }
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
  * Implements u = u_es + u_di (DESIGN.md 1, control laws). */
-void pvtol_u_standard(const double* q, const double* p, const pvtol_params* prm, double* u) {
+void pvtol_u_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      const pvtol_params* prm,
+                      double u[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
   const double d0 = cos(q[2]);
@@ -198,60 +276,137 @@ void pvtol_u_standard(const double* q, const double* p, const pvtol_params* prm,
   const double t9 = cos(q[2]);
   const double t10 = t3*t4 - t8*t9;
   const double t11 = 2.0*t7;
-  const double t12 = 2.0*t6;
-  const double t13 = ((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t11 - t5)*p[0] + (2.0*t2 + t1)*p[1])*M_d_inv[3] + ((2.0*t0 + t2)*M_d_inv[6] - (t12 + t7)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
-  const double t14 = t3*p[0];
-  const double t15 = t6 + t7;
-  const double t16 = (t14 + t15*p[1])*M_d_inv[3];
-  const double t17 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t18 = (t15*M_d_inv[6] + t17)*p[2];
-  const double t19 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
-  const double t20 = t16 + t18 + t19;
-  const double t21 = t13*t9 + 2.0*t20*t4;
-  const double t22 = M_d_inv[7]*p[1];
-  const double t23 = M_d_inv[8]*p[2];
-  const double t24 = t22 + t23;
-  const double t25 = M_d_inv[6]*p[0];
-  const double t26 = t25 + t23;
-  const double t27 = (t8*p[1] + t26*p[2])*M_d_inv[7];
-  const double t28 = (M_d_inv[3]*t26 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
-  const double t29 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
-  const double t30 = (t12 + t11 + t5)*M_d_inv[3]*p[0];
-  const double t31 = (t11 + t6)*M_d_inv[4]*p[1];
-  const double t32 = p[2]*p[2];
-  const double t33 = M_d_inv[7]*M_d_inv[7]*t32;
-  const double t34 = t30 + t31 + t33;
-  const double t35 = t3*t9 + t8*t4;
-  const double t36 = t1 + t2;
-  const double t37 = M_d_inv[7]*t4;
-  const double t38 = (t35*M_d_inv[6] + M_d_inv[0]*t24*t9 + M_d_inv[3]*t24*t4)*p[0] + ((t36*t9 + t15*t4)*M_d_inv[7] + (M_d_inv[3]*t9 + M_d_inv[4]*t4)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t9 + t37)*M_d_inv[8]*t32;
-  const double t39 = t9 - 1.0;
-  const double t40 = t39*prm->eps - q[1];
-  const double t41 = prm->k1*prm->k1;
-  const double t42 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3 + prm->eps*prm->k2*prm->kp2*q[1];
-  const double t43 = prm->eps*prm->k2;
-  const double t44 = t13*t4 - 2.0*t20*t9;
-  const double t45 = p[1]*t4 + p[2]*prm->eps;
-  const double t46 = (t10*M_d_inv[6] + M_d_inv[0]*t24*t4 - M_d_inv[3]*t24*t9)*p[0] + ((t36*t4 - t15*t9)*M_d_inv[7] + (M_d_inv[3]*t4 - M_d_inv[4]*t9)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t4 - M_d_inv[7]*t9)*M_d_inv[8]*t32;
-  const double t47 = t9*prm->kp1*q[0];
-  const double t48 = prm->kp2*q[1]*t4;
-  u[0] = t10*prm->kv1 - (((((((t21*prm->eps + (t14 + t24*p[2])*M_d_inv[6] + (t17 + M_d_inv[3]*t24)*p[1] + M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->k2 - 2.0*t21*prm->k1 - prm->kp2*q[1])*t9 + ((t27 + t28 + t29)*t4 + t34*prm->eps)*prm->k2 - 2.0*t34*prm->k1)*prm->eps - 2.0*t38*prm->k1)*prm->k2 + ((t21*t9 + t30 + t31 + t33)*prm->k1 - t40*t9*prm->kp2)*prm->k1 + 2.0*t9*t39*prm->k3*prm->kp2)*prm->eps + t38*t41 + t9*(prm->g - prm->k3*prm->kp2*q[1]) + prm->k3*prm->kp1*q[0]*t4)*prm->k1 + (t42*t9 - (prm->eps*prm->k2*q[0]*t4 + prm->k3)*prm->kp1)*prm->k3 - t9*prm->eps*prm->g*prm->k2)/(t43 - prm->k1);
-  u[1] = ((((((((t44*prm->eps - t27 - t28 - t29)*prm->k2 + prm->kp1*q[0] - 2.0*t44*prm->k1)*t9 + (((t8*prm->eps + (t25 + t22 + t23)*t4)*M_d_inv[0] + M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t45) + M_d_inv[6]*M_d_inv[6]*p[2]*t4)*p[0] + ((M_d_inv[4]*prm->eps + t37)*M_d_inv[6]*p[2] + M_d_inv[3]*(M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t45 + M_d_inv[8]*p[2]*t4))*p[1] + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t4)*t32)*prm->k2 - 2.0*t20*prm->k1)*prm->eps - 2.0*t46*prm->k1)*prm->k2 + ((t44*t9 + t16 + t18 + t19)*prm->k1 - 2.0*t47 - t48)*prm->k1 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t4)*prm->eps + t46*t41 + prm->g*t4 - (t47 + t48)*prm->k3)*prm->k2 - (((t40*prm->k1 - t39*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t4 - t9*prm->k1*prm->kp1*q[0])*prm->k1)*prm->k1 + ((t42*t4 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3 - prm->eps*prm->g*prm->k2*t4)*prm->k2)/((2.0*prm->k1 - t43)*prm->eps*prm->k2 - t41) - (t35*prm->eps + t25 + t22 + t23)*prm->kv2;
+  const double t12 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t11 - t5)*p[0] + (2.0*t2 + t1)*p[1];
+  const double t13 = t12*M_d_inv[3];
+  const double t14 = 2.0*t6;
+  const double t15 = ((2.0*t0 + t2)*M_d_inv[6] - (t14 + t7)*M_d_inv[7])*p[2];
+  const double t16 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t17 = t13 + t15 + t16 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t18 = t3*p[0];
+  const double t19 = t6 + t7;
+  const double t20 = (t18 + t19*p[1])*M_d_inv[3];
+  const double t21 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t22 = (t19*M_d_inv[6] + t21)*p[2];
+  const double t23 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t24 = t20 + t22 + t23;
+  const double t25 = t17*t9 + 2.0*t24*t4;
+  const double t26 = M_d_inv[7]*p[1];
+  const double t27 = M_d_inv[8]*p[2];
+  const double t28 = t26 + t27;
+  const double t29 = (t18 + t28*p[2])*M_d_inv[6];
+  const double t30 = M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t31 = t25*prm->eps + t29 + (t21 + M_d_inv[3]*t28)*p[1] + t30;
+  const double t32 = t31*prm->k2;
+  const double t33 = t32 - 2.0*t25*prm->k1 - prm->kp2*q[1];
+  const double t34 = t33*t9;
+  const double t35 = M_d_inv[6]*p[0];
+  const double t36 = t35 + t27;
+  const double t37 = (t8*p[1] + t36*p[2])*M_d_inv[7];
+  const double t38 = (M_d_inv[3]*t36 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t39 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t40 = (t14 + t11 + t5)*M_d_inv[3]*p[0];
+  const double t41 = (t11 + t6)*M_d_inv[4]*p[1];
+  const double t42 = p[2]*p[2];
+  const double t43 = M_d_inv[7]*M_d_inv[7]*t42;
+  const double t44 = t40 + t41 + t43;
+  const double t45 = t34 + ((t37 + t38 + t39)*t4 + t44*prm->eps)*prm->k2 - 2.0*t44*prm->k1;
+  const double t46 = t45*prm->eps;
+  const double t47 = t3*t9 + t8*t4;
+  const double t48 = (t47*M_d_inv[6] + M_d_inv[0]*t28*t9 + M_d_inv[3]*t28*t4)*p[0];
+  const double t49 = t1 + t2;
+  const double t50 = (M_d_inv[3]*t9 + M_d_inv[4]*t4)*M_d_inv[8]*p[2];
+  const double t51 = (t49*t9 + t19*t4)*M_d_inv[7] + t50;
+  const double t52 = t51*p[1];
+  const double t53 = M_d_inv[7]*t4;
+  const double t54 = t48 + t52 + (M_d_inv[6]*t9 + t53)*M_d_inv[8]*t42;
+  const double t55 = t46 - 2.0*t54*prm->k1;
+  const double t56 = t55*prm->k2;
+  const double t57 = t9 - 1.0;
+  const double t58 = t57*prm->eps - q[1];
+  const double t59 = ((t25*t9 + t40 + t41 + t43)*prm->k1 - t58*t9*prm->kp2)*prm->k1;
+  const double t60 = t56 + t59 + 2.0*t9*t57*prm->k3*prm->kp2;
+  const double t61 = t60*prm->eps;
+  const double t62 = prm->k1*prm->k1;
+  const double t63 = t9*(prm->g - prm->k3*prm->kp2*q[1]);
+  const double t64 = t61 + t54*t62 + t63 + prm->k3*prm->kp1*q[0]*t4;
+  const double t65 = t64*prm->k1;
+  const double t66 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3;
+  const double t67 = t66 + prm->eps*prm->k2*prm->kp2*q[1];
+  const double t68 = (t67*t9 - (prm->eps*prm->k2*q[0]*t4 + prm->k3)*prm->kp1)*prm->k3;
+  const double t69 = t65 + t68 - t9*prm->eps*prm->g*prm->k2;
+  const double t70 = prm->eps*prm->k2;
+  const double t71 = t69/(t70 - prm->k1);
+  const double t72 = t17*t4 - 2.0*t24*t9;
+  const double t73 = (t72*prm->eps - t37 - t38 - t39)*prm->k2;
+  const double t74 = t73 + prm->kp1*q[0] - 2.0*t72*prm->k1;
+  const double t75 = t74*t9;
+  const double t76 = (t8*prm->eps + (t35 + t26 + t27)*t4)*M_d_inv[0];
+  const double t77 = p[1]*t4 + p[2]*prm->eps;
+  const double t78 = M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t77);
+  const double t79 = t76 + t78 + M_d_inv[6]*M_d_inv[6]*p[2]*t4;
+  const double t80 = t79*p[0];
+  const double t81 = M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t77 + M_d_inv[8]*p[2]*t4;
+  const double t82 = M_d_inv[3]*t81;
+  const double t83 = (M_d_inv[4]*prm->eps + t53)*M_d_inv[6]*p[2] + t82;
+  const double t84 = t83*p[1];
+  const double t85 = t80 + t84 + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t4)*t42;
+  const double t86 = t85*prm->k2;
+  const double t87 = t75 + t86 - 2.0*t24*prm->k1;
+  const double t88 = t87*prm->eps;
+  const double t89 = (t10*M_d_inv[6] + M_d_inv[0]*t28*t4 - M_d_inv[3]*t28*t9)*p[0];
+  const double t90 = (M_d_inv[3]*t4 - M_d_inv[4]*t9)*M_d_inv[8]*p[2];
+  const double t91 = (t49*t4 - t19*t9)*M_d_inv[7] + t90;
+  const double t92 = t91*p[1];
+  const double t93 = t89 + t92 + (M_d_inv[6]*t4 - M_d_inv[7]*t9)*M_d_inv[8]*t42;
+  const double t94 = t88 - 2.0*t93*prm->k1;
+  const double t95 = t94*prm->k2;
+  const double t96 = t9*prm->kp1*q[0];
+  const double t97 = prm->kp2*q[1]*t4;
+  const double t98 = ((t72*t9 + t20 + t22 + t23)*prm->k1 - 2.0*t96 - t97)*prm->k1;
+  const double t99 = t95 + t98 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t4;
+  const double t100 = t99*prm->eps;
+  const double t101 = t100 + t93*t62 + prm->g*t4 - (t96 + t97)*prm->k3;
+  const double t102 = t101*prm->k2;
+  const double t103 = ((t58*prm->k1 - t57*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t4;
+  const double t104 = t103 - t9*prm->k1*prm->kp1*q[0];
+  const double t105 = t104*prm->k1;
+  const double t106 = t102 - t105;
+  const double t107 = t106*prm->k1;
+  const double t108 = (t67*t4 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3;
+  const double t109 = t108 - prm->eps*prm->g*prm->k2*t4;
+  const double t110 = t109*prm->k2;
+  const double t111 = t107 + t110;
+  const double t112 = t111/((2.0*prm->k1 - t70)*prm->eps*prm->k2 - t62);
+  u[0] = t10*prm->kv1 - t71;
+  u[1] = t112 - (t47*prm->eps + t35 + t26 + t27)*prm->kv2;
 }
 
 /* Adaptive compensation of the matched uncertainty.
  * Implements (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*). */
-void pvtol_compensation(const double* q, const double* q_dot, const double* q_ddot, const double* beta_hat, const pvtol_params* prm, double* u_c) {
+void pvtol_compensation(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const pvtol_params* prm,
+                        double u_c[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   (void)q_ddot;
   const double t0 = cos(q[2]);
   const double t1 = sin(q[2]);
+  const double t2 = (beta_hat[0]*t0*q_dot[0] + beta_hat[1]*q_dot[1]*t1)*prm->eps;
+  const double t3 = t2 + beta_hat[2]*q_dot[2];
   u_c[0] = beta_hat[1]*t0*q_dot[1] - beta_hat[0]*q_dot[0]*t1;
-  u_c[1] = ((beta_hat[0]*t0*q_dot[0] + beta_hat[1]*q_dot[1]*t1)*prm->eps + beta_hat[2]*q_dot[2])/(prm->eps*prm->eps + 1.0);
+  u_c[1] = t3/(prm->eps*prm->eps + 1.0);
 }
 
 /* Adaptive IDA-PBC control.
  * Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws). */
-void pvtol_u_star(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const pvtol_params* prm, double* u) {
+void pvtol_u_star(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  const pvtol_params* prm,
+                  double u[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
   (void)q_ddot;
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
@@ -282,50 +437,122 @@ void pvtol_u_star(const double* q, const double* q_dot, const double* q_ddot, co
   const double t9 = cos(q[2]);
   const double t10 = t3*t4 - t8*t9;
   const double t11 = 2.0*t7;
-  const double t12 = 2.0*t6;
-  const double t13 = ((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t11 - t5)*p[0] + (2.0*t2 + t1)*p[1])*M_d_inv[3] + ((2.0*t0 + t2)*M_d_inv[6] - (t12 + t7)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
-  const double t14 = t3*p[0];
-  const double t15 = t6 + t7;
-  const double t16 = (t14 + t15*p[1])*M_d_inv[3];
-  const double t17 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t18 = (t15*M_d_inv[6] + t17)*p[2];
-  const double t19 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
-  const double t20 = t16 + t18 + t19;
-  const double t21 = t13*t9 + 2.0*t20*t4;
-  const double t22 = M_d_inv[7]*p[1];
-  const double t23 = M_d_inv[8]*p[2];
-  const double t24 = t22 + t23;
-  const double t25 = M_d_inv[6]*p[0];
-  const double t26 = t25 + t23;
-  const double t27 = (t8*p[1] + t26*p[2])*M_d_inv[7];
-  const double t28 = (M_d_inv[3]*t26 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
-  const double t29 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
-  const double t30 = (t12 + t11 + t5)*M_d_inv[3]*p[0];
-  const double t31 = (t11 + t6)*M_d_inv[4]*p[1];
-  const double t32 = p[2]*p[2];
-  const double t33 = M_d_inv[7]*M_d_inv[7]*t32;
-  const double t34 = t30 + t31 + t33;
-  const double t35 = t3*t9 + t8*t4;
-  const double t36 = t1 + t2;
-  const double t37 = M_d_inv[7]*t4;
-  const double t38 = (t35*M_d_inv[6] + M_d_inv[0]*t24*t9 + M_d_inv[3]*t24*t4)*p[0] + ((t36*t9 + t15*t4)*M_d_inv[7] + (M_d_inv[3]*t9 + M_d_inv[4]*t4)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t9 + t37)*M_d_inv[8]*t32;
-  const double t39 = t9 - 1.0;
-  const double t40 = t39*prm->eps - q[1];
-  const double t41 = prm->k1*prm->k1;
-  const double t42 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3 + prm->eps*prm->k2*prm->kp2*q[1];
-  const double t43 = prm->eps*prm->k2;
-  const double t44 = t13*t4 - 2.0*t20*t9;
-  const double t45 = p[1]*t4 + p[2]*prm->eps;
-  const double t46 = (t10*M_d_inv[6] + M_d_inv[0]*t24*t4 - M_d_inv[3]*t24*t9)*p[0] + ((t36*t4 - t15*t9)*M_d_inv[7] + (M_d_inv[3]*t4 - M_d_inv[4]*t9)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t4 - M_d_inv[7]*t9)*M_d_inv[8]*t32;
-  const double t47 = t9*prm->kp1*q[0];
-  const double t48 = prm->kp2*q[1]*t4;
-  u[0] = t10*prm->kv1 + beta_hat[1]*t9*q_dot[1] - (((((((t21*prm->eps + (t14 + t24*p[2])*M_d_inv[6] + (t17 + M_d_inv[3]*t24)*p[1] + M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->k2 - 2.0*t21*prm->k1 - prm->kp2*q[1])*t9 + ((t27 + t28 + t29)*t4 + t34*prm->eps)*prm->k2 - 2.0*t34*prm->k1)*prm->eps - 2.0*t38*prm->k1)*prm->k2 + ((t21*t9 + t30 + t31 + t33)*prm->k1 - t40*t9*prm->kp2)*prm->k1 + 2.0*t9*t39*prm->k3*prm->kp2)*prm->eps + t38*t41 + t9*(prm->g - prm->k3*prm->kp2*q[1]) + prm->k3*prm->kp1*q[0]*t4)*prm->k1 + (t42*t9 - (prm->eps*prm->k2*q[0]*t4 + prm->k3)*prm->kp1)*prm->k3 - t9*prm->eps*prm->g*prm->k2)/(t43 - prm->k1) - beta_hat[0]*q_dot[0]*t4;
-  u[1] = ((((((((t44*prm->eps - t27 - t28 - t29)*prm->k2 + prm->kp1*q[0] - 2.0*t44*prm->k1)*t9 + (((t8*prm->eps + (t25 + t22 + t23)*t4)*M_d_inv[0] + M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t45) + M_d_inv[6]*M_d_inv[6]*p[2]*t4)*p[0] + ((M_d_inv[4]*prm->eps + t37)*M_d_inv[6]*p[2] + M_d_inv[3]*(M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t45 + M_d_inv[8]*p[2]*t4))*p[1] + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t4)*t32)*prm->k2 - 2.0*t20*prm->k1)*prm->eps - 2.0*t46*prm->k1)*prm->k2 + ((t44*t9 + t16 + t18 + t19)*prm->k1 - 2.0*t47 - t48)*prm->k1 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t4)*prm->eps + t46*t41 + prm->g*t4 - (t47 + t48)*prm->k3)*prm->k2 - (((t40*prm->k1 - t39*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t4 - t9*prm->k1*prm->kp1*q[0])*prm->k1)*prm->k1 + ((t42*t4 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3 - prm->eps*prm->g*prm->k2*t4)*prm->k2)/((2.0*prm->k1 - t43)*prm->eps*prm->k2 - t41) + ((beta_hat[0]*t9*q_dot[0] + beta_hat[1]*q_dot[1]*t4)*prm->eps + beta_hat[2]*q_dot[2])/(prm->eps*prm->eps + 1.0) - (t35*prm->eps + t25 + t22 + t23)*prm->kv2;
+  const double t12 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t11 - t5)*p[0] + (2.0*t2 + t1)*p[1];
+  const double t13 = t12*M_d_inv[3];
+  const double t14 = 2.0*t6;
+  const double t15 = ((2.0*t0 + t2)*M_d_inv[6] - (t14 + t7)*M_d_inv[7])*p[2];
+  const double t16 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t17 = t13 + t15 + t16 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t18 = t3*p[0];
+  const double t19 = t6 + t7;
+  const double t20 = (t18 + t19*p[1])*M_d_inv[3];
+  const double t21 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t22 = (t19*M_d_inv[6] + t21)*p[2];
+  const double t23 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t24 = t20 + t22 + t23;
+  const double t25 = t17*t9 + 2.0*t24*t4;
+  const double t26 = M_d_inv[7]*p[1];
+  const double t27 = M_d_inv[8]*p[2];
+  const double t28 = t26 + t27;
+  const double t29 = (t18 + t28*p[2])*M_d_inv[6];
+  const double t30 = M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t31 = t25*prm->eps + t29 + (t21 + M_d_inv[3]*t28)*p[1] + t30;
+  const double t32 = t31*prm->k2;
+  const double t33 = t32 - 2.0*t25*prm->k1 - prm->kp2*q[1];
+  const double t34 = t33*t9;
+  const double t35 = M_d_inv[6]*p[0];
+  const double t36 = t35 + t27;
+  const double t37 = (t8*p[1] + t36*p[2])*M_d_inv[7];
+  const double t38 = (M_d_inv[3]*t36 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t39 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t40 = (t14 + t11 + t5)*M_d_inv[3]*p[0];
+  const double t41 = (t11 + t6)*M_d_inv[4]*p[1];
+  const double t42 = p[2]*p[2];
+  const double t43 = M_d_inv[7]*M_d_inv[7]*t42;
+  const double t44 = t40 + t41 + t43;
+  const double t45 = t34 + ((t37 + t38 + t39)*t4 + t44*prm->eps)*prm->k2 - 2.0*t44*prm->k1;
+  const double t46 = t45*prm->eps;
+  const double t47 = t3*t9 + t8*t4;
+  const double t48 = (t47*M_d_inv[6] + M_d_inv[0]*t28*t9 + M_d_inv[3]*t28*t4)*p[0];
+  const double t49 = t1 + t2;
+  const double t50 = (M_d_inv[3]*t9 + M_d_inv[4]*t4)*M_d_inv[8]*p[2];
+  const double t51 = (t49*t9 + t19*t4)*M_d_inv[7] + t50;
+  const double t52 = t51*p[1];
+  const double t53 = M_d_inv[7]*t4;
+  const double t54 = t48 + t52 + (M_d_inv[6]*t9 + t53)*M_d_inv[8]*t42;
+  const double t55 = t46 - 2.0*t54*prm->k1;
+  const double t56 = t55*prm->k2;
+  const double t57 = t9 - 1.0;
+  const double t58 = t57*prm->eps - q[1];
+  const double t59 = ((t25*t9 + t40 + t41 + t43)*prm->k1 - t58*t9*prm->kp2)*prm->k1;
+  const double t60 = t56 + t59 + 2.0*t9*t57*prm->k3*prm->kp2;
+  const double t61 = t60*prm->eps;
+  const double t62 = prm->k1*prm->k1;
+  const double t63 = t9*(prm->g - prm->k3*prm->kp2*q[1]);
+  const double t64 = t61 + t54*t62 + t63 + prm->k3*prm->kp1*q[0]*t4;
+  const double t65 = t64*prm->k1;
+  const double t66 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3;
+  const double t67 = t66 + prm->eps*prm->k2*prm->kp2*q[1];
+  const double t68 = (t67*t9 - (prm->eps*prm->k2*q[0]*t4 + prm->k3)*prm->kp1)*prm->k3;
+  const double t69 = t65 + t68 - t9*prm->eps*prm->g*prm->k2;
+  const double t70 = prm->eps*prm->k2;
+  const double t71 = t69/(t70 - prm->k1);
+  const double t72 = t17*t4 - 2.0*t24*t9;
+  const double t73 = (t72*prm->eps - t37 - t38 - t39)*prm->k2;
+  const double t74 = t73 + prm->kp1*q[0] - 2.0*t72*prm->k1;
+  const double t75 = t74*t9;
+  const double t76 = (t8*prm->eps + (t35 + t26 + t27)*t4)*M_d_inv[0];
+  const double t77 = p[1]*t4 + p[2]*prm->eps;
+  const double t78 = M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t77);
+  const double t79 = t76 + t78 + M_d_inv[6]*M_d_inv[6]*p[2]*t4;
+  const double t80 = t79*p[0];
+  const double t81 = M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t77 + M_d_inv[8]*p[2]*t4;
+  const double t82 = M_d_inv[3]*t81;
+  const double t83 = (M_d_inv[4]*prm->eps + t53)*M_d_inv[6]*p[2] + t82;
+  const double t84 = t83*p[1];
+  const double t85 = t80 + t84 + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t4)*t42;
+  const double t86 = t85*prm->k2;
+  const double t87 = t75 + t86 - 2.0*t24*prm->k1;
+  const double t88 = t87*prm->eps;
+  const double t89 = (t10*M_d_inv[6] + M_d_inv[0]*t28*t4 - M_d_inv[3]*t28*t9)*p[0];
+  const double t90 = (M_d_inv[3]*t4 - M_d_inv[4]*t9)*M_d_inv[8]*p[2];
+  const double t91 = (t49*t4 - t19*t9)*M_d_inv[7] + t90;
+  const double t92 = t91*p[1];
+  const double t93 = t89 + t92 + (M_d_inv[6]*t4 - M_d_inv[7]*t9)*M_d_inv[8]*t42;
+  const double t94 = t88 - 2.0*t93*prm->k1;
+  const double t95 = t94*prm->k2;
+  const double t96 = t9*prm->kp1*q[0];
+  const double t97 = prm->kp2*q[1]*t4;
+  const double t98 = ((t72*t9 + t20 + t22 + t23)*prm->k1 - 2.0*t96 - t97)*prm->k1;
+  const double t99 = t95 + t98 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t4;
+  const double t100 = t99*prm->eps;
+  const double t101 = t100 + t93*t62 + prm->g*t4 - (t96 + t97)*prm->k3;
+  const double t102 = t101*prm->k2;
+  const double t103 = ((t58*prm->k1 - t57*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t4;
+  const double t104 = t103 - t9*prm->k1*prm->kp1*q[0];
+  const double t105 = t104*prm->k1;
+  const double t106 = t102 - t105;
+  const double t107 = t106*prm->k1;
+  const double t108 = (t67*t4 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3;
+  const double t109 = t108 - prm->eps*prm->g*prm->k2*t4;
+  const double t110 = t109*prm->k2;
+  const double t111 = t107 + t110;
+  const double t112 = t111/((2.0*prm->k1 - t70)*prm->eps*prm->k2 - t62);
+  const double t113 = (beta_hat[0]*t9*q_dot[0] + beta_hat[1]*q_dot[1]*t4)*prm->eps;
+  const double t114 = t113 + beta_hat[2]*q_dot[2];
+  const double t115 = t114/(prm->eps*prm->eps + 1.0);
+  u[0] = t10*prm->kv1 + beta_hat[1]*t9*q_dot[1] - t71 - beta_hat[0]*q_dot[0]*t4;
+  u[1] = t112 + t115 - (t47*prm->eps + t35 + t26 + t27)*prm->kv2;
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
  * Implements beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law). */
-void pvtol_beta_hat_dot_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const pvtol_params* prm, double* beta_hat_dot) {
+void pvtol_beta_hat_dot_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                              const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                              const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                              const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                              const pvtol_params* prm,
+                              double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   (void)q_ddot;
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
@@ -344,14 +571,22 @@ void pvtol_beta_hat_dot_paper(const double* q, const double* q_dot, const double
   M_d[8] = prm->k2;
   double M_d_inv[9];
   pvtol_spd_inverse(M_d, M_d_inv);
-  beta_hat_dot[0] = -(M_d_inv[0]*p[0] + M_d_inv[3]*p[1] + M_d_inv[6]*p[2])*prm->gamma[0]*q_dot[0];
-  beta_hat_dot[1] = -(M_d_inv[3]*p[0] + M_d_inv[4]*p[1] + M_d_inv[7]*p[2])*prm->gamma[1]*q_dot[1];
-  beta_hat_dot[2] = -(M_d_inv[6]*p[0] + M_d_inv[7]*p[1] + M_d_inv[8]*p[2])*prm->gamma[2]*q_dot[2];
+  const double t0 = M_d_inv[0]*p[0] + M_d_inv[3]*p[1] + M_d_inv[6]*p[2];
+  const double t1 = M_d_inv[3]*p[0] + M_d_inv[4]*p[1] + M_d_inv[7]*p[2];
+  const double t2 = M_d_inv[6]*p[0] + M_d_inv[7]*p[1] + M_d_inv[8]*p[2];
+  beta_hat_dot[0] = -t0*prm->gamma[0]*q_dot[0];
+  beta_hat_dot[1] = -t1*prm->gamma[1]*q_dot[1];
+  beta_hat_dot[2] = -t2*prm->gamma[2]*q_dot[2];
 }
 
 /* Adaptive law "matched".
  * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law). */
-void pvtol_beta_hat_dot_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const pvtol_params* prm, double* beta_hat_dot) {
+void pvtol_beta_hat_dot_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                const pvtol_params* prm,
+                                double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   (void)q_ddot;
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
@@ -384,15 +619,27 @@ void pvtol_beta_hat_dot_matched(const double* q, const double* q_dot, const doub
   const double t11 = M_d_inv[8]*p[2];
   const double t12 = t9 + t10 + t11;
   const double t13 = prm->eps*prm->eps;
-  const double t14 = 1.0/(t13 + 1.0);
-  beta_hat_dot[0] = ((t5 + t8 - t12*prm->eps)*t4 - t3*t13 - t0 - t1 - t2)*prm->gamma[0]*q_dot[0]*t14;
-  beta_hat_dot[1] = ((t3*t7 - t6*t4)*t4 - (t6*prm->eps + t12*t7)*prm->eps)*prm->gamma[1]*q_dot[1]*t14;
-  beta_hat_dot[2] = -((t5 + t8)*prm->eps + t9 + t10 + t11)*prm->gamma[2]*q_dot[2]*t14;
+  const double t14 = (t5 + t8 - t12*prm->eps)*t4 - t3*t13 - t0 - t1 - t2;
+  const double t15 = t14*prm->gamma[0]*q_dot[0];
+  const double t16 = 1.0/(t13 + 1.0);
+  const double t17 = (t3*t7 - t6*t4)*t4 - (t6*prm->eps + t12*t7)*prm->eps;
+  const double t18 = t17*prm->gamma[1]*q_dot[1];
+  beta_hat_dot[0] = t15*t16;
+  beta_hat_dot[1] = t18*t16;
+  beta_hat_dot[2] = -((t5 + t8)*prm->eps + t9 + t10 + t11)*prm->gamma[2]*q_dot[2]*t16;
 }
 
 /* u* and the "paper" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void pvtol_adaptive_paper(const double* q, const double* q_dot, const double* p, const double* beta_hat, const pvtol_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void pvtol_adaptive_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const pvtol_params* prm,
+                          double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                          double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)],
+                          double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(9)]) {
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
   const double d0 = cos(q[2]);
@@ -415,98 +662,201 @@ void pvtol_adaptive_paper(const double* q, const double* q_dot, const double* p,
   const double t2 = M_d_inv[3]*p[0];
   const double t3 = M_d_inv[6]*p[2];
   const double t4 = M_d_inv[3]*p[1];
-  const double t5 = M_d_inv[0]*p[0];
-  const double t6 = M_d_inv[4]*p[1];
-  const double t7 = 2.0*t6;
-  const double t8 = ((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + (2.0*t3 + t4)*p[1])*M_d_inv[3] + ((2.0*t5 + t3)*M_d_inv[6] - (t7 + t0)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
-  const double t9 = cos(q[2]);
-  const double t10 = t5 + t4 + t3;
-  const double t11 = t10*p[0];
-  const double t12 = t6 + t0;
-  const double t13 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t14 = (t11 + t12*p[1])*M_d_inv[3] + (t12*M_d_inv[6] + t13)*p[2] + M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
-  const double t15 = sin(q[2]);
-  const double t16 = t8*t9 + 2.0*t14*t15;
-  const double t17 = M_d_inv[7]*p[1];
-  const double t18 = M_d_inv[8]*p[2];
-  const double t19 = t17 + t18;
-  const double t20 = prm->kp2*q[1];
-  const double t21 = t2 + t6 + t0;
-  const double t22 = M_d_inv[6]*p[0];
-  const double t23 = t22 + t18;
-  const double t24 = (t21*p[1] + t23*p[2])*M_d_inv[7];
-  const double t25 = (M_d_inv[3]*t23 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
-  const double t26 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
-  const double t27 = t24 + t25 + t26;
-  const double t28 = (t7 + t1 + t2)*M_d_inv[3]*p[0];
-  const double t29 = (t1 + t6)*M_d_inv[4]*p[1];
-  const double t30 = p[2]*p[2];
-  const double t31 = M_d_inv[7]*M_d_inv[7]*t30;
-  const double t32 = t28 + t29 + t31;
-  const double t33 = t10*t9;
-  const double t34 = t21*t15;
-  const double t35 = t33 + t34;
-  const double t36 = t4 + t3;
-  const double t37 = M_d_inv[7]*t15;
-  const double t38 = (t35*M_d_inv[6] + M_d_inv[0]*t19*t9 + M_d_inv[3]*t19*t15)*p[0] + ((t36*t9 + t12*t15)*M_d_inv[7] + (M_d_inv[3]*t9 + M_d_inv[4]*t15)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t9 + t37)*M_d_inv[8]*t30;
-  const double t39 = t9 - 1.0;
-  const double t40 = t39*prm->eps - q[1];
-  const double t41 = prm->k1*prm->k1;
-  const double t42 = prm->k3*prm->kp1*q[0];
-  const double t43 = beta_hat[0]*q_dot[0];
-  const double t44 = (t10*prm->kv1 + t42 - t43)*t15;
-  const double t45 = prm->k3*prm->kp2*q[1];
-  const double t46 = beta_hat[1]*q_dot[1];
-  const double t47 = (t21*prm->kv1 + t45 - t46 - prm->g)*t9;
-  const double t48 = t9*(prm->kp1 - prm->kp2) + prm->kp2;
-  const double t49 = prm->k3*prm->k3;
-  const double t50 = prm->eps*prm->k2;
-  const double t51 = t8*t15 - 2.0*t14*t9;
-  const double t52 = t51*prm->eps - t24 - t25 - t26;
-  const double t53 = prm->kp1*q[0];
-  const double t54 = t51*prm->k1;
-  const double t55 = 2.0*t54;
-  const double t56 = t22 + t17 + t18;
-  const double t57 = p[1]*t15 + p[2]*prm->eps;
-  const double t58 = M_d_inv[6]*M_d_inv[6];
-  const double t59 = ((t21*prm->eps + t56*t15)*M_d_inv[0] + M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t57) + t58*p[2]*t15)*p[0];
-  const double t60 = ((M_d_inv[4]*prm->eps + t37)*M_d_inv[6]*p[2] + M_d_inv[3]*(M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t57 + M_d_inv[8]*p[2]*t15))*p[1];
-  const double t61 = M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t15)*t30;
-  const double t62 = 2.0*p[1]*prm->k1*t15 - p[2]*prm->k2;
-  const double t63 = t27*prm->k2;
-  const double t64 = p[2]*prm->k1;
-  const double t65 = p[1]*prm->k2*t15;
-  const double t66 = 2.0*t64 - t65;
-  const double t67 = M_d_inv[3]*p[1]*prm->k1;
-  const double t68 = t56*prm->k2*t15;
-  const double t69 = t21*prm->k1;
-  const double t70 = t58*p[2]*prm->k2*t15;
-  const double t71 = M_d_inv[4]*p[1]*prm->k1;
-  const double t72 = M_d_inv[8]*p[2]*prm->k2*t15;
-  const double t73 = M_d_inv[4]*prm->k1;
-  const double t74 = M_d_inv[7]*prm->k2*t15;
-  const double t75 = M_d_inv[7]*prm->k1;
-  const double t76 = M_d_inv[8]*prm->k2*t15;
-  const double t77 = t9*prm->kp1*q[0];
-  const double t78 = prm->kp2*q[1]*t15;
-  const double t79 = t9*(prm->kp1 + prm->kp2) - prm->kp2;
-  const double t80 = t35*prm->eps + t22 + t17 + t18;
-  const double t81 = (t80*prm->eps + t33 + t34)*prm->kv2;
-  const double t82 = 2.0*t65 - t64;
-  const double t83 = beta_hat[2]*q_dot[2];
-  const double t84 = t56*prm->kv2;
-  const double t85 = ((t77 + t78)*prm->k3 - prm->g*t15)*prm->k2;
-  u0[0] = -(((((((t16*prm->eps + (t11 + t19*p[2])*M_d_inv[6] + (t13 + M_d_inv[3]*t19)*p[1] + M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->k2 - 2.0*t16*prm->k1 - t20)*t9 + (t27*t15 + t32*prm->eps)*prm->k2 - 2.0*t32*prm->k1)*prm->eps - 2.0*t38*prm->k1)*prm->k2 + ((t16*t9 + t28 + t29 + t31)*prm->k1 - t40*t9*prm->kp2)*prm->k1 + 2.0*t9*t39*prm->k3*prm->kp2)*prm->eps + t38*t41 + t44 - t47)*prm->k1 + (t9*t48 - prm->kp1)*t49 - (t44 - t47)*prm->eps*prm->k2)/(t50 - prm->k1);
-  u0[1] = (((((((((t52*prm->k2 + t53 - t55)*prm->eps + t51*prm->k2 + 2.0*t27*prm->k1)*t9 + ((t59 + t60 + t61)*prm->k2 - 2.0*t14*prm->k1)*prm->eps - ((t62*M_d_inv[6] - M_d_inv[3]*p[1]*prm->k2)*M_d_inv[3] + 2.0*t58*p[2]*prm->k1*t15 - (t21*prm->k2 - 2.0*t56*prm->k1*t15)*M_d_inv[0])*p[0] - ((t62*M_d_inv[7] + 2.0*M_d_inv[8]*p[2]*prm->k1*t15 - M_d_inv[4]*p[1]*prm->k2)*M_d_inv[3] + (2.0*M_d_inv[7]*prm->k1*t15 - M_d_inv[4]*prm->k2)*M_d_inv[6]*p[2])*p[1] - (2.0*M_d_inv[8]*prm->k1*t15 - M_d_inv[7]*prm->k2)*M_d_inv[6]*t30)*prm->eps - (t63 + t55 - t53)*t9 - ((t66*M_d_inv[6] + 2.0*t67)*M_d_inv[3] - (t68 - 2.0*t69)*M_d_inv[0] - t70)*p[0] - ((t66*M_d_inv[7] + 2.0*t71 - t72)*M_d_inv[3] + (2.0*t73 - t74)*M_d_inv[6]*p[2])*p[1] - (2.0*t75 - t76)*M_d_inv[6]*t30)*prm->k2 + ((t52*t9 + t59 + t60 + t61)*prm->k1 - (2.0*t77 + t78)*prm->eps)*prm->k1 + ((t79*prm->eps - t20)*prm->k3 + 2.0*t46 + prm->g)*t15 + (2.0*t43 - t42)*t9 - 2.0*t81)*prm->eps + ((t54 + 2.0*t63 - 2.0*t53)*t9 - ((t82*M_d_inv[6] - t67)*M_d_inv[3] + 2.0*t70 - (t69 - 2.0*t68)*M_d_inv[0])*p[0] - ((t82*M_d_inv[7] + 2.0*t72 - t71)*M_d_inv[3] + (2.0*t74 - t73)*M_d_inv[6]*p[2])*p[1] - (2.0*t76 - t75)*M_d_inv[6]*t30 - t78)*prm->k1 + t79*prm->k3*t15 + 2.0*t83 - 2.0*t84)*prm->k1 + (((t81 - (t43 - t42)*t9 - (t46 + prm->g - t45)*t15)*prm->eps + t84 - t83)*prm->k2 + t48*t49*t15)*prm->eps + t85)*prm->k2 - ((((t40*prm->k1 - t39*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t15 - t80*prm->kv2 - t9*prm->k1*prm->kp1*q[0])*prm->eps + (t39*prm->k1*prm->kp2 + t46)*t15 + beta_hat[0]*t9*q_dot[0] - t35*prm->kv2)*t41)*prm->eps + ((((((t10*t15 - t21*t9)*M_d_inv[6] + M_d_inv[0]*t19*t15 - M_d_inv[3]*t19*t9)*p[0] + ((t36*t15 - t12*t9)*M_d_inv[7] + (M_d_inv[3]*t15 - M_d_inv[4]*t9)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t15 - M_d_inv[7]*t9)*M_d_inv[8]*t30)*prm->k2 + t77 + t78)*prm->k1 + t84 - t48*prm->k3*t15 - t83)*prm->k1 - t85)*prm->k1 + t48*prm->k2*t49*t15)/(((((2.0*prm->k1 - t50)*prm->eps - prm->k2)*prm->k2 - t41)*prm->eps + 2.0*prm->k1*prm->k2)*prm->eps - t41);
+  const double t5 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + (2.0*t3 + t4)*p[1];
+  const double t6 = t5*M_d_inv[3];
+  const double t7 = M_d_inv[0]*p[0];
+  const double t8 = M_d_inv[4]*p[1];
+  const double t9 = 2.0*t8;
+  const double t10 = ((2.0*t7 + t3)*M_d_inv[6] - (t9 + t0)*M_d_inv[7])*p[2];
+  const double t11 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t12 = t6 + t10 + t11 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t13 = cos(q[2]);
+  const double t14 = t7 + t4 + t3;
+  const double t15 = t14*p[0];
+  const double t16 = t8 + t0;
+  const double t17 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t18 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t19 = (t15 + t16*p[1])*M_d_inv[3] + (t16*M_d_inv[6] + t17)*p[2] + t18;
+  const double t20 = sin(q[2]);
+  const double t21 = t12*t13 + 2.0*t19*t20;
+  const double t22 = M_d_inv[7]*p[1];
+  const double t23 = M_d_inv[8]*p[2];
+  const double t24 = t22 + t23;
+  const double t25 = (t15 + t24*p[2])*M_d_inv[6];
+  const double t26 = M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t27 = t21*prm->eps + t25 + (t17 + M_d_inv[3]*t24)*p[1] + t26;
+  const double t28 = t27*prm->k2;
+  const double t29 = prm->kp2*q[1];
+  const double t30 = t28 - 2.0*t21*prm->k1 - t29;
+  const double t31 = t30*t13;
+  const double t32 = t2 + t8 + t0;
+  const double t33 = M_d_inv[6]*p[0];
+  const double t34 = t33 + t23;
+  const double t35 = (t32*p[1] + t34*p[2])*M_d_inv[7];
+  const double t36 = (M_d_inv[3]*t34 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t37 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t38 = t35 + t36 + t37;
+  const double t39 = (t9 + t1 + t2)*M_d_inv[3]*p[0];
+  const double t40 = (t1 + t8)*M_d_inv[4]*p[1];
+  const double t41 = p[2]*p[2];
+  const double t42 = M_d_inv[7]*M_d_inv[7]*t41;
+  const double t43 = t39 + t40 + t42;
+  const double t44 = t31 + (t38*t20 + t43*prm->eps)*prm->k2 - 2.0*t43*prm->k1;
+  const double t45 = t44*prm->eps;
+  const double t46 = t14*t13;
+  const double t47 = t32*t20;
+  const double t48 = t46 + t47;
+  const double t49 = (t48*M_d_inv[6] + M_d_inv[0]*t24*t13 + M_d_inv[3]*t24*t20)*p[0];
+  const double t50 = t4 + t3;
+  const double t51 = (M_d_inv[3]*t13 + M_d_inv[4]*t20)*M_d_inv[8]*p[2];
+  const double t52 = (t50*t13 + t16*t20)*M_d_inv[7] + t51;
+  const double t53 = t52*p[1];
+  const double t54 = M_d_inv[7]*t20;
+  const double t55 = t49 + t53 + (M_d_inv[6]*t13 + t54)*M_d_inv[8]*t41;
+  const double t56 = t45 - 2.0*t55*prm->k1;
+  const double t57 = t56*prm->k2;
+  const double t58 = t13 - 1.0;
+  const double t59 = t58*prm->eps - q[1];
+  const double t60 = ((t21*t13 + t39 + t40 + t42)*prm->k1 - t59*t13*prm->kp2)*prm->k1;
+  const double t61 = t57 + t60 + 2.0*t13*t58*prm->k3*prm->kp2;
+  const double t62 = t61*prm->eps;
+  const double t63 = prm->k1*prm->k1;
+  const double t64 = prm->k3*prm->kp1*q[0];
+  const double t65 = beta_hat[0]*q_dot[0];
+  const double t66 = (t14*prm->kv1 + t64 - t65)*t20;
+  const double t67 = prm->k3*prm->kp2*q[1];
+  const double t68 = beta_hat[1]*q_dot[1];
+  const double t69 = (t32*prm->kv1 + t67 - t68 - prm->g)*t13;
+  const double t70 = t62 + t55*t63 + t66 - t69;
+  const double t71 = t70*prm->k1;
+  const double t72 = t13*(prm->kp1 - prm->kp2) + prm->kp2;
+  const double t73 = prm->k3*prm->k3;
+  const double t74 = t71 + (t13*t72 - prm->kp1)*t73 - (t66 - t69)*prm->eps*prm->k2;
+  const double t75 = prm->eps*prm->k2;
+  const double t76 = t12*t20 - 2.0*t19*t13;
+  const double t77 = t76*prm->eps - t35 - t36 - t37;
+  const double t78 = prm->kp1*q[0];
+  const double t79 = t76*prm->k1;
+  const double t80 = 2.0*t79;
+  const double t81 = ((t77*prm->k2 + t78 - t80)*prm->eps + t76*prm->k2 + 2.0*t38*prm->k1)*t13;
+  const double t82 = t33 + t22 + t23;
+  const double t83 = p[1]*t20 + p[2]*prm->eps;
+  const double t84 = M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t83);
+  const double t85 = M_d_inv[6]*M_d_inv[6];
+  const double t86 = (t32*prm->eps + t82*t20)*M_d_inv[0] + t84 + t85*p[2]*t20;
+  const double t87 = t86*p[0];
+  const double t88 = M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t83 + M_d_inv[8]*p[2]*t20;
+  const double t89 = M_d_inv[3]*t88;
+  const double t90 = (M_d_inv[4]*prm->eps + t54)*M_d_inv[6]*p[2] + t89;
+  const double t91 = t90*p[1];
+  const double t92 = M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t20)*t41;
+  const double t93 = ((t87 + t91 + t92)*prm->k2 - 2.0*t19*prm->k1)*prm->eps;
+  const double t94 = 2.0*p[1]*prm->k1*t20 - p[2]*prm->k2;
+  const double t95 = (t94*M_d_inv[6] - M_d_inv[3]*p[1]*prm->k2)*M_d_inv[3];
+  const double t96 = (t32*prm->k2 - 2.0*t82*prm->k1*t20)*M_d_inv[0];
+  const double t97 = t95 + 2.0*t85*p[2]*prm->k1*t20 - t96;
+  const double t98 = t97*p[0];
+  const double t99 = 2.0*M_d_inv[8]*p[2]*prm->k1*t20;
+  const double t100 = t94*M_d_inv[7] + t99 - M_d_inv[4]*p[1]*prm->k2;
+  const double t101 = t100*M_d_inv[3];
+  const double t102 = t101 + (2.0*M_d_inv[7]*prm->k1*t20 - M_d_inv[4]*prm->k2)*M_d_inv[6]*p[2];
+  const double t103 = t102*p[1];
+  const double t104 = (2.0*M_d_inv[8]*prm->k1*t20 - M_d_inv[7]*prm->k2)*M_d_inv[6]*t41;
+  const double t105 = t81 + t93 - t98 - t103 - t104;
+  const double t106 = t105*prm->eps;
+  const double t107 = t38*prm->k2;
+  const double t108 = p[2]*prm->k1;
+  const double t109 = p[1]*prm->k2*t20;
+  const double t110 = 2.0*t108 - t109;
+  const double t111 = M_d_inv[3]*p[1]*prm->k1;
+  const double t112 = (t110*M_d_inv[6] + 2.0*t111)*M_d_inv[3];
+  const double t113 = t82*prm->k2*t20;
+  const double t114 = t32*prm->k1;
+  const double t115 = t85*p[2]*prm->k2*t20;
+  const double t116 = t112 - (t113 - 2.0*t114)*M_d_inv[0] - t115;
+  const double t117 = t116*p[0];
+  const double t118 = M_d_inv[4]*p[1]*prm->k1;
+  const double t119 = M_d_inv[8]*p[2]*prm->k2*t20;
+  const double t120 = (t110*M_d_inv[7] + 2.0*t118 - t119)*M_d_inv[3];
+  const double t121 = M_d_inv[4]*prm->k1;
+  const double t122 = M_d_inv[7]*prm->k2*t20;
+  const double t123 = t120 + (2.0*t121 - t122)*M_d_inv[6]*p[2];
+  const double t124 = t123*p[1];
+  const double t125 = M_d_inv[7]*prm->k1;
+  const double t126 = M_d_inv[8]*prm->k2*t20;
+  const double t127 = (2.0*t125 - t126)*M_d_inv[6]*t41;
+  const double t128 = t106 - (t107 + t80 - t78)*t13 - t117 - t124 - t127;
+  const double t129 = t128*prm->k2;
+  const double t130 = t13*prm->kp1*q[0];
+  const double t131 = prm->kp2*q[1]*t20;
+  const double t132 = (t77*t13 + t87 + t91 + t92)*prm->k1 - (2.0*t130 + t131)*prm->eps;
+  const double t133 = t132*prm->k1;
+  const double t134 = t13*(prm->kp1 + prm->kp2) - prm->kp2;
+  const double t135 = ((t134*prm->eps - t29)*prm->k3 + 2.0*t68 + prm->g)*t20;
+  const double t136 = t48*prm->eps + t33 + t22 + t23;
+  const double t137 = (t136*prm->eps + t46 + t47)*prm->kv2;
+  const double t138 = t129 + t133 + t135 + (2.0*t65 - t64)*t13 - 2.0*t137;
+  const double t139 = t138*prm->eps;
+  const double t140 = 2.0*t109 - t108;
+  const double t141 = (t140*M_d_inv[6] - t111)*M_d_inv[3];
+  const double t142 = t141 + 2.0*t115 - (t114 - 2.0*t113)*M_d_inv[0];
+  const double t143 = t142*p[0];
+  const double t144 = (t140*M_d_inv[7] + 2.0*t119 - t118)*M_d_inv[3];
+  const double t145 = t144 + (2.0*t122 - t121)*M_d_inv[6]*p[2];
+  const double t146 = t145*p[1];
+  const double t147 = (2.0*t126 - t125)*M_d_inv[6]*t41;
+  const double t148 = (t79 + 2.0*t107 - 2.0*t78)*t13 - t143 - t146 - t147 - t131;
+  const double t149 = t148*prm->k1;
+  const double t150 = beta_hat[2]*q_dot[2];
+  const double t151 = t82*prm->kv2;
+  const double t152 = t139 + t149 + t134*prm->k3*t20 + 2.0*t150 - 2.0*t151;
+  const double t153 = t152*prm->k1;
+  const double t154 = (t137 - (t65 - t64)*t13 - (t68 + prm->g - t67)*t20)*prm->eps;
+  const double t155 = t154 + t151 - t150;
+  const double t156 = t155*prm->k2;
+  const double t157 = t156 + t72*t73*t20;
+  const double t158 = t157*prm->eps;
+  const double t159 = ((t130 + t131)*prm->k3 - prm->g*t20)*prm->k2;
+  const double t160 = t153 + t158 + t159;
+  const double t161 = t160*prm->k2;
+  const double t162 = ((t59*prm->k1 - t58*prm->k3)*prm->kp2 + t13*prm->k3*prm->kp1)*t20;
+  const double t163 = t162 - t136*prm->kv2 - t13*prm->k1*prm->kp1*q[0];
+  const double t164 = t163*prm->eps;
+  const double t165 = (t58*prm->k1*prm->kp2 + t68)*t20;
+  const double t166 = t164 + t165 + beta_hat[0]*t13*q_dot[0] - t48*prm->kv2;
+  const double t167 = t166*t63;
+  const double t168 = t161 - t167;
+  const double t169 = t168*prm->eps;
+  const double t170 = (t14*t20 - t32*t13)*M_d_inv[6] + M_d_inv[0]*t24*t20 - M_d_inv[3]*t24*t13;
+  const double t171 = t170*p[0];
+  const double t172 = (M_d_inv[3]*t20 - M_d_inv[4]*t13)*M_d_inv[8]*p[2];
+  const double t173 = (t50*t20 - t16*t13)*M_d_inv[7] + t172;
+  const double t174 = t173*p[1];
+  const double t175 = t171 + t174 + (M_d_inv[6]*t20 - M_d_inv[7]*t13)*M_d_inv[8]*t41;
+  const double t176 = t175*prm->k2;
+  const double t177 = t176 + t130 + t131;
+  const double t178 = t177*prm->k1;
+  const double t179 = t178 + t151 - t72*prm->k3*t20 - t150;
+  const double t180 = t179*prm->k1;
+  const double t181 = t180 - t159;
+  const double t182 = t181*prm->k1;
+  const double t183 = t169 + t182 + t72*prm->k2*t73*t20;
+  const double t184 = (((2.0*prm->k1 - t75)*prm->eps - prm->k2)*prm->k2 - t63)*prm->eps;
+  const double t185 = t184 + 2.0*prm->k1*prm->k2;
+  const double t186 = t185*prm->eps;
+  const double t187 = t186 - t63;
+  const double t188 = 1.0/t187;
+  u0[0] = -t74/(t75 - prm->k1);
+  u0[1] = t183*t188;
   U1[0] = 0.0;
   U1[2] = 0.0;
   U1[4] = 0.0;
   U1[1] = 0.0;
   U1[3] = 0.0;
   U1[5] = 0.0;
-  b0[0] = -t10*prm->gamma[0]*q_dot[0];
-  b0[1] = -t21*prm->gamma[1]*q_dot[1];
-  b0[2] = -t56*prm->gamma[2]*q_dot[2];
+  b0[0] = -t14*prm->gamma[0]*q_dot[0];
+  b0[1] = -t32*prm->gamma[1]*q_dot[1];
+  b0[2] = -t82*prm->gamma[2]*q_dot[2];
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[6] = 0.0;
@@ -520,7 +870,15 @@ void pvtol_adaptive_paper(const double* q, const double* q_dot, const double* p,
 
 /* u* and the "matched" law, split affinely in the acceleration.
  * Implements u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop). */
-void pvtol_adaptive_matched(const double* q, const double* q_dot, const double* p, const double* beta_hat, const pvtol_params* prm, double* u0, double* U1, double* b0, double* B1) {
+void pvtol_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            const pvtol_params* prm,
+                            double u0[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                            double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)],
+                            double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                            double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(9)]) {
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
   const double d0 = cos(q[2]);
@@ -543,102 +901,692 @@ void pvtol_adaptive_matched(const double* q, const double* q_dot, const double* 
   const double t2 = M_d_inv[3]*p[0];
   const double t3 = M_d_inv[6]*p[2];
   const double t4 = M_d_inv[3]*p[1];
-  const double t5 = M_d_inv[0]*p[0];
-  const double t6 = M_d_inv[4]*p[1];
-  const double t7 = 2.0*t6;
-  const double t8 = ((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + (2.0*t3 + t4)*p[1])*M_d_inv[3] + ((2.0*t5 + t3)*M_d_inv[6] - (t7 + t0)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
-  const double t9 = cos(q[2]);
-  const double t10 = t5 + t4 + t3;
-  const double t11 = t10*p[0];
-  const double t12 = t6 + t0;
-  const double t13 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t14 = (t11 + t12*p[1])*M_d_inv[3] + (t12*M_d_inv[6] + t13)*p[2] + M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
-  const double t15 = sin(q[2]);
-  const double t16 = t8*t9 + 2.0*t14*t15;
-  const double t17 = M_d_inv[7]*p[1];
-  const double t18 = M_d_inv[8]*p[2];
-  const double t19 = t17 + t18;
-  const double t20 = prm->kp2*q[1];
-  const double t21 = t2 + t6 + t0;
-  const double t22 = M_d_inv[6]*p[0];
-  const double t23 = t22 + t18;
-  const double t24 = (t21*p[1] + t23*p[2])*M_d_inv[7];
-  const double t25 = (M_d_inv[3]*t23 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
-  const double t26 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
-  const double t27 = t24 + t25 + t26;
-  const double t28 = (t7 + t1 + t2)*M_d_inv[3]*p[0];
-  const double t29 = (t1 + t6)*M_d_inv[4]*p[1];
-  const double t30 = p[2]*p[2];
-  const double t31 = M_d_inv[7]*M_d_inv[7]*t30;
-  const double t32 = t28 + t29 + t31;
-  const double t33 = t10*t9;
-  const double t34 = t21*t15;
-  const double t35 = t33 + t34;
-  const double t36 = t4 + t3;
-  const double t37 = M_d_inv[7]*t15;
-  const double t38 = (t35*M_d_inv[6] + M_d_inv[0]*t19*t9 + M_d_inv[3]*t19*t15)*p[0] + ((t36*t9 + t12*t15)*M_d_inv[7] + (M_d_inv[3]*t9 + M_d_inv[4]*t15)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t9 + t37)*M_d_inv[8]*t30;
-  const double t39 = t9 - 1.0;
-  const double t40 = t39*prm->eps - q[1];
-  const double t41 = prm->k1*prm->k1;
-  const double t42 = prm->k3*prm->kp1*q[0];
-  const double t43 = beta_hat[0]*q_dot[0];
-  const double t44 = (t10*prm->kv1 + t42 - t43)*t15;
-  const double t45 = prm->k3*prm->kp2*q[1];
-  const double t46 = beta_hat[1]*q_dot[1];
-  const double t47 = (t21*prm->kv1 + t45 - t46 - prm->g)*t9;
-  const double t48 = t9*(prm->kp1 - prm->kp2) + prm->kp2;
-  const double t49 = prm->k3*prm->k3;
-  const double t50 = prm->eps*prm->k2;
-  const double t51 = t8*t15 - 2.0*t14*t9;
-  const double t52 = t51*prm->eps - t24 - t25 - t26;
-  const double t53 = prm->kp1*q[0];
-  const double t54 = t51*prm->k1;
-  const double t55 = 2.0*t54;
-  const double t56 = t22 + t17 + t18;
-  const double t57 = t21*prm->eps + t56*t15;
-  const double t58 = p[1]*t15 + p[2]*prm->eps;
-  const double t59 = M_d_inv[6]*M_d_inv[6];
-  const double t60 = (t57*M_d_inv[0] + M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t58) + t59*p[2]*t15)*p[0];
-  const double t61 = ((M_d_inv[4]*prm->eps + t37)*M_d_inv[6]*p[2] + M_d_inv[3]*(M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t58 + M_d_inv[8]*p[2]*t15))*p[1];
-  const double t62 = M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t15)*t30;
-  const double t63 = 2.0*p[1]*prm->k1*t15 - p[2]*prm->k2;
-  const double t64 = t27*prm->k2;
-  const double t65 = p[2]*prm->k1;
-  const double t66 = p[1]*prm->k2*t15;
-  const double t67 = 2.0*t65 - t66;
-  const double t68 = M_d_inv[3]*p[1]*prm->k1;
-  const double t69 = t56*prm->k2*t15;
-  const double t70 = t21*prm->k1;
-  const double t71 = t59*p[2]*prm->k2*t15;
-  const double t72 = M_d_inv[4]*p[1]*prm->k1;
-  const double t73 = M_d_inv[8]*p[2]*prm->k2*t15;
-  const double t74 = M_d_inv[4]*prm->k1;
-  const double t75 = M_d_inv[7]*prm->k2*t15;
-  const double t76 = M_d_inv[7]*prm->k1;
-  const double t77 = M_d_inv[8]*prm->k2*t15;
-  const double t78 = t9*prm->kp1*q[0];
-  const double t79 = prm->kp2*q[1]*t15;
-  const double t80 = t9*(prm->kp1 + prm->kp2) - prm->kp2;
-  const double t81 = t35*prm->eps + t22 + t17 + t18;
-  const double t82 = (t81*prm->eps + t33 + t34)*prm->kv2;
-  const double t83 = 2.0*t66 - t65;
-  const double t84 = beta_hat[2]*q_dot[2];
-  const double t85 = t56*prm->kv2;
-  const double t86 = ((t78 + t79)*prm->k3 - prm->g*t15)*prm->k2;
-  const double t87 = t10*t15 - t21*t9;
-  const double t88 = prm->eps*prm->eps;
-  const double t89 = 1.0/(t88 + 1.0);
-  u0[0] = -(((((((t16*prm->eps + (t11 + t19*p[2])*M_d_inv[6] + (t13 + M_d_inv[3]*t19)*p[1] + M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->k2 - 2.0*t16*prm->k1 - t20)*t9 + (t27*t15 + t32*prm->eps)*prm->k2 - 2.0*t32*prm->k1)*prm->eps - 2.0*t38*prm->k1)*prm->k2 + ((t16*t9 + t28 + t29 + t31)*prm->k1 - t40*t9*prm->kp2)*prm->k1 + 2.0*t9*t39*prm->k3*prm->kp2)*prm->eps + t38*t41 + t44 - t47)*prm->k1 + (t9*t48 - prm->kp1)*t49 - (t44 - t47)*prm->eps*prm->k2)/(t50 - prm->k1);
-  u0[1] = (((((((((t52*prm->k2 + t53 - t55)*prm->eps + t51*prm->k2 + 2.0*t27*prm->k1)*t9 + ((t60 + t61 + t62)*prm->k2 - 2.0*t14*prm->k1)*prm->eps - ((t63*M_d_inv[6] - M_d_inv[3]*p[1]*prm->k2)*M_d_inv[3] + 2.0*t59*p[2]*prm->k1*t15 - (t21*prm->k2 - 2.0*t56*prm->k1*t15)*M_d_inv[0])*p[0] - ((t63*M_d_inv[7] + 2.0*M_d_inv[8]*p[2]*prm->k1*t15 - M_d_inv[4]*p[1]*prm->k2)*M_d_inv[3] + (2.0*M_d_inv[7]*prm->k1*t15 - M_d_inv[4]*prm->k2)*M_d_inv[6]*p[2])*p[1] - (2.0*M_d_inv[8]*prm->k1*t15 - M_d_inv[7]*prm->k2)*M_d_inv[6]*t30)*prm->eps - (t64 + t55 - t53)*t9 - ((t67*M_d_inv[6] + 2.0*t68)*M_d_inv[3] - (t69 - 2.0*t70)*M_d_inv[0] - t71)*p[0] - ((t67*M_d_inv[7] + 2.0*t72 - t73)*M_d_inv[3] + (2.0*t74 - t75)*M_d_inv[6]*p[2])*p[1] - (2.0*t76 - t77)*M_d_inv[6]*t30)*prm->k2 + ((t52*t9 + t60 + t61 + t62)*prm->k1 - (2.0*t78 + t79)*prm->eps)*prm->k1 + ((t80*prm->eps - t20)*prm->k3 + 2.0*t46 + prm->g)*t15 + (2.0*t43 - t42)*t9 - 2.0*t82)*prm->eps + ((t54 + 2.0*t64 - 2.0*t53)*t9 - ((t83*M_d_inv[6] - t68)*M_d_inv[3] + 2.0*t71 - (t70 - 2.0*t69)*M_d_inv[0])*p[0] - ((t83*M_d_inv[7] + 2.0*t73 - t72)*M_d_inv[3] + (2.0*t75 - t74)*M_d_inv[6]*p[2])*p[1] - (2.0*t77 - t76)*M_d_inv[6]*t30 - t79)*prm->k1 + t80*prm->k3*t15 + 2.0*t84 - 2.0*t85)*prm->k1 + (((t82 - (t43 - t42)*t9 - (t46 + prm->g - t45)*t15)*prm->eps + t85 - t84)*prm->k2 + t48*t49*t15)*prm->eps + t86)*prm->k2 - ((((t40*prm->k1 - t39*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t15 - t81*prm->kv2 - t9*prm->k1*prm->kp1*q[0])*prm->eps + (t39*prm->k1*prm->kp2 + t46)*t15 + beta_hat[0]*t9*q_dot[0] - t35*prm->kv2)*t41)*prm->eps + (((((t87*M_d_inv[6] + M_d_inv[0]*t19*t15 - M_d_inv[3]*t19*t9)*p[0] + ((t36*t15 - t12*t9)*M_d_inv[7] + (M_d_inv[3]*t15 - M_d_inv[4]*t9)*M_d_inv[8]*p[2])*p[1] + (M_d_inv[6]*t15 - M_d_inv[7]*t9)*M_d_inv[8]*t30)*prm->k2 + t78 + t79)*prm->k1 + t85 - t48*prm->k3*t15 - t84)*prm->k1 - t86)*prm->k1 + t48*prm->k2*t49*t15)/(((((2.0*prm->k1 - t50)*prm->eps - prm->k2)*prm->k2 - t41)*prm->eps + 2.0*prm->k1*prm->k2)*prm->eps - t41);
+  const double t5 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + (2.0*t3 + t4)*p[1];
+  const double t6 = t5*M_d_inv[3];
+  const double t7 = M_d_inv[0]*p[0];
+  const double t8 = M_d_inv[4]*p[1];
+  const double t9 = 2.0*t8;
+  const double t10 = ((2.0*t7 + t3)*M_d_inv[6] - (t9 + t0)*M_d_inv[7])*p[2];
+  const double t11 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t12 = t6 + t10 + t11 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t13 = cos(q[2]);
+  const double t14 = t7 + t4 + t3;
+  const double t15 = t14*p[0];
+  const double t16 = t8 + t0;
+  const double t17 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t18 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t19 = (t15 + t16*p[1])*M_d_inv[3] + (t16*M_d_inv[6] + t17)*p[2] + t18;
+  const double t20 = sin(q[2]);
+  const double t21 = t12*t13 + 2.0*t19*t20;
+  const double t22 = M_d_inv[7]*p[1];
+  const double t23 = M_d_inv[8]*p[2];
+  const double t24 = t22 + t23;
+  const double t25 = (t15 + t24*p[2])*M_d_inv[6];
+  const double t26 = M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t27 = t21*prm->eps + t25 + (t17 + M_d_inv[3]*t24)*p[1] + t26;
+  const double t28 = t27*prm->k2;
+  const double t29 = prm->kp2*q[1];
+  const double t30 = t28 - 2.0*t21*prm->k1 - t29;
+  const double t31 = t30*t13;
+  const double t32 = t2 + t8 + t0;
+  const double t33 = M_d_inv[6]*p[0];
+  const double t34 = t33 + t23;
+  const double t35 = (t32*p[1] + t34*p[2])*M_d_inv[7];
+  const double t36 = (M_d_inv[3]*t34 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t37 = M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t38 = t35 + t36 + t37;
+  const double t39 = (t9 + t1 + t2)*M_d_inv[3]*p[0];
+  const double t40 = (t1 + t8)*M_d_inv[4]*p[1];
+  const double t41 = p[2]*p[2];
+  const double t42 = M_d_inv[7]*M_d_inv[7]*t41;
+  const double t43 = t39 + t40 + t42;
+  const double t44 = t31 + (t38*t20 + t43*prm->eps)*prm->k2 - 2.0*t43*prm->k1;
+  const double t45 = t44*prm->eps;
+  const double t46 = t14*t13;
+  const double t47 = t32*t20;
+  const double t48 = t46 + t47;
+  const double t49 = (t48*M_d_inv[6] + M_d_inv[0]*t24*t13 + M_d_inv[3]*t24*t20)*p[0];
+  const double t50 = t4 + t3;
+  const double t51 = (M_d_inv[3]*t13 + M_d_inv[4]*t20)*M_d_inv[8]*p[2];
+  const double t52 = (t50*t13 + t16*t20)*M_d_inv[7] + t51;
+  const double t53 = t52*p[1];
+  const double t54 = M_d_inv[7]*t20;
+  const double t55 = t49 + t53 + (M_d_inv[6]*t13 + t54)*M_d_inv[8]*t41;
+  const double t56 = t45 - 2.0*t55*prm->k1;
+  const double t57 = t56*prm->k2;
+  const double t58 = t13 - 1.0;
+  const double t59 = t58*prm->eps - q[1];
+  const double t60 = ((t21*t13 + t39 + t40 + t42)*prm->k1 - t59*t13*prm->kp2)*prm->k1;
+  const double t61 = t57 + t60 + 2.0*t13*t58*prm->k3*prm->kp2;
+  const double t62 = t61*prm->eps;
+  const double t63 = prm->k1*prm->k1;
+  const double t64 = prm->k3*prm->kp1*q[0];
+  const double t65 = beta_hat[0]*q_dot[0];
+  const double t66 = (t14*prm->kv1 + t64 - t65)*t20;
+  const double t67 = prm->k3*prm->kp2*q[1];
+  const double t68 = beta_hat[1]*q_dot[1];
+  const double t69 = (t32*prm->kv1 + t67 - t68 - prm->g)*t13;
+  const double t70 = t62 + t55*t63 + t66 - t69;
+  const double t71 = t70*prm->k1;
+  const double t72 = t13*(prm->kp1 - prm->kp2) + prm->kp2;
+  const double t73 = prm->k3*prm->k3;
+  const double t74 = t71 + (t13*t72 - prm->kp1)*t73 - (t66 - t69)*prm->eps*prm->k2;
+  const double t75 = prm->eps*prm->k2;
+  const double t76 = t12*t20 - 2.0*t19*t13;
+  const double t77 = t76*prm->eps - t35 - t36 - t37;
+  const double t78 = prm->kp1*q[0];
+  const double t79 = t76*prm->k1;
+  const double t80 = 2.0*t79;
+  const double t81 = ((t77*prm->k2 + t78 - t80)*prm->eps + t76*prm->k2 + 2.0*t38*prm->k1)*t13;
+  const double t82 = t33 + t22 + t23;
+  const double t83 = t32*prm->eps + t82*t20;
+  const double t84 = p[1]*t20 + p[2]*prm->eps;
+  const double t85 = M_d_inv[3]*(M_d_inv[3]*p[1]*prm->eps + M_d_inv[6]*t84);
+  const double t86 = M_d_inv[6]*M_d_inv[6];
+  const double t87 = t83*M_d_inv[0] + t85 + t86*p[2]*t20;
+  const double t88 = t87*p[0];
+  const double t89 = M_d_inv[4]*p[1]*prm->eps + M_d_inv[7]*t84 + M_d_inv[8]*p[2]*t20;
+  const double t90 = M_d_inv[3]*t89;
+  const double t91 = (M_d_inv[4]*prm->eps + t54)*M_d_inv[6]*p[2] + t90;
+  const double t92 = t91*p[1];
+  const double t93 = M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t20)*t41;
+  const double t94 = ((t88 + t92 + t93)*prm->k2 - 2.0*t19*prm->k1)*prm->eps;
+  const double t95 = 2.0*p[1]*prm->k1*t20 - p[2]*prm->k2;
+  const double t96 = (t95*M_d_inv[6] - M_d_inv[3]*p[1]*prm->k2)*M_d_inv[3];
+  const double t97 = (t32*prm->k2 - 2.0*t82*prm->k1*t20)*M_d_inv[0];
+  const double t98 = t96 + 2.0*t86*p[2]*prm->k1*t20 - t97;
+  const double t99 = t98*p[0];
+  const double t100 = 2.0*M_d_inv[8]*p[2]*prm->k1*t20;
+  const double t101 = t95*M_d_inv[7] + t100 - M_d_inv[4]*p[1]*prm->k2;
+  const double t102 = t101*M_d_inv[3];
+  const double t103 = t102 + (2.0*M_d_inv[7]*prm->k1*t20 - M_d_inv[4]*prm->k2)*M_d_inv[6]*p[2];
+  const double t104 = t103*p[1];
+  const double t105 = (2.0*M_d_inv[8]*prm->k1*t20 - M_d_inv[7]*prm->k2)*M_d_inv[6]*t41;
+  const double t106 = t81 + t94 - t99 - t104 - t105;
+  const double t107 = t106*prm->eps;
+  const double t108 = t38*prm->k2;
+  const double t109 = p[2]*prm->k1;
+  const double t110 = p[1]*prm->k2*t20;
+  const double t111 = 2.0*t109 - t110;
+  const double t112 = M_d_inv[3]*p[1]*prm->k1;
+  const double t113 = (t111*M_d_inv[6] + 2.0*t112)*M_d_inv[3];
+  const double t114 = t82*prm->k2*t20;
+  const double t115 = t32*prm->k1;
+  const double t116 = t86*p[2]*prm->k2*t20;
+  const double t117 = t113 - (t114 - 2.0*t115)*M_d_inv[0] - t116;
+  const double t118 = t117*p[0];
+  const double t119 = M_d_inv[4]*p[1]*prm->k1;
+  const double t120 = M_d_inv[8]*p[2]*prm->k2*t20;
+  const double t121 = (t111*M_d_inv[7] + 2.0*t119 - t120)*M_d_inv[3];
+  const double t122 = M_d_inv[4]*prm->k1;
+  const double t123 = M_d_inv[7]*prm->k2*t20;
+  const double t124 = t121 + (2.0*t122 - t123)*M_d_inv[6]*p[2];
+  const double t125 = t124*p[1];
+  const double t126 = M_d_inv[7]*prm->k1;
+  const double t127 = M_d_inv[8]*prm->k2*t20;
+  const double t128 = (2.0*t126 - t127)*M_d_inv[6]*t41;
+  const double t129 = t107 - (t108 + t80 - t78)*t13 - t118 - t125 - t128;
+  const double t130 = t129*prm->k2;
+  const double t131 = t13*prm->kp1*q[0];
+  const double t132 = prm->kp2*q[1]*t20;
+  const double t133 = (t77*t13 + t88 + t92 + t93)*prm->k1 - (2.0*t131 + t132)*prm->eps;
+  const double t134 = t133*prm->k1;
+  const double t135 = t13*(prm->kp1 + prm->kp2) - prm->kp2;
+  const double t136 = ((t135*prm->eps - t29)*prm->k3 + 2.0*t68 + prm->g)*t20;
+  const double t137 = t48*prm->eps + t33 + t22 + t23;
+  const double t138 = (t137*prm->eps + t46 + t47)*prm->kv2;
+  const double t139 = t130 + t134 + t136 + (2.0*t65 - t64)*t13 - 2.0*t138;
+  const double t140 = t139*prm->eps;
+  const double t141 = 2.0*t110 - t109;
+  const double t142 = (t141*M_d_inv[6] - t112)*M_d_inv[3];
+  const double t143 = t142 + 2.0*t116 - (t115 - 2.0*t114)*M_d_inv[0];
+  const double t144 = t143*p[0];
+  const double t145 = (t141*M_d_inv[7] + 2.0*t120 - t119)*M_d_inv[3];
+  const double t146 = t145 + (2.0*t123 - t122)*M_d_inv[6]*p[2];
+  const double t147 = t146*p[1];
+  const double t148 = (2.0*t127 - t126)*M_d_inv[6]*t41;
+  const double t149 = (t79 + 2.0*t108 - 2.0*t78)*t13 - t144 - t147 - t148 - t132;
+  const double t150 = t149*prm->k1;
+  const double t151 = beta_hat[2]*q_dot[2];
+  const double t152 = t82*prm->kv2;
+  const double t153 = t140 + t150 + t135*prm->k3*t20 + 2.0*t151 - 2.0*t152;
+  const double t154 = t153*prm->k1;
+  const double t155 = (t138 - (t65 - t64)*t13 - (t68 + prm->g - t67)*t20)*prm->eps;
+  const double t156 = t155 + t152 - t151;
+  const double t157 = t156*prm->k2;
+  const double t158 = t157 + t72*t73*t20;
+  const double t159 = t158*prm->eps;
+  const double t160 = ((t131 + t132)*prm->k3 - prm->g*t20)*prm->k2;
+  const double t161 = t154 + t159 + t160;
+  const double t162 = t161*prm->k2;
+  const double t163 = ((t59*prm->k1 - t58*prm->k3)*prm->kp2 + t13*prm->k3*prm->kp1)*t20;
+  const double t164 = t163 - t137*prm->kv2 - t13*prm->k1*prm->kp1*q[0];
+  const double t165 = t164*prm->eps;
+  const double t166 = (t58*prm->k1*prm->kp2 + t68)*t20;
+  const double t167 = t165 + t166 + beta_hat[0]*t13*q_dot[0] - t48*prm->kv2;
+  const double t168 = t167*t63;
+  const double t169 = t162 - t168;
+  const double t170 = t169*prm->eps;
+  const double t171 = t14*t20 - t32*t13;
+  const double t172 = (t171*M_d_inv[6] + M_d_inv[0]*t24*t20 - M_d_inv[3]*t24*t13)*p[0];
+  const double t173 = (M_d_inv[3]*t20 - M_d_inv[4]*t13)*M_d_inv[8]*p[2];
+  const double t174 = (t50*t20 - t16*t13)*M_d_inv[7] + t173;
+  const double t175 = t174*p[1];
+  const double t176 = t172 + t175 + (M_d_inv[6]*t20 - M_d_inv[7]*t13)*M_d_inv[8]*t41;
+  const double t177 = t176*prm->k2;
+  const double t178 = t177 + t131 + t132;
+  const double t179 = t178*prm->k1;
+  const double t180 = t179 + t152 - t72*prm->k3*t20 - t151;
+  const double t181 = t180*prm->k1;
+  const double t182 = t181 - t160;
+  const double t183 = t182*prm->k1;
+  const double t184 = t170 + t183 + t72*prm->k2*t73*t20;
+  const double t185 = (((2.0*prm->k1 - t75)*prm->eps - prm->k2)*prm->k2 - t63)*prm->eps;
+  const double t186 = t185 + 2.0*prm->k1*prm->k2;
+  const double t187 = t186*prm->eps;
+  const double t188 = t187 - t63;
+  const double t189 = 1.0/t188;
+  const double t190 = prm->eps*prm->eps;
+  const double t191 = (t46 + t47 - t82*prm->eps)*t13 - t14*t190 - t7 - t4 - t3;
+  const double t192 = t191*prm->gamma[0]*q_dot[0];
+  const double t193 = 1.0/(t190 + 1.0);
+  u0[0] = -t74/(t75 - prm->k1);
+  u0[1] = t184*t189;
   U1[0] = 0.0;
   U1[2] = 0.0;
   U1[4] = 0.0;
   U1[1] = 0.0;
   U1[3] = 0.0;
   U1[5] = 0.0;
-  b0[0] = ((t33 + t34 - t56*prm->eps)*t9 - t10*t88 - t5 - t4 - t3)*prm->gamma[0]*q_dot[0]*t89;
-  b0[1] = (t87*t9 - t57*prm->eps)*prm->gamma[1]*q_dot[1]*t89;
-  b0[2] = -t81*prm->gamma[2]*q_dot[2]*t89;
+  b0[0] = t192*t193;
+  b0[1] = (t171*t13 - t83*prm->eps)*prm->gamma[1]*q_dot[1]*t193;
+  b0[2] = -t137*prm->gamma[2]*q_dot[2]*t193;
+  B1[0] = 0.0;
+  B1[3] = 0.0;
+  B1[6] = 0.0;
+  B1[1] = 0.0;
+  B1[4] = 0.0;
+  B1[7] = 0.0;
+  B1[2] = 0.0;
+  B1[5] = 0.0;
+  B1[8] = 0.0;
+}
+
+/* One control step of standard IDA-PBC from the measured state.
+ * Implements u = u_es + u_di with p = M(q) q_dot (DESIGN.md 1, control laws and momentum convention). */
+void pvtol_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                         const pvtol_params* prm,
+                         double u[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
+  // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
+  // the inverse is numeric, never symbolic (docs/codegen.md).
+  const double d0 = cos(q[2]);
+  const double d1 = d0*d0*prm->eps*prm->k1;
+  const double d2 = sin(q[2]);
+  double M_d[9];
+  M_d[0] = d1 + prm->k3;
+  M_d[3] = d0*prm->eps*prm->k1*d2;
+  M_d[1] = M_d[3];
+  M_d[6] = d0*prm->k1;
+  M_d[2] = M_d[6];
+  M_d[4] = prm->k3 - d1;
+  M_d[7] = prm->k1*d2;
+  M_d[5] = M_d[7];
+  M_d[8] = prm->k2;
+  double M_d_inv[9];
+  pvtol_spd_inverse(M_d, M_d_inv);
+  const double t0 = M_d_inv[0]*q_dot[0];
+  const double t1 = M_d_inv[3]*q_dot[1];
+  const double t2 = M_d_inv[6]*q_dot[2];
+  const double t3 = t0 + t1 + t2;
+  const double t4 = sin(q[2]);
+  const double t5 = M_d_inv[3]*q_dot[0];
+  const double t6 = M_d_inv[4]*q_dot[1];
+  const double t7 = M_d_inv[7]*q_dot[2];
+  const double t8 = t5 + t6 + t7;
+  const double t9 = cos(q[2]);
+  const double t10 = t3*t4 - t8*t9;
+  const double t11 = 2.0*t7;
+  const double t12 = (2.0*(M_d_inv[0] - M_d_inv[4])*q_dot[1] - t11 - t5)*q_dot[0];
+  const double t13 = t12 + (2.0*t2 + t1)*q_dot[1];
+  const double t14 = t13*M_d_inv[3];
+  const double t15 = 2.0*t6;
+  const double t16 = ((2.0*t0 + t2)*M_d_inv[6] - (t15 + t7)*M_d_inv[7])*q_dot[2];
+  const double t17 = M_d_inv[0]*M_d_inv[0]*q_dot[0]*q_dot[0];
+  const double t18 = t14 + t16 + t17 - M_d_inv[4]*M_d_inv[4]*q_dot[1]*q_dot[1];
+  const double t19 = t3*q_dot[0];
+  const double t20 = t6 + t7;
+  const double t21 = (t19 + t20*q_dot[1])*M_d_inv[3];
+  const double t22 = M_d_inv[0]*M_d_inv[7]*q_dot[0];
+  const double t23 = (t20*M_d_inv[6] + t22)*q_dot[2];
+  const double t24 = M_d_inv[0]*M_d_inv[4]*q_dot[0]*q_dot[1];
+  const double t25 = t21 + t23 + t24;
+  const double t26 = t18*t9 + 2.0*t25*t4;
+  const double t27 = M_d_inv[7]*q_dot[1];
+  const double t28 = M_d_inv[8]*q_dot[2];
+  const double t29 = t27 + t28;
+  const double t30 = (t19 + t29*q_dot[2])*M_d_inv[6];
+  const double t31 = M_d_inv[0]*M_d_inv[8]*q_dot[0]*q_dot[2];
+  const double t32 = t26*prm->eps + t30 + (t22 + M_d_inv[3]*t29)*q_dot[1] + t31;
+  const double t33 = t32*prm->k2;
+  const double t34 = t33 - 2.0*t26*prm->k1 - prm->kp2*q[1];
+  const double t35 = t34*t9;
+  const double t36 = M_d_inv[6]*q_dot[0];
+  const double t37 = t36 + t28;
+  const double t38 = (t8*q_dot[1] + t37*q_dot[2])*M_d_inv[7];
+  const double t39 = (M_d_inv[3]*t37 + M_d_inv[4]*M_d_inv[6]*q_dot[1])*q_dot[0];
+  const double t40 = M_d_inv[4]*M_d_inv[8]*q_dot[1]*q_dot[2];
+  const double t41 = (t15 + t11 + t5)*M_d_inv[3]*q_dot[0];
+  const double t42 = (t11 + t6)*M_d_inv[4]*q_dot[1];
+  const double t43 = q_dot[2]*q_dot[2];
+  const double t44 = M_d_inv[7]*M_d_inv[7]*t43;
+  const double t45 = t41 + t42 + t44;
+  const double t46 = t35 + ((t38 + t39 + t40)*t4 + t45*prm->eps)*prm->k2 - 2.0*t45*prm->k1;
+  const double t47 = t46*prm->eps;
+  const double t48 = t3*t9 + t8*t4;
+  const double t49 = (t48*M_d_inv[6] + M_d_inv[0]*t29*t9 + M_d_inv[3]*t29*t4)*q_dot[0];
+  const double t50 = t1 + t2;
+  const double t51 = (M_d_inv[3]*t9 + M_d_inv[4]*t4)*M_d_inv[8]*q_dot[2];
+  const double t52 = (t50*t9 + t20*t4)*M_d_inv[7] + t51;
+  const double t53 = t52*q_dot[1];
+  const double t54 = M_d_inv[7]*t4;
+  const double t55 = t49 + t53 + (M_d_inv[6]*t9 + t54)*M_d_inv[8]*t43;
+  const double t56 = t47 - 2.0*t55*prm->k1;
+  const double t57 = t56*prm->k2;
+  const double t58 = t9 - 1.0;
+  const double t59 = t58*prm->eps - q[1];
+  const double t60 = ((t26*t9 + t41 + t42 + t44)*prm->k1 - t59*t9*prm->kp2)*prm->k1;
+  const double t61 = t57 + t60 + 2.0*t9*t58*prm->k3*prm->kp2;
+  const double t62 = t61*prm->eps;
+  const double t63 = prm->k1*prm->k1;
+  const double t64 = t9*(prm->g - prm->k3*prm->kp2*q[1]);
+  const double t65 = t62 + t55*t63 + t64 + prm->k3*prm->kp1*q[0]*t4;
+  const double t66 = t65*prm->k1;
+  const double t67 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3;
+  const double t68 = t67 + prm->eps*prm->k2*prm->kp2*q[1];
+  const double t69 = (t68*t9 - (prm->eps*prm->k2*q[0]*t4 + prm->k3)*prm->kp1)*prm->k3;
+  const double t70 = t66 + t69 - t9*prm->eps*prm->g*prm->k2;
+  const double t71 = prm->eps*prm->k2;
+  const double t72 = t70/(t71 - prm->k1);
+  const double t73 = t18*t4 - 2.0*t25*t9;
+  const double t74 = (t73*prm->eps - t38 - t39 - t40)*prm->k2;
+  const double t75 = t74 + prm->kp1*q[0] - 2.0*t73*prm->k1;
+  const double t76 = t75*t9;
+  const double t77 = (t8*prm->eps + (t36 + t27 + t28)*t4)*M_d_inv[0];
+  const double t78 = prm->eps*q_dot[2] + q_dot[1]*t4;
+  const double t79 = M_d_inv[3]*(M_d_inv[3]*prm->eps*q_dot[1] + M_d_inv[6]*t78);
+  const double t80 = t77 + t79 + M_d_inv[6]*M_d_inv[6]*q_dot[2]*t4;
+  const double t81 = t80*q_dot[0];
+  const double t82 = M_d_inv[4]*prm->eps*q_dot[1] + M_d_inv[7]*t78 + M_d_inv[8]*q_dot[2]*t4;
+  const double t83 = M_d_inv[3]*t82;
+  const double t84 = (M_d_inv[4]*prm->eps + t54)*M_d_inv[6]*q_dot[2] + t83;
+  const double t85 = t84*q_dot[1];
+  const double t86 = t81 + t85 + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t4)*t43;
+  const double t87 = t86*prm->k2;
+  const double t88 = t76 + t87 - 2.0*t25*prm->k1;
+  const double t89 = t88*prm->eps;
+  const double t90 = (t10*M_d_inv[6] + M_d_inv[0]*t29*t4 - M_d_inv[3]*t29*t9)*q_dot[0];
+  const double t91 = (M_d_inv[3]*t4 - M_d_inv[4]*t9)*M_d_inv[8]*q_dot[2];
+  const double t92 = (t50*t4 - t20*t9)*M_d_inv[7] + t91;
+  const double t93 = t92*q_dot[1];
+  const double t94 = t90 + t93 + (M_d_inv[6]*t4 - M_d_inv[7]*t9)*M_d_inv[8]*t43;
+  const double t95 = t89 - 2.0*t94*prm->k1;
+  const double t96 = t95*prm->k2;
+  const double t97 = t9*prm->kp1*q[0];
+  const double t98 = prm->kp2*q[1]*t4;
+  const double t99 = ((t73*t9 + t21 + t23 + t24)*prm->k1 - 2.0*t97 - t98)*prm->k1;
+  const double t100 = t96 + t99 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t4;
+  const double t101 = t100*prm->eps;
+  const double t102 = t101 + t94*t63 + prm->g*t4 - (t97 + t98)*prm->k3;
+  const double t103 = t102*prm->k2;
+  const double t104 = ((t59*prm->k1 - t58*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t4;
+  const double t105 = t104 - t9*prm->k1*prm->kp1*q[0];
+  const double t106 = t105*prm->k1;
+  const double t107 = t103 - t106;
+  const double t108 = t107*prm->k1;
+  const double t109 = (t68*t4 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3;
+  const double t110 = t109 - prm->eps*prm->g*prm->k2*t4;
+  const double t111 = t110*prm->k2;
+  const double t112 = t108 + t111;
+  const double t113 = t112/((2.0*prm->k1 - t71)*prm->eps*prm->k2 - t63);
+  u[0] = t10*prm->kv1 - t72;
+  u[1] = t113 - (t48*prm->eps + t36 + t27 + t28)*prm->kv2;
+}
+
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void pvtol_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      const pvtol_params* prm,
+                      double u[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                      double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                      double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)],
+                      double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(9)]) {
+  (void)q_ddot;
+  // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
+  // the inverse is numeric, never symbolic (docs/codegen.md).
+  const double d0 = cos(q[2]);
+  const double d1 = d0*d0*prm->eps*prm->k1;
+  const double d2 = sin(q[2]);
+  double M_d[9];
+  M_d[0] = d1 + prm->k3;
+  M_d[3] = d0*prm->eps*prm->k1*d2;
+  M_d[1] = M_d[3];
+  M_d[6] = d0*prm->k1;
+  M_d[2] = M_d[6];
+  M_d[4] = prm->k3 - d1;
+  M_d[7] = prm->k1*d2;
+  M_d[5] = M_d[7];
+  M_d[8] = prm->k2;
+  double M_d_inv[9];
+  pvtol_spd_inverse(M_d, M_d_inv);
+  const double t0 = M_d_inv[0]*q_dot[0];
+  const double t1 = M_d_inv[3]*q_dot[1];
+  const double t2 = M_d_inv[6]*q_dot[2];
+  const double t3 = t0 + t1 + t2;
+  const double t4 = sin(q[2]);
+  const double t5 = M_d_inv[3]*q_dot[0];
+  const double t6 = M_d_inv[4]*q_dot[1];
+  const double t7 = M_d_inv[7]*q_dot[2];
+  const double t8 = t5 + t6 + t7;
+  const double t9 = cos(q[2]);
+  const double t10 = t3*t4 - t8*t9;
+  const double t11 = 2.0*t7;
+  const double t12 = (2.0*(M_d_inv[0] - M_d_inv[4])*q_dot[1] - t11 - t5)*q_dot[0];
+  const double t13 = t12 + (2.0*t2 + t1)*q_dot[1];
+  const double t14 = t13*M_d_inv[3];
+  const double t15 = 2.0*t6;
+  const double t16 = ((2.0*t0 + t2)*M_d_inv[6] - (t15 + t7)*M_d_inv[7])*q_dot[2];
+  const double t17 = M_d_inv[0]*M_d_inv[0]*q_dot[0]*q_dot[0];
+  const double t18 = t14 + t16 + t17 - M_d_inv[4]*M_d_inv[4]*q_dot[1]*q_dot[1];
+  const double t19 = t3*q_dot[0];
+  const double t20 = t6 + t7;
+  const double t21 = (t19 + t20*q_dot[1])*M_d_inv[3];
+  const double t22 = M_d_inv[0]*M_d_inv[7]*q_dot[0];
+  const double t23 = (t20*M_d_inv[6] + t22)*q_dot[2];
+  const double t24 = M_d_inv[0]*M_d_inv[4]*q_dot[0]*q_dot[1];
+  const double t25 = t21 + t23 + t24;
+  const double t26 = t18*t9 + 2.0*t25*t4;
+  const double t27 = M_d_inv[7]*q_dot[1];
+  const double t28 = M_d_inv[8]*q_dot[2];
+  const double t29 = t27 + t28;
+  const double t30 = (t19 + t29*q_dot[2])*M_d_inv[6];
+  const double t31 = M_d_inv[0]*M_d_inv[8]*q_dot[0]*q_dot[2];
+  const double t32 = t26*prm->eps + t30 + (t22 + M_d_inv[3]*t29)*q_dot[1] + t31;
+  const double t33 = t32*prm->k2;
+  const double t34 = t33 - 2.0*t26*prm->k1 - prm->kp2*q[1];
+  const double t35 = t34*t9;
+  const double t36 = M_d_inv[6]*q_dot[0];
+  const double t37 = t36 + t28;
+  const double t38 = (t8*q_dot[1] + t37*q_dot[2])*M_d_inv[7];
+  const double t39 = (M_d_inv[3]*t37 + M_d_inv[4]*M_d_inv[6]*q_dot[1])*q_dot[0];
+  const double t40 = M_d_inv[4]*M_d_inv[8]*q_dot[1]*q_dot[2];
+  const double t41 = (t15 + t11 + t5)*M_d_inv[3]*q_dot[0];
+  const double t42 = (t11 + t6)*M_d_inv[4]*q_dot[1];
+  const double t43 = q_dot[2]*q_dot[2];
+  const double t44 = M_d_inv[7]*M_d_inv[7]*t43;
+  const double t45 = t41 + t42 + t44;
+  const double t46 = t35 + ((t38 + t39 + t40)*t4 + t45*prm->eps)*prm->k2 - 2.0*t45*prm->k1;
+  const double t47 = t46*prm->eps;
+  const double t48 = t3*t9 + t8*t4;
+  const double t49 = (t48*M_d_inv[6] + M_d_inv[0]*t29*t9 + M_d_inv[3]*t29*t4)*q_dot[0];
+  const double t50 = t1 + t2;
+  const double t51 = (M_d_inv[3]*t9 + M_d_inv[4]*t4)*M_d_inv[8]*q_dot[2];
+  const double t52 = (t50*t9 + t20*t4)*M_d_inv[7] + t51;
+  const double t53 = t52*q_dot[1];
+  const double t54 = M_d_inv[7]*t4;
+  const double t55 = t49 + t53 + (M_d_inv[6]*t9 + t54)*M_d_inv[8]*t43;
+  const double t56 = t47 - 2.0*t55*prm->k1;
+  const double t57 = t56*prm->k2;
+  const double t58 = t9 - 1.0;
+  const double t59 = t58*prm->eps - q[1];
+  const double t60 = ((t26*t9 + t41 + t42 + t44)*prm->k1 - t59*t9*prm->kp2)*prm->k1;
+  const double t61 = t57 + t60 + 2.0*t9*t58*prm->k3*prm->kp2;
+  const double t62 = t61*prm->eps;
+  const double t63 = prm->k1*prm->k1;
+  const double t64 = t9*(prm->g - prm->k3*prm->kp2*q[1]);
+  const double t65 = t62 + t55*t63 + t64 + prm->k3*prm->kp1*q[0]*t4;
+  const double t66 = t65*prm->k1;
+  const double t67 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3;
+  const double t68 = t67 + prm->eps*prm->k2*prm->kp2*q[1];
+  const double t69 = (t68*t9 - (prm->eps*prm->k2*q[0]*t4 + prm->k3)*prm->kp1)*prm->k3;
+  const double t70 = t66 + t69 - t9*prm->eps*prm->g*prm->k2;
+  const double t71 = prm->eps*prm->k2;
+  const double t72 = t70/(t71 - prm->k1);
+  const double t73 = t18*t4 - 2.0*t25*t9;
+  const double t74 = (t73*prm->eps - t38 - t39 - t40)*prm->k2;
+  const double t75 = t74 + prm->kp1*q[0] - 2.0*t73*prm->k1;
+  const double t76 = t75*t9;
+  const double t77 = t36 + t27 + t28;
+  const double t78 = (t8*prm->eps + t77*t4)*M_d_inv[0];
+  const double t79 = prm->eps*q_dot[2] + q_dot[1]*t4;
+  const double t80 = M_d_inv[3]*(M_d_inv[3]*prm->eps*q_dot[1] + M_d_inv[6]*t79);
+  const double t81 = t78 + t80 + M_d_inv[6]*M_d_inv[6]*q_dot[2]*t4;
+  const double t82 = t81*q_dot[0];
+  const double t83 = M_d_inv[4]*prm->eps*q_dot[1] + M_d_inv[7]*t79 + M_d_inv[8]*q_dot[2]*t4;
+  const double t84 = M_d_inv[3]*t83;
+  const double t85 = (M_d_inv[4]*prm->eps + t54)*M_d_inv[6]*q_dot[2] + t84;
+  const double t86 = t85*q_dot[1];
+  const double t87 = t82 + t86 + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t4)*t43;
+  const double t88 = t87*prm->k2;
+  const double t89 = t76 + t88 - 2.0*t25*prm->k1;
+  const double t90 = t89*prm->eps;
+  const double t91 = (t10*M_d_inv[6] + M_d_inv[0]*t29*t4 - M_d_inv[3]*t29*t9)*q_dot[0];
+  const double t92 = (M_d_inv[3]*t4 - M_d_inv[4]*t9)*M_d_inv[8]*q_dot[2];
+  const double t93 = (t50*t4 - t20*t9)*M_d_inv[7] + t92;
+  const double t94 = t93*q_dot[1];
+  const double t95 = t91 + t94 + (M_d_inv[6]*t4 - M_d_inv[7]*t9)*M_d_inv[8]*t43;
+  const double t96 = t90 - 2.0*t95*prm->k1;
+  const double t97 = t96*prm->k2;
+  const double t98 = t9*prm->kp1*q[0];
+  const double t99 = prm->kp2*q[1]*t4;
+  const double t100 = ((t73*t9 + t21 + t23 + t24)*prm->k1 - 2.0*t98 - t99)*prm->k1;
+  const double t101 = t97 + t100 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t4;
+  const double t102 = t101*prm->eps;
+  const double t103 = t102 + t95*t63 + prm->g*t4 - (t98 + t99)*prm->k3;
+  const double t104 = t103*prm->k2;
+  const double t105 = ((t59*prm->k1 - t58*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t4;
+  const double t106 = t105 - t9*prm->k1*prm->kp1*q[0];
+  const double t107 = t106*prm->k1;
+  const double t108 = t104 - t107;
+  const double t109 = t108*prm->k1;
+  const double t110 = (t68*t4 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3;
+  const double t111 = t110 - prm->eps*prm->g*prm->k2*t4;
+  const double t112 = t111*prm->k2;
+  const double t113 = t109 + t112;
+  const double t114 = t113/((2.0*prm->k1 - t71)*prm->eps*prm->k2 - t63);
+  const double t115 = (beta_hat[0]*t9*q_dot[0] + beta_hat[1]*q_dot[1]*t4)*prm->eps;
+  const double t116 = t115 + beta_hat[2]*q_dot[2];
+  const double t117 = t116/(prm->eps*prm->eps + 1.0);
+  u[0] = t10*prm->kv1 + beta_hat[1]*t9*q_dot[1] - t72 - beta_hat[0]*q_dot[0]*t4;
+  u[1] = t114 + t117 - (t48*prm->eps + t36 + t27 + t28)*prm->kv2;
+  beta_hat_dot[0] = -t3*prm->gamma[0]*q_dot[0];
+  beta_hat_dot[1] = -t8*prm->gamma[1]*q_dot[1];
+  beta_hat_dot[2] = -t77*prm->gamma[2]*q_dot[2];
+  U1[0] = 0.0;
+  U1[2] = 0.0;
+  U1[4] = 0.0;
+  U1[1] = 0.0;
+  U1[3] = 0.0;
+  U1[5] = 0.0;
+  B1[0] = 0.0;
+  B1[3] = 0.0;
+  B1[6] = 0.0;
+  B1[1] = 0.0;
+  B1[4] = 0.0;
+  B1[7] = 0.0;
+  B1[2] = 0.0;
+  B1[5] = 0.0;
+  B1[8] = 0.0;
+}
+
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (DESIGN.md 1, control laws, adaptive law, algebraic loop). */
+void pvtol_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        const pvtol_params* prm,
+                        double u[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                        double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                        double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)],
+                        double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(9)]) {
+  (void)q_ddot;
+  // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
+  // the inverse is numeric, never symbolic (docs/codegen.md).
+  const double d0 = cos(q[2]);
+  const double d1 = d0*d0*prm->eps*prm->k1;
+  const double d2 = sin(q[2]);
+  double M_d[9];
+  M_d[0] = d1 + prm->k3;
+  M_d[3] = d0*prm->eps*prm->k1*d2;
+  M_d[1] = M_d[3];
+  M_d[6] = d0*prm->k1;
+  M_d[2] = M_d[6];
+  M_d[4] = prm->k3 - d1;
+  M_d[7] = prm->k1*d2;
+  M_d[5] = M_d[7];
+  M_d[8] = prm->k2;
+  double M_d_inv[9];
+  pvtol_spd_inverse(M_d, M_d_inv);
+  const double t0 = M_d_inv[0]*q_dot[0];
+  const double t1 = M_d_inv[3]*q_dot[1];
+  const double t2 = M_d_inv[6]*q_dot[2];
+  const double t3 = t0 + t1 + t2;
+  const double t4 = sin(q[2]);
+  const double t5 = M_d_inv[3]*q_dot[0];
+  const double t6 = M_d_inv[4]*q_dot[1];
+  const double t7 = M_d_inv[7]*q_dot[2];
+  const double t8 = t5 + t6 + t7;
+  const double t9 = cos(q[2]);
+  const double t10 = t3*t4 - t8*t9;
+  const double t11 = 2.0*t7;
+  const double t12 = (2.0*(M_d_inv[0] - M_d_inv[4])*q_dot[1] - t11 - t5)*q_dot[0];
+  const double t13 = t12 + (2.0*t2 + t1)*q_dot[1];
+  const double t14 = t13*M_d_inv[3];
+  const double t15 = 2.0*t6;
+  const double t16 = ((2.0*t0 + t2)*M_d_inv[6] - (t15 + t7)*M_d_inv[7])*q_dot[2];
+  const double t17 = M_d_inv[0]*M_d_inv[0]*q_dot[0]*q_dot[0];
+  const double t18 = t14 + t16 + t17 - M_d_inv[4]*M_d_inv[4]*q_dot[1]*q_dot[1];
+  const double t19 = t3*q_dot[0];
+  const double t20 = t6 + t7;
+  const double t21 = (t19 + t20*q_dot[1])*M_d_inv[3];
+  const double t22 = M_d_inv[0]*M_d_inv[7]*q_dot[0];
+  const double t23 = (t20*M_d_inv[6] + t22)*q_dot[2];
+  const double t24 = M_d_inv[0]*M_d_inv[4]*q_dot[0]*q_dot[1];
+  const double t25 = t21 + t23 + t24;
+  const double t26 = t18*t9 + 2.0*t25*t4;
+  const double t27 = M_d_inv[7]*q_dot[1];
+  const double t28 = M_d_inv[8]*q_dot[2];
+  const double t29 = t27 + t28;
+  const double t30 = (t19 + t29*q_dot[2])*M_d_inv[6];
+  const double t31 = M_d_inv[0]*M_d_inv[8]*q_dot[0]*q_dot[2];
+  const double t32 = t26*prm->eps + t30 + (t22 + M_d_inv[3]*t29)*q_dot[1] + t31;
+  const double t33 = t32*prm->k2;
+  const double t34 = t33 - 2.0*t26*prm->k1 - prm->kp2*q[1];
+  const double t35 = t34*t9;
+  const double t36 = M_d_inv[6]*q_dot[0];
+  const double t37 = t36 + t28;
+  const double t38 = (t8*q_dot[1] + t37*q_dot[2])*M_d_inv[7];
+  const double t39 = (M_d_inv[3]*t37 + M_d_inv[4]*M_d_inv[6]*q_dot[1])*q_dot[0];
+  const double t40 = M_d_inv[4]*M_d_inv[8]*q_dot[1]*q_dot[2];
+  const double t41 = (t15 + t11 + t5)*M_d_inv[3]*q_dot[0];
+  const double t42 = (t11 + t6)*M_d_inv[4]*q_dot[1];
+  const double t43 = q_dot[2]*q_dot[2];
+  const double t44 = M_d_inv[7]*M_d_inv[7]*t43;
+  const double t45 = t41 + t42 + t44;
+  const double t46 = t35 + ((t38 + t39 + t40)*t4 + t45*prm->eps)*prm->k2 - 2.0*t45*prm->k1;
+  const double t47 = t46*prm->eps;
+  const double t48 = t3*t9;
+  const double t49 = t8*t4;
+  const double t50 = t48 + t49;
+  const double t51 = (t50*M_d_inv[6] + M_d_inv[0]*t29*t9 + M_d_inv[3]*t29*t4)*q_dot[0];
+  const double t52 = t1 + t2;
+  const double t53 = (M_d_inv[3]*t9 + M_d_inv[4]*t4)*M_d_inv[8]*q_dot[2];
+  const double t54 = (t52*t9 + t20*t4)*M_d_inv[7] + t53;
+  const double t55 = t54*q_dot[1];
+  const double t56 = M_d_inv[7]*t4;
+  const double t57 = t51 + t55 + (M_d_inv[6]*t9 + t56)*M_d_inv[8]*t43;
+  const double t58 = t47 - 2.0*t57*prm->k1;
+  const double t59 = t58*prm->k2;
+  const double t60 = t9 - 1.0;
+  const double t61 = t60*prm->eps - q[1];
+  const double t62 = ((t26*t9 + t41 + t42 + t44)*prm->k1 - t61*t9*prm->kp2)*prm->k1;
+  const double t63 = t59 + t62 + 2.0*t9*t60*prm->k3*prm->kp2;
+  const double t64 = t63*prm->eps;
+  const double t65 = prm->k1*prm->k1;
+  const double t66 = t9*(prm->g - prm->k3*prm->kp2*q[1]);
+  const double t67 = t64 + t57*t65 + t66 + prm->k3*prm->kp1*q[0]*t4;
+  const double t68 = t67*prm->k1;
+  const double t69 = (t9*(prm->kp1 - prm->kp2) + prm->kp2)*prm->k3;
+  const double t70 = t69 + prm->eps*prm->k2*prm->kp2*q[1];
+  const double t71 = (t70*t9 - (prm->eps*prm->k2*q[0]*t4 + prm->k3)*prm->kp1)*prm->k3;
+  const double t72 = t68 + t71 - t9*prm->eps*prm->g*prm->k2;
+  const double t73 = prm->eps*prm->k2;
+  const double t74 = t72/(t73 - prm->k1);
+  const double t75 = t18*t4 - 2.0*t25*t9;
+  const double t76 = (t75*prm->eps - t38 - t39 - t40)*prm->k2;
+  const double t77 = t76 + prm->kp1*q[0] - 2.0*t75*prm->k1;
+  const double t78 = t77*t9;
+  const double t79 = t36 + t27 + t28;
+  const double t80 = t8*prm->eps + t79*t4;
+  const double t81 = prm->eps*q_dot[2] + q_dot[1]*t4;
+  const double t82 = M_d_inv[3]*(M_d_inv[3]*prm->eps*q_dot[1] + M_d_inv[6]*t81);
+  const double t83 = t80*M_d_inv[0] + t82 + M_d_inv[6]*M_d_inv[6]*q_dot[2]*t4;
+  const double t84 = t83*q_dot[0];
+  const double t85 = M_d_inv[4]*prm->eps*q_dot[1] + M_d_inv[7]*t81 + M_d_inv[8]*q_dot[2]*t4;
+  const double t86 = M_d_inv[3]*t85;
+  const double t87 = (M_d_inv[4]*prm->eps + t56)*M_d_inv[6]*q_dot[2] + t86;
+  const double t88 = t87*q_dot[1];
+  const double t89 = t84 + t88 + M_d_inv[6]*(M_d_inv[7]*prm->eps + M_d_inv[8]*t4)*t43;
+  const double t90 = t89*prm->k2;
+  const double t91 = t78 + t90 - 2.0*t25*prm->k1;
+  const double t92 = t91*prm->eps;
+  const double t93 = (t10*M_d_inv[6] + M_d_inv[0]*t29*t4 - M_d_inv[3]*t29*t9)*q_dot[0];
+  const double t94 = (M_d_inv[3]*t4 - M_d_inv[4]*t9)*M_d_inv[8]*q_dot[2];
+  const double t95 = (t52*t4 - t20*t9)*M_d_inv[7] + t94;
+  const double t96 = t95*q_dot[1];
+  const double t97 = t93 + t96 + (M_d_inv[6]*t4 - M_d_inv[7]*t9)*M_d_inv[8]*t43;
+  const double t98 = t92 - 2.0*t97*prm->k1;
+  const double t99 = t98*prm->k2;
+  const double t100 = t9*prm->kp1*q[0];
+  const double t101 = prm->kp2*q[1]*t4;
+  const double t102 = ((t75*t9 + t21 + t23 + t24)*prm->k1 - 2.0*t100 - t101)*prm->k1;
+  const double t103 = t99 + t102 + (t9*(prm->kp1 + prm->kp2) - prm->kp2)*prm->k3*t4;
+  const double t104 = t103*prm->eps;
+  const double t105 = t104 + t97*t65 + prm->g*t4 - (t100 + t101)*prm->k3;
+  const double t106 = t105*prm->k2;
+  const double t107 = ((t61*prm->k1 - t60*prm->k3)*prm->kp2 + t9*prm->k3*prm->kp1)*t4;
+  const double t108 = t107 - t9*prm->k1*prm->kp1*q[0];
+  const double t109 = t108*prm->k1;
+  const double t110 = t106 - t109;
+  const double t111 = t110*prm->k1;
+  const double t112 = (t70*t4 + t9*prm->eps*prm->k2*prm->kp1*q[0])*prm->k3;
+  const double t113 = t112 - prm->eps*prm->g*prm->k2*t4;
+  const double t114 = t113*prm->k2;
+  const double t115 = t111 + t114;
+  const double t116 = t115/((2.0*prm->k1 - t73)*prm->eps*prm->k2 - t65);
+  const double t117 = (beta_hat[0]*t9*q_dot[0] + beta_hat[1]*q_dot[1]*t4)*prm->eps;
+  const double t118 = t117 + beta_hat[2]*q_dot[2];
+  const double t119 = prm->eps*prm->eps;
+  const double t120 = 1.0/(t119 + 1.0);
+  const double t121 = t118*t120;
+  const double t122 = t50*prm->eps + t36 + t27 + t28;
+  const double t123 = (t48 + t49 - t79*prm->eps)*t9 - t3*t119 - t0 - t1 - t2;
+  const double t124 = t123*prm->gamma[0]*q_dot[0];
+  u[0] = t10*prm->kv1 + beta_hat[1]*t9*q_dot[1] - t74 - beta_hat[0]*q_dot[0]*t4;
+  u[1] = t116 + t121 - t122*prm->kv2;
+  beta_hat_dot[0] = t124*t120;
+  beta_hat_dot[1] = (t10*t9 - t80*prm->eps)*prm->gamma[1]*q_dot[1]*t120;
+  beta_hat_dot[2] = -t122*prm->gamma[2]*q_dot[2]*t120;
+  U1[0] = 0.0;
+  U1[2] = 0.0;
+  U1[4] = 0.0;
+  U1[1] = 0.0;
+  U1[3] = 0.0;
+  U1[5] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[6] = 0.0;
@@ -652,7 +1600,13 @@ void pvtol_adaptive_matched(const double* q, const double* q_dot, const double* 
 
 /* Desired energy and its derivatives.
  * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1). */
-void pvtol_energy(const double* q, const double* p, const pvtol_params* prm, double* H_d, double* y_d, double* grad_q_Hd, double* Md_inv_p) {
+void pvtol_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  const pvtol_params* prm,
+                  double H_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
+                  double y_d[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
+                  double grad_q_Hd[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                  double Md_inv_p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
   const double d0 = cos(q[2]);
@@ -675,36 +1629,65 @@ void pvtol_energy(const double* q, const double* p, const pvtol_params* prm, dou
   const double t2 = 1.0/(prm->eps*prm->k2 - prm->k1);
   const double t3 = prm->eps*prm->k1 - prm->k3;
   const double t4 = t1*t3*t2 + q[1];
-  const double t5 = M_d_inv[0]*p[0] + M_d_inv[3]*p[1] + M_d_inv[6]*p[2];
-  const double t6 = M_d_inv[3]*p[0] + M_d_inv[4]*p[1] + M_d_inv[7]*p[2];
-  const double t7 = M_d_inv[6]*p[0];
-  const double t8 = M_d_inv[7]*p[1];
-  const double t9 = M_d_inv[8]*p[2];
-  const double t10 = t7 + t8 + t9;
-  const double t11 = sin(q[2]);
-  const double t12 = prm->k3*t11*t2 + q[0];
-  const double t13 = t0*t0 - t11*t11;
-  const double t14 = M_d_inv[3]*t13*prm->eps*prm->k1;
-  const double t15 = (2.0*M_d_inv[0]*t0*prm->eps + M_d_inv[6])*prm->k1*t11 - t14;
-  const double t16 = M_d_inv[0]*t11 - M_d_inv[3]*t0;
-  const double t17 = (2.0*M_d_inv[3]*prm->eps*t11 + M_d_inv[6])*t0*prm->k1 + M_d_inv[0]*t13*prm->eps*prm->k1;
-  const double t18 = (2.0*M_d_inv[3]*t0*prm->eps + M_d_inv[7])*prm->k1*t11 - M_d_inv[4]*t13*prm->eps*prm->k1;
-  const double t19 = M_d_inv[3]*t11 - M_d_inv[4]*t0;
-  const double t20 = (2.0*M_d_inv[4]*prm->eps*t11 + M_d_inv[7])*t0*prm->k1 + t14;
-  *H_d = t1*prm->g*t2 + 0.5*t4*t4*prm->kp2 + 0.5*t5*p[0] + 0.5*t6*p[1] + 0.5*t10*p[2] + 0.5*t12*t12*prm->kp1;
-  y_d[0] = t6*t0 - t5*t11;
-  y_d[1] = (t5*t0 + t6*t11)*prm->eps + t7 + t8 + t9;
-  grad_q_Hd[0] = t12*prm->kp1;
+  const double t5 = 0.5*t4*t4*prm->kp2;
+  const double t6 = M_d_inv[0]*p[0] + M_d_inv[3]*p[1] + M_d_inv[6]*p[2];
+  const double t7 = M_d_inv[3]*p[0] + M_d_inv[4]*p[1] + M_d_inv[7]*p[2];
+  const double t8 = M_d_inv[6]*p[0];
+  const double t9 = M_d_inv[7]*p[1];
+  const double t10 = M_d_inv[8]*p[2];
+  const double t11 = t8 + t9 + t10;
+  const double t12 = sin(q[2]);
+  const double t13 = prm->k3*t12*t2 + q[0];
+  const double t14 = 0.5*t13*t13*prm->kp1;
+  const double t15 = t0*t0 - t12*t12;
+  const double t16 = M_d_inv[3]*t15*prm->eps*prm->k1;
+  const double t17 = (2.0*M_d_inv[0]*t0*prm->eps + M_d_inv[6])*prm->k1*t12 - t16;
+  const double t18 = M_d_inv[0]*t12 - M_d_inv[3]*t0;
+  const double t19 = (2.0*M_d_inv[3]*prm->eps*t12 + M_d_inv[6])*t0*prm->k1;
+  const double t20 = t19 + M_d_inv[0]*t15*prm->eps*prm->k1;
+  const double t21 = (t17*M_d_inv[0] + t18*M_d_inv[6]*prm->k1 - t20*M_d_inv[3])*p[0];
+  const double t22 = 2.0*(t17*M_d_inv[3] + t18*M_d_inv[7]*prm->k1 - t20*M_d_inv[4])*p[1];
+  const double t23 = 2.0*(t17*M_d_inv[6] + t18*M_d_inv[8]*prm->k1 - t20*M_d_inv[7])*p[2];
+  const double t24 = t21 + t22 + t23;
+  const double t25 = t24*p[0];
+  const double t26 = 0.5*t25;
+  const double t27 = (2.0*M_d_inv[3]*t0*prm->eps + M_d_inv[7])*prm->k1*t12;
+  const double t28 = t27 - M_d_inv[4]*t15*prm->eps*prm->k1;
+  const double t29 = M_d_inv[3]*t12 - M_d_inv[4]*t0;
+  const double t30 = (2.0*M_d_inv[4]*prm->eps*t12 + M_d_inv[7])*t0*prm->k1 + t16;
+  const double t31 = 2.0*(t28*M_d_inv[6] + t29*M_d_inv[8]*prm->k1 - t30*M_d_inv[7])*p[2];
+  const double t32 = (t28*M_d_inv[3] + t29*M_d_inv[7]*prm->k1 - t30*M_d_inv[4])*p[1] + t31;
+  const double t33 = t32*p[1];
+  const double t34 = 0.5*t33;
+  const double t35 = (2.0*M_d_inv[6]*t0*prm->eps + M_d_inv[8])*prm->k1*t12;
+  const double t36 = t35 - M_d_inv[7]*t15*prm->eps*prm->k1;
+  const double t37 = t36*M_d_inv[6];
+  const double t38 = (2.0*M_d_inv[7]*prm->eps*t12 + M_d_inv[8])*t0*prm->k1;
+  const double t39 = t38 + M_d_inv[6]*t15*prm->eps*prm->k1;
+  const double t40 = t39*M_d_inv[7];
+  const double t41 = t37 + (M_d_inv[6]*t12 - M_d_inv[7]*t0)*M_d_inv[8]*prm->k1 - t40;
+  const double t42 = t41*p[2]*p[2];
+  const double t43 = 0.5*t42;
+  const double t44 = ((t4*t3*prm->kp2 + prm->g)*t12 - t0*prm->k3*t13*prm->kp1)*t2;
+  *H_d = t1*prm->g*t2 + t5 + 0.5*t6*p[0] + 0.5*t7*p[1] + 0.5*t11*p[2] + t14;
+  y_d[0] = t7*t0 - t6*t12;
+  y_d[1] = (t6*t0 + t7*t12)*prm->eps + t8 + t9 + t10;
+  grad_q_Hd[0] = t13*prm->kp1;
   grad_q_Hd[1] = t4*prm->kp2;
-  grad_q_Hd[2] = 0.5*((t15*M_d_inv[0] + t16*M_d_inv[6]*prm->k1 - t17*M_d_inv[3])*p[0] + 2.0*(t15*M_d_inv[3] + t16*M_d_inv[7]*prm->k1 - t17*M_d_inv[4])*p[1] + 2.0*(t15*M_d_inv[6] + t16*M_d_inv[8]*prm->k1 - t17*M_d_inv[7])*p[2])*p[0] + 0.5*((t18*M_d_inv[3] + t19*M_d_inv[7]*prm->k1 - t20*M_d_inv[4])*p[1] + 2.0*(t18*M_d_inv[6] + t19*M_d_inv[8]*prm->k1 - t20*M_d_inv[7])*p[2])*p[1] + 0.5*(((2.0*M_d_inv[6]*t0*prm->eps + M_d_inv[8])*prm->k1*t11 - M_d_inv[7]*t13*prm->eps*prm->k1)*M_d_inv[6] + (M_d_inv[6]*t11 - M_d_inv[7]*t0)*M_d_inv[8]*prm->k1 - ((2.0*M_d_inv[7]*prm->eps*t11 + M_d_inv[8])*t0*prm->k1 + M_d_inv[6]*t13*prm->eps*prm->k1)*M_d_inv[7])*p[2]*p[2] - ((t4*t3*prm->kp2 + prm->g)*t11 - t0*prm->k3*t12*prm->kp1)*t2;
-  Md_inv_p[0] = t5;
-  Md_inv_p[1] = t6;
-  Md_inv_p[2] = t10;
+  grad_q_Hd[2] = t26 + t34 + t43 - t44;
+  Md_inv_p[0] = t6;
+  Md_inv_p[1] = t7;
+  Md_inv_p[2] = t11;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1). */
-double pvtol_dHd_star_dt_paper(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta_hat, const pvtol_params* prm) {
+double pvtol_dHd_star_dt_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                               const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                               const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                               const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                               const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                               const pvtol_params* prm) {
   (void)q_ddot;
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
@@ -730,33 +1713,77 @@ double pvtol_dHd_star_dt_paper(const double* q, const double* q_dot, const doubl
   const double t4 = 2.0*t3;
   const double t5 = M_d_inv[3]*p[1];
   const double t6 = t4 + t5;
-  const double t7 = M_d_inv[0]*p[0];
-  const double t8 = M_d_inv[4]*p[1];
-  const double t9 = 2.0*t8;
-  const double t10 = cos(q[2]);
-  const double t11 = t7 + t5 + t3;
-  const double t12 = t11*p[0];
-  const double t13 = t8 + t0;
-  const double t14 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t15 = sin(q[2]);
-  const double t16 = (((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + t6*p[1])*M_d_inv[3] + ((2.0*t7 + t3)*M_d_inv[6] - (t9 + t0)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1])*t10 + 2.0*((t12 + t13*p[1])*M_d_inv[3] + (t13*M_d_inv[6] + t14)*p[2] + M_d_inv[0]*M_d_inv[4]*p[0]*p[1])*t15;
-  const double t17 = M_d_inv[7]*p[1];
-  const double t18 = M_d_inv[8]*p[2];
-  const double t19 = t17 + t18;
-  const double t20 = p[2]*p[2];
-  const double t21 = t2 + t8 + t0;
-  const double t22 = M_d_inv[6]*p[0];
-  const double t23 = t22 + t18;
-  const double t24 = 2.0*t18;
-  const double t25 = t21*t15;
-  const double t26 = t22 + t17 + t18;
-  const double t27 = t26*prm->eps;
-  return -((t16*prm->eps + 2.0*(t12 + t19*p[2])*M_d_inv[6] + 2.0*(t14 + M_d_inv[3]*t19)*p[1] + 2.0*M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->eps*prm->kv2 - t16*prm->kv1)*t10 - ((((t9 + t1 + t2)*M_d_inv[3]*p[0] + (t1 + t8)*M_d_inv[4]*p[1] + M_d_inv[7]*M_d_inv[7]*t20)*prm->eps + 2.0*((t21*p[1] + t23*p[2])*M_d_inv[7] + (M_d_inv[3]*t23 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0] + M_d_inv[4]*M_d_inv[8]*p[1]*p[2])*t15)*prm->eps + (2.0*t17 + t24 + t22)*M_d_inv[6]*p[0] + (t24 + t17)*M_d_inv[7]*p[1] + M_d_inv[8]*M_d_inv[8]*t20)*prm->kv2 - (((t11*t10 + t25 - t27)*beta_hat[0]*q_dot[0] + (t11*t15 - t21*t10)*beta_hat[1]*q_dot[1] - t11*beta_hat[2]*prm->eps*q_dot[2])*t10 + t21*beta_hat[1]*q_dot[1] - ((t25 - t27)*beta_hat[2]*q_dot[2] + t26*beta_hat[1]*q_dot[1]*t15)*prm->eps)/(prm->eps*prm->eps + 1.0) - ((2.0*t5 + t4 + t7)*M_d_inv[0]*p[0] + t6*M_d_inv[3]*p[1] + M_d_inv[6]*M_d_inv[6]*t20)*prm->kv1;
+  const double t7 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + t6*p[1];
+  const double t8 = t7*M_d_inv[3];
+  const double t9 = M_d_inv[0]*p[0];
+  const double t10 = M_d_inv[4]*p[1];
+  const double t11 = 2.0*t10;
+  const double t12 = ((2.0*t9 + t3)*M_d_inv[6] - (t11 + t0)*M_d_inv[7])*p[2];
+  const double t13 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t14 = t8 + t12 + t13 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t15 = cos(q[2]);
+  const double t16 = t14*t15;
+  const double t17 = t9 + t5 + t3;
+  const double t18 = t17*p[0];
+  const double t19 = t10 + t0;
+  const double t20 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t21 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t22 = (t18 + t19*p[1])*M_d_inv[3] + (t19*M_d_inv[6] + t20)*p[2] + t21;
+  const double t23 = sin(q[2]);
+  const double t24 = t22*t23;
+  const double t25 = 2.0*t24;
+  const double t26 = t16 + t25;
+  const double t27 = M_d_inv[7]*p[1];
+  const double t28 = M_d_inv[8]*p[2];
+  const double t29 = t27 + t28;
+  const double t30 = 2.0*(t18 + t29*p[2])*M_d_inv[6];
+  const double t31 = 2.0*M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t32 = t26*prm->eps + t30 + 2.0*(t20 + M_d_inv[3]*t29)*p[1] + t31;
+  const double t33 = t32*prm->eps*prm->kv2;
+  const double t34 = t33 - t26*prm->kv1;
+  const double t35 = t34*t15;
+  const double t36 = (t11 + t1 + t2)*M_d_inv[3]*p[0];
+  const double t37 = p[2]*p[2];
+  const double t38 = t36 + (t1 + t10)*M_d_inv[4]*p[1] + M_d_inv[7]*M_d_inv[7]*t37;
+  const double t39 = t38*prm->eps;
+  const double t40 = t2 + t10 + t0;
+  const double t41 = M_d_inv[6]*p[0];
+  const double t42 = t41 + t28;
+  const double t43 = (M_d_inv[3]*t42 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t44 = (t40*p[1] + t42*p[2])*M_d_inv[7] + t43 + M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t45 = t44*t23;
+  const double t46 = 2.0*t45;
+  const double t47 = t39 + t46;
+  const double t48 = t47*prm->eps;
+  const double t49 = 2.0*t28;
+  const double t50 = (2.0*t27 + t49 + t41)*M_d_inv[6]*p[0];
+  const double t51 = t48 + t50 + (t49 + t27)*M_d_inv[7]*p[1] + M_d_inv[8]*M_d_inv[8]*t37;
+  const double t52 = t51*prm->kv2;
+  const double t53 = t40*t23;
+  const double t54 = t41 + t27 + t28;
+  const double t55 = t54*prm->eps;
+  const double t56 = (t17*t15 + t53 - t55)*beta_hat[0]*q_dot[0];
+  const double t57 = (t17*t23 - t40*t15)*beta_hat[1]*q_dot[1];
+  const double t58 = t56 + t57 - t17*beta_hat[2]*prm->eps*q_dot[2];
+  const double t59 = t58*t15;
+  const double t60 = (t53 - t55)*beta_hat[2]*q_dot[2] + t54*beta_hat[1]*q_dot[1]*t23;
+  const double t61 = t60*prm->eps;
+  const double t62 = t59 + t40*beta_hat[1]*q_dot[1] - t61;
+  const double t63 = t62/(prm->eps*prm->eps + 1.0);
+  const double t64 = (2.0*t5 + t4 + t9)*M_d_inv[0]*p[0];
+  const double t65 = t64 + t6*M_d_inv[3]*p[1] + M_d_inv[6]*M_d_inv[6]*t37;
+  const double t66 = t65*prm->kv1;
+  return -t35 - t52 - t63 - t66;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1). */
-double pvtol_dHd_star_dt_matched(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const pvtol_params* prm) {
+double pvtol_dHd_star_dt_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                 const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                 const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                 const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                                 const pvtol_params* prm) {
   (void)q_ddot;
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
@@ -782,33 +1809,76 @@ double pvtol_dHd_star_dt_matched(const double* q, const double* q_dot, const dou
   const double t4 = 2.0*t3;
   const double t5 = M_d_inv[3]*p[1];
   const double t6 = t4 + t5;
-  const double t7 = M_d_inv[0]*p[0];
-  const double t8 = M_d_inv[4]*p[1];
-  const double t9 = 2.0*t8;
-  const double t10 = cos(q[2]);
-  const double t11 = t7 + t5 + t3;
-  const double t12 = t11*p[0];
-  const double t13 = t8 + t0;
-  const double t14 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t15 = sin(q[2]);
-  const double t16 = (((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + t6*p[1])*M_d_inv[3] + ((2.0*t7 + t3)*M_d_inv[6] - (t9 + t0)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1])*t10 + 2.0*((t12 + t13*p[1])*M_d_inv[3] + (t13*M_d_inv[6] + t14)*p[2] + M_d_inv[0]*M_d_inv[4]*p[0]*p[1])*t15;
-  const double t17 = M_d_inv[7]*p[1];
-  const double t18 = M_d_inv[8]*p[2];
-  const double t19 = t17 + t18;
-  const double t20 = p[2]*p[2];
-  const double t21 = t2 + t8 + t0;
-  const double t22 = M_d_inv[6]*p[0];
-  const double t23 = t22 + t18;
-  const double t24 = 2.0*t18;
-  const double t25 = t21*t15;
-  const double t26 = t22 + t17 + t18;
-  const double t27 = t26*prm->eps;
-  return -((t16*prm->eps + 2.0*(t12 + t19*p[2])*M_d_inv[6] + 2.0*(t14 + M_d_inv[3]*t19)*p[1] + 2.0*M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->eps*prm->kv2 - t16*prm->kv1)*t10 - ((((t9 + t1 + t2)*M_d_inv[3]*p[0] + (t1 + t8)*M_d_inv[4]*p[1] + M_d_inv[7]*M_d_inv[7]*t20)*prm->eps + 2.0*((t21*p[1] + t23*p[2])*M_d_inv[7] + (M_d_inv[3]*t23 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0] + M_d_inv[4]*M_d_inv[8]*p[1]*p[2])*t15)*prm->eps + (2.0*t17 + t24 + t22)*M_d_inv[6]*p[0] + (t24 + t17)*M_d_inv[7]*p[1] + M_d_inv[8]*M_d_inv[8]*t20)*prm->kv2 - (((t11*t10 + t25 - t27)*beta[0]*q_dot[0] + (t11*t15 - t21*t10)*beta[1]*q_dot[1] - t11*beta[2]*prm->eps*q_dot[2])*t10 + t21*beta[1]*q_dot[1] - ((t25 - t27)*beta[2]*q_dot[2] + t26*beta[1]*q_dot[1]*t15)*prm->eps)/(prm->eps*prm->eps + 1.0) - ((2.0*t5 + t4 + t7)*M_d_inv[0]*p[0] + t6*M_d_inv[3]*p[1] + M_d_inv[6]*M_d_inv[6]*t20)*prm->kv1;
+  const double t7 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + t6*p[1];
+  const double t8 = t7*M_d_inv[3];
+  const double t9 = M_d_inv[0]*p[0];
+  const double t10 = M_d_inv[4]*p[1];
+  const double t11 = 2.0*t10;
+  const double t12 = ((2.0*t9 + t3)*M_d_inv[6] - (t11 + t0)*M_d_inv[7])*p[2];
+  const double t13 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t14 = t8 + t12 + t13 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t15 = cos(q[2]);
+  const double t16 = t14*t15;
+  const double t17 = t9 + t5 + t3;
+  const double t18 = t17*p[0];
+  const double t19 = t10 + t0;
+  const double t20 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t21 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t22 = (t18 + t19*p[1])*M_d_inv[3] + (t19*M_d_inv[6] + t20)*p[2] + t21;
+  const double t23 = sin(q[2]);
+  const double t24 = t22*t23;
+  const double t25 = 2.0*t24;
+  const double t26 = t16 + t25;
+  const double t27 = M_d_inv[7]*p[1];
+  const double t28 = M_d_inv[8]*p[2];
+  const double t29 = t27 + t28;
+  const double t30 = 2.0*(t18 + t29*p[2])*M_d_inv[6];
+  const double t31 = 2.0*M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t32 = t26*prm->eps + t30 + 2.0*(t20 + M_d_inv[3]*t29)*p[1] + t31;
+  const double t33 = t32*prm->eps*prm->kv2;
+  const double t34 = t33 - t26*prm->kv1;
+  const double t35 = t34*t15;
+  const double t36 = (t11 + t1 + t2)*M_d_inv[3]*p[0];
+  const double t37 = p[2]*p[2];
+  const double t38 = t36 + (t1 + t10)*M_d_inv[4]*p[1] + M_d_inv[7]*M_d_inv[7]*t37;
+  const double t39 = t38*prm->eps;
+  const double t40 = t2 + t10 + t0;
+  const double t41 = M_d_inv[6]*p[0];
+  const double t42 = t41 + t28;
+  const double t43 = (M_d_inv[3]*t42 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t44 = (t40*p[1] + t42*p[2])*M_d_inv[7] + t43 + M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t45 = t44*t23;
+  const double t46 = 2.0*t45;
+  const double t47 = t39 + t46;
+  const double t48 = t47*prm->eps;
+  const double t49 = 2.0*t28;
+  const double t50 = (2.0*t27 + t49 + t41)*M_d_inv[6]*p[0];
+  const double t51 = t48 + t50 + (t49 + t27)*M_d_inv[7]*p[1] + M_d_inv[8]*M_d_inv[8]*t37;
+  const double t52 = t51*prm->kv2;
+  const double t53 = t40*t23;
+  const double t54 = t41 + t27 + t28;
+  const double t55 = t54*prm->eps;
+  const double t56 = (t17*t15 + t53 - t55)*beta[0]*q_dot[0];
+  const double t57 = (t17*t23 - t40*t15)*beta[1]*q_dot[1];
+  const double t58 = t56 + t57 - t17*beta[2]*prm->eps*q_dot[2];
+  const double t59 = t58*t15;
+  const double t60 = ((t53 - t55)*beta[2]*q_dot[2] + t54*beta[1]*q_dot[1]*t23)*prm->eps;
+  const double t61 = t59 + t40*beta[1]*q_dot[1] - t60;
+  const double t62 = t61/(prm->eps*prm->eps + 1.0);
+  const double t63 = (2.0*t5 + t4 + t9)*M_d_inv[0]*p[0];
+  const double t64 = t63 + t6*M_d_inv[3]*p[1] + M_d_inv[6]*M_d_inv[6]*t37;
+  const double t65 = t64*prm->kv1;
+  return -t35 - t52 - t62 - t65;
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
  * Implements -y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1). */
-double pvtol_dHd_dt_standard(const double* q, const double* q_dot, const double* q_ddot, const double* p, const double* beta, const pvtol_params* prm) {
+double pvtol_dHd_dt_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                             const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                             const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                             const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                             const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                             const pvtol_params* prm) {
   (void)q_ddot;
   // M_d(q), then M_d^-1 by Cholesky (M_d = M_d^T > 0 on the domain):
   // the inverse is numeric, never symbolic (docs/codegen.md).
@@ -834,29 +1904,73 @@ double pvtol_dHd_dt_standard(const double* q, const double* q_dot, const double*
   const double t4 = 2.0*t3;
   const double t5 = M_d_inv[3]*p[1];
   const double t6 = t4 + t5;
-  const double t7 = M_d_inv[0]*p[0];
-  const double t8 = M_d_inv[4]*p[1];
-  const double t9 = 2.0*t8;
-  const double t10 = cos(q[2]);
-  const double t11 = (t7 + t5 + t3)*p[0];
-  const double t12 = t8 + t0;
-  const double t13 = M_d_inv[0]*M_d_inv[7]*p[0];
-  const double t14 = sin(q[2]);
-  const double t15 = (((2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + t6*p[1])*M_d_inv[3] + ((2.0*t7 + t3)*M_d_inv[6] - (t9 + t0)*M_d_inv[7])*p[2] + M_d_inv[0]*M_d_inv[0]*p[0]*p[0] - M_d_inv[4]*M_d_inv[4]*p[1]*p[1])*t10 + 2.0*((t11 + t12*p[1])*M_d_inv[3] + (t12*M_d_inv[6] + t13)*p[2] + M_d_inv[0]*M_d_inv[4]*p[0]*p[1])*t14;
-  const double t16 = M_d_inv[7]*p[1];
-  const double t17 = M_d_inv[8]*p[2];
-  const double t18 = t16 + t17;
-  const double t19 = p[2]*p[2];
-  const double t20 = M_d_inv[6]*p[0];
-  const double t21 = t20 + t17;
-  const double t22 = 2.0*t17;
-  const double t23 = beta[0]*q_dot[0];
-  return -((t15*prm->eps + 2.0*(t11 + t18*p[2])*M_d_inv[6] + 2.0*(t13 + M_d_inv[3]*t18)*p[1] + 2.0*M_d_inv[0]*M_d_inv[8]*p[0]*p[2])*prm->eps*prm->kv2 - t15*prm->kv1)*t10 - ((((t9 + t1 + t2)*M_d_inv[3]*p[0] + (t1 + t8)*M_d_inv[4]*p[1] + M_d_inv[7]*M_d_inv[7]*t19)*prm->eps + 2.0*(((t2 + t8 + t0)*p[1] + t21*p[2])*M_d_inv[7] + (M_d_inv[3]*t21 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0] + M_d_inv[4]*M_d_inv[8]*p[1]*p[2])*t14)*prm->eps + (2.0*t16 + t22 + t20)*M_d_inv[6]*p[0] + (t22 + t16)*M_d_inv[7]*p[1] + M_d_inv[8]*M_d_inv[8]*t19)*prm->kv2 - (((2.0*t5 + t4 + t7)*prm->kv1 + t23)*M_d_inv[0] + M_d_inv[3]*beta[1]*q_dot[1] + M_d_inv[6]*beta[2]*q_dot[2])*p[0] - ((t6*prm->kv1 + t23)*M_d_inv[3] + M_d_inv[4]*beta[1]*q_dot[1] + M_d_inv[7]*beta[2]*q_dot[2])*p[1] - (M_d_inv[6]*(M_d_inv[6]*p[2]*prm->kv1 + t23) + M_d_inv[7]*beta[1]*q_dot[1] + M_d_inv[8]*beta[2]*q_dot[2])*p[2];
+  const double t7 = (2.0*(M_d_inv[0] - M_d_inv[4])*p[1] - t1 - t2)*p[0] + t6*p[1];
+  const double t8 = t7*M_d_inv[3];
+  const double t9 = M_d_inv[0]*p[0];
+  const double t10 = M_d_inv[4]*p[1];
+  const double t11 = 2.0*t10;
+  const double t12 = ((2.0*t9 + t3)*M_d_inv[6] - (t11 + t0)*M_d_inv[7])*p[2];
+  const double t13 = M_d_inv[0]*M_d_inv[0]*p[0]*p[0];
+  const double t14 = t8 + t12 + t13 - M_d_inv[4]*M_d_inv[4]*p[1]*p[1];
+  const double t15 = cos(q[2]);
+  const double t16 = t14*t15;
+  const double t17 = (t9 + t5 + t3)*p[0];
+  const double t18 = t10 + t0;
+  const double t19 = M_d_inv[0]*M_d_inv[7]*p[0];
+  const double t20 = M_d_inv[0]*M_d_inv[4]*p[0]*p[1];
+  const double t21 = (t17 + t18*p[1])*M_d_inv[3] + (t18*M_d_inv[6] + t19)*p[2] + t20;
+  const double t22 = sin(q[2]);
+  const double t23 = t21*t22;
+  const double t24 = 2.0*t23;
+  const double t25 = t16 + t24;
+  const double t26 = M_d_inv[7]*p[1];
+  const double t27 = M_d_inv[8]*p[2];
+  const double t28 = t26 + t27;
+  const double t29 = 2.0*(t17 + t28*p[2])*M_d_inv[6];
+  const double t30 = 2.0*M_d_inv[0]*M_d_inv[8]*p[0]*p[2];
+  const double t31 = t25*prm->eps + t29 + 2.0*(t19 + M_d_inv[3]*t28)*p[1] + t30;
+  const double t32 = t31*prm->eps*prm->kv2;
+  const double t33 = t32 - t25*prm->kv1;
+  const double t34 = t33*t15;
+  const double t35 = (t11 + t1 + t2)*M_d_inv[3]*p[0];
+  const double t36 = p[2]*p[2];
+  const double t37 = t35 + (t1 + t10)*M_d_inv[4]*p[1] + M_d_inv[7]*M_d_inv[7]*t36;
+  const double t38 = t37*prm->eps;
+  const double t39 = M_d_inv[6]*p[0];
+  const double t40 = t39 + t27;
+  const double t41 = ((t2 + t10 + t0)*p[1] + t40*p[2])*M_d_inv[7];
+  const double t42 = (M_d_inv[3]*t40 + M_d_inv[4]*M_d_inv[6]*p[1])*p[0];
+  const double t43 = t41 + t42 + M_d_inv[4]*M_d_inv[8]*p[1]*p[2];
+  const double t44 = t43*t22;
+  const double t45 = 2.0*t44;
+  const double t46 = t38 + t45;
+  const double t47 = t46*prm->eps;
+  const double t48 = 2.0*t27;
+  const double t49 = (2.0*t26 + t48 + t39)*M_d_inv[6]*p[0];
+  const double t50 = t47 + t49 + (t48 + t26)*M_d_inv[7]*p[1] + M_d_inv[8]*M_d_inv[8]*t36;
+  const double t51 = t50*prm->kv2;
+  const double t52 = beta[0]*q_dot[0];
+  const double t53 = ((2.0*t5 + t4 + t9)*prm->kv1 + t52)*M_d_inv[0];
+  const double t54 = t53 + M_d_inv[3]*beta[1]*q_dot[1] + M_d_inv[6]*beta[2]*q_dot[2];
+  const double t55 = t54*p[0];
+  const double t56 = (t6*prm->kv1 + t52)*M_d_inv[3];
+  const double t57 = t56 + M_d_inv[4]*beta[1]*q_dot[1] + M_d_inv[7]*beta[2]*q_dot[2];
+  const double t58 = t57*p[1];
+  const double t59 = M_d_inv[6]*(M_d_inv[6]*p[2]*prm->kv1 + t52);
+  const double t60 = t59 + M_d_inv[7]*beta[1]*q_dot[1] + M_d_inv[8]*beta[2]*q_dot[2];
+  const double t61 = t60*p[2];
+  return -t34 - t51 - t55 - t58 - t61;
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
  * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant). */
-void pvtol_plant_dynamics(const double* q, const double* q_dot, const double* beta, const pvtol_params* prm, double* mass, double* force, double* G) {
+void pvtol_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          const pvtol_params* prm,
+                          double mass[IDAPBC_RESTRICT IDAPBC_LENGTH(9)],
+                          double force[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                          double G[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
   const double t0 = sin(q[2]);
   const double t1 = cos(q[2]);
   mass[0] = 1.0;
@@ -881,7 +1995,11 @@ void pvtol_plant_dynamics(const double* q, const double* q_dot, const double* be
 
 /* Rate of the momentum along a motion.
  * Implements p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1). */
-void pvtol_momentum_rate(const double* q, const double* q_dot, const double* q_ddot, const pvtol_params* prm, double* p_dot) {
+void pvtol_momentum_rate(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                         const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
+                         const pvtol_params* prm,
+                         double p_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   (void)q;
   (void)q_dot;
   (void)prm;
