@@ -11,6 +11,18 @@ endif()
 option(IDAPBC_WERROR "Treat warnings as errors" OFF)
 option(IDAPBC_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(IDAPBC_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(IDAPBC_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
+option(IDAPBC_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+
+if(IDAPBC_SANITIZE)
+  # Directory-wide, so the generated-code tests are covered too; but not in
+  # CMAKE_CXX_FLAGS, which the runtime hands to the compiler that builds a
+  # user's system at run time (that shared object is loaded uninstrumented).
+  # -fno-sanitize-recover: undefined behaviour fails the test, not a log line.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
@@ -36,6 +48,9 @@ add_subdirectory(generator/cli)
 if(IDAPBC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(IDAPBC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(IDAPBC_BUILD_BENCH)
   find_package(benchmark QUIET)

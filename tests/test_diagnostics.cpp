@@ -63,3 +63,20 @@ TEST_CASE("edit_distance is the Levenshtein distance") {
   CHECK(edit_distance("flaw", "lawn") == 2);
   CHECK(edit_distance("ab", "ba") == 2);      // no transpositions
 }
+
+TEST_CASE("a long line is shown as the part around the column, the caret still under it") {
+  const std::string line = std::string(1000, 'a') + "X" + std::string(1000, 'b');
+  const std::string d = format_diagnostic({"a.toml", 1, 1001}, "m", line);
+  const auto excerpt = d.substr(d.find('\n') + 1, d.rfind('\n') - d.find('\n') - 1);
+  const auto caret = d.substr(d.rfind('\n') + 1);
+  CHECK(excerpt == "    ..." + std::string(80, 'a') + "X" + std::string(79, 'b') + "...");
+  CHECK(caret == "    " + std::string(83, ' ') + "^");
+  // At the start: no leading dots.
+  const std::string start = format_diagnostic({"a.toml", 1, 1}, "m", line);
+  CHECK(start == "a.toml:1:1: error: m\n    " + std::string(160, 'a') + "...\n    ^");
+  // The cut does not split a UTF-8 character.
+  // (the window would start at byte 101, the second byte of the character)
+  const std::string wide = std::string(100, 'a') + "\xc5\xae" + std::string(300, 'b');
+  const std::string w = format_diagnostic({"a.toml", 1, 182}, "m", wide);
+  CHECK(w.find("    ...\xc5\xae" + std::string(79, 'b')) != std::string::npos);
+}

@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "spec/exact_number.hpp"
+#include "spec/input_limits.hpp"
 #include "spec/suggestion.hpp"
 
 namespace idapbc {
@@ -111,6 +114,12 @@ class Scanner {
   Scanner(std::string_view text, const ExpressionField& field, const SymbolTable& symbols)
       : field_(field), symbols_(symbols), tokens_(tokenize(text)) {}
 
+  /// A number of the text: its exact value and where it is.
+  struct Number {
+    GiNaC::numeric value;
+    std::size_t offset;
+  };
+
   /// The checked text for GiNaC::parser, numbers rewritten exactly.
   std::string run() {
     frames_.push_back({});
@@ -129,6 +138,13 @@ class Scanner {
     return out_;
   }
 
+  /// After run(): the checked text with number i replaced by the name
+  /// placeholder(i), which GiNaC can read without computing anything.
+  const std::string& shape() const { return shape_; }
+  const std::vector<Number>& numbers() const { return numbers_; }
+  // User names cannot contain "__" (identifiers.hpp), so this is no name of theirs.
+  static std::string placeholder(std::size_t i) { return "number__" + std::to_string(i); }
+
  private:
   /// One level of parentheses; the outermost one is the whole expression.
   struct Frame {
@@ -139,9 +155,11 @@ class Scanner {
     bool after_power = false;   ///< a '^' at this level with no other operator since
   };
 
-  void emit(std::string_view s) {
-    if (!out_.empty()) out_ += ' ';
-    out_ += s;
+  void emit(std::string_view s) { emit(s, s); }
+  void emit(std::string_view exact, std::string_view shape) {
+    if (!out_.empty()) out_ += ' ', shape_ += ' ';
+    out_ += exact;
+    shape_ += shape;
   }
 
   void operand_start(const Token& t) {
@@ -152,9 +170,11 @@ class Scanner {
   void number(const Token& t) {
     operand_start(t);
     try {
+      const GiNaC::numeric value = exact_decimal(t.text);
       std::ostringstream exact;
-      exact << exact_decimal(t.text);
-      emit("(" + exact.str() + ")");
+      exact << value;
+      emit("(" + exact.str() + ")", placeholder(numbers_.size()));
+      numbers_.push_back({value, t.offset});
     } catch (const std::invalid_argument& e) {
       throw ExpressionError(t.offset, e.what());
     }
@@ -227,6 +247,11 @@ class Scanner {
   }
 
   void open(const Token& paren, bool call, std::string function) {
+    // GiNaC's parser recurses once per level: bound the depth of its stack.
+    if (frames_.size() > static_cast<std::size_t>(limits::kNestingDepth))
+      throw ExpressionError(paren.offset, fmt::format("parentheses and function calls nested "
+                                                      "deeper than {} levels",
+                                                      limits::kNestingDepth));
     Frame frame;
     frame.call = call;
     frame.function = std::move(function);
@@ -291,7 +316,173 @@ class Scanner {
   std::size_t pos_ = 0;
   std::vector<Frame> frames_;
   bool expect_operand_ = true;
-  std::string out_;
+  std::string out_, shape_;
+  std::vector<Number> numbers_;
+};
+
+/// Estimates, on the expression GiNaC read from Scanner::shape() (numbers as
+/// placeholder symbols, so nothing was computed), what evaluating and
+/// expanding the real expression would cost, and refuses what exceeds
+/// input_limits.hpp. Estimates are upper bounds of the kind "expanding a
+/// power of a sum of t terms to the e gives C(t + e - 1, e) terms".
+class CostEstimate {
+ public:
+  CostEstimate(const std::vector<Scanner::Number>& numbers, const GiNaC::exmap& placeholders,
+               const std::string& field)
+      : numbers_(numbers), field_(field) {
+    for (const auto& [symbol, index] : placeholders)
+      index_[symbol] = static_cast<std::size_t>(GiNaC::ex_to<GiNaC::numeric>(index).to_int());
+  }
+
+  void check(const GiNaC::ex& shape) { visit(shape); }
+
+ private:
+  struct Info {
+    bool constant = true;
+    double value = 0;        ///< when constant (may be inf)
+    double digits = 0;       ///< when constant: about log10 |value|
+    double degree = 0;       ///< polynomial degree if expanded
+    double terms = 1;        ///< number of terms if expanded
+    int exponentials = 0;    ///< nesting of exp, sinh, cosh and x^y
+    std::size_t offset = std::numeric_limits<std::size_t>::max();  ///< of its first number
+  };
+
+  static Info merge_offsets(Info info, const Info& other) {
+    info.offset = std::min(info.offset, other.offset);
+    return info;
+  }
+
+  Info visit(const GiNaC::ex& e) {
+    Info info = node(e);
+    if (info.degree > limits::kDegree)
+      fail(info, fmt::format("{} would have degree about {:.0f} if expanded; the limit is {:.0f}",
+                             field_, info.degree, limits::kDegree));
+    if (info.terms > limits::kExpandedTerms)
+      fail(info, fmt::format("{} would have about {:.3g} terms if expanded; the limit is {:.0f}",
+                             field_, info.terms, limits::kExpandedTerms));
+    if (info.constant && info.digits > limits::kConstantDigits)
+      fail(info, fmt::format("a constant in {} would have about {:.3g} digits; the limit is {:.0f}",
+                             field_, info.digits, limits::kConstantDigits));
+    if (info.exponentials > limits::kExponentialNesting)
+      fail(info, fmt::format("{} nests exponentials (exp, sinh, cosh, x^y) {} deep; the limit "
+                             "is {}", field_, info.exponentials, limits::kExponentialNesting));
+    return info;
+  }
+
+  [[noreturn]] static void fail(const Info& info, const std::string& message) {
+    throw ExpressionError(info.offset == std::numeric_limits<std::size_t>::max() ? 0 : info.offset,
+                          message);
+  }
+
+  static double digits_of(const GiNaC::numeric& x) {
+    if (x.is_zero()) return 0;
+    if (!x.is_rational()) return std::log10(std::abs(x.to_double()));
+    // Bits of the numerator and denominator: no conversion that could overflow.
+    const double bits = std::max(x.numer().int_length(), x.denom().int_length());
+    return bits * std::log10(2.0);
+  }
+
+  Info node(const GiNaC::ex& e) {
+    Info info;
+    if (GiNaC::is_a<GiNaC::numeric>(e)) {
+      const auto& x = GiNaC::ex_to<GiNaC::numeric>(e);  // GiNaC's own: 1/2 of sqrt, -1
+      info.digits = digits_of(x);
+      info.value = info.digits < 300 ? x.real().to_double() : HUGE_VAL;
+      return info;
+    }
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      if (const auto it = index_.find(e); it != index_.end()) {
+        const Scanner::Number& n = numbers_.at(it->second);
+        info.digits = digits_of(n.value);
+        info.value = info.digits < 300 ? n.value.to_double() : HUGE_VAL;
+        info.offset = n.offset;
+        return info;
+      }
+      info.constant = false;
+      info.degree = 1;
+      return info;
+    }
+    if (GiNaC::is_a<GiNaC::constant>(e)) {  // pi
+      info.value = M_PI;
+      return info;
+    }
+    std::vector<Info> args;
+    for (const auto& child : e) args.push_back(visit(child));
+    for (const Info& a : args) info = merge_offsets(info, a);
+    const auto all_constant = [&] {
+      return std::all_of(args.begin(), args.end(), [](const Info& a) { return a.constant; });
+    };
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+      const bool sum = GiNaC::is_a<GiNaC::add>(e);
+      info.constant = all_constant();
+      info.value = sum ? 0 : 1;
+      info.terms = sum ? 0 : 1;
+      for (const Info& a : args) {
+        info.value = sum ? info.value + a.value : info.value * a.value;
+        info.digits = sum ? std::max(info.digits, a.digits) : info.digits + a.digits;
+        info.degree = sum ? std::max(info.degree, a.degree) : info.degree + a.degree;
+        info.terms = sum ? info.terms + a.terms : info.terms * a.terms;
+        info.exponentials = std::max(info.exponentials, a.exponentials);
+      }
+      if (sum) info.digits += std::log10(static_cast<double>(args.size()));
+      return info;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+      const Info& base = args.at(0);
+      const Info& exponent = args.at(1);
+      info.exponentials = std::max(base.exponentials, exponent.exponentials);
+      if (!exponent.constant) {  // x^y = exp(y log x)
+        info.constant = false;
+        info.degree = 1;
+        ++info.exponentials;
+        return info;
+      }
+      // Point at the exponent, the number that decides.
+      if (exponent.offset != std::numeric_limits<std::size_t>::max()) info.offset = exponent.offset;
+      const double power = std::abs(exponent.value);
+      if (!(power <= limits::kExponent))
+        fail(info, fmt::format("the exponent of a power in {} must be at most {:.0f} in "
+                               "magnitude, got {:.6g}", field_, limits::kExponent,
+                               exponent.value));
+      info.constant = base.constant;
+      info.value = std::pow(base.value, exponent.value);
+      info.digits = base.digits * power;
+      info.degree = base.degree * power;
+      const bool whole = power == std::floor(power);
+      // Terms of an expanded power of a sum of t terms: C(t + e - 1, e).
+      info.terms = whole && power >= 2 && base.terms > 1
+                       ? std::exp(std::lgamma(base.terms + power) - std::lgamma(power + 1) -
+                                  std::lgamma(base.terms))
+                       : base.terms;
+      return info;
+    }
+    // A function of one or two arguments: opaque, unless its argument is
+    // constant.
+    const std::string name = GiNaC::is_a<GiNaC::function>(e)
+                                 ? GiNaC::ex_to<GiNaC::function>(e).get_name()
+                                 : std::string();
+    info.constant = all_constant();
+    info.degree = info.constant ? 0 : 1;
+    for (const Info& a : args) info.exponentials = std::max(info.exponentials, a.exponentials);
+    if (name == "exp" || name == "sinh" || name == "cosh") ++info.exponentials;
+    if (info.constant && args.size() == 1) {
+      const double x = args[0].value;
+      static const std::map<std::string, double (*)(double)> functions = {
+          {"sin", std::sin},   {"cos", std::cos},     {"tan", std::tan},   {"asin", std::asin},
+          {"acos", std::acos}, {"atan", std::atan},   {"sinh", std::sinh}, {"cosh", std::cosh},
+          {"tanh", std::tanh}, {"asinh", std::asinh}, {"acosh", std::acosh},
+          {"atanh", std::atanh}, {"exp", std::exp},   {"log", std::log},   {"abs", std::fabs}};
+      const auto f = functions.find(name);
+      // Not an exact number: GiNaC keeps exp(3) as it is.
+      info.value = f != functions.end() ? f->second(x) : std::numeric_limits<double>::quiet_NaN();
+      info.digits = 0;
+    }
+    return info;
+  }
+
+  const std::vector<Scanner::Number>& numbers_;
+  const std::string& field_;
+  std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> index_;
 };
 
 /// GiNaC's message without its "parse error at line 0, column 0" prefix,
@@ -356,12 +547,36 @@ const std::map<std::string, int, std::less<>>& expression_functions() {
 
 GiNaC::ex parse_expression(std::string_view text, const ExpressionField& field,
                            const SymbolTable& symbols) {
-  const std::string checked = Scanner(text, field, symbols).run();
+  if (text.size() > limits::kExpressionBytes)
+    throw ExpressionError(0, fmt::format("{} is {} bytes long; the limit is {} (64 KiB)",
+                                         field.name, text.size(), limits::kExpressionBytes));
+  Scanner scanner(text, field, symbols);
+  const std::string checked = scanner.run();
 
   GiNaC::symtab table;
   for (const auto& name : symbols.names_of(field.allowed))
     table[name] = symbols.find(name)->symbol;
   table["pi"] = GiNaC::Pi;
+
+  // First the shape, numbers as symbols: what would the real thing cost?
+  {
+    GiNaC::symtab shape_table = table;
+    GiNaC::exmap placeholders;
+    for (std::size_t i = 0; i < scanner.numbers().size(); ++i) {
+      const GiNaC::symbol placeholder(Scanner::placeholder(i));
+      shape_table[Scanner::placeholder(i)] = placeholder;
+      placeholders[placeholder] = static_cast<long>(i);
+    }
+    GiNaC::parser shape_reader(shape_table, /*strict=*/true);
+    GiNaC::ex shape;
+    try {
+      shape = shape_reader(scanner.shape());
+    } catch (const std::exception& e) {
+      throw ExpressionError(0, "invalid expression: " + clean_ginac_message(e.what()));
+    }
+    CostEstimate(scanner.numbers(), placeholders, field.name).check(shape);
+  }
+
   GiNaC::parser reader(table, /*strict=*/true);
   // The scan above leaves GiNaC only evaluation errors: poles (1/0, log(0))
   // and whatever a later GiNaC may add.

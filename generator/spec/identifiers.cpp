@@ -46,6 +46,12 @@ constexpr std::string_view kGiNaCNames[] = {
     "Li3", "G", "H", "S", "EllipticE", "EllipticK", "iterated_integral", "Order",
     "lst", "pi", "Pi", "I", "Euler", "Catalan", "Digits"};
 
+// Object-like macros a compiler predefines (linux, unix, i386, ...) or the
+// headers of the generated code define (NAN, HUGE_VAL, EOF, ...): a parameter
+// named linux would be compiled as `double 1;`. kPredefinedMacros and
+// kHeaderMacros, from scripts/gen-macro-names.sh.
+#include "spec/macro_names.inc"
+
 template <std::size_t N>
 bool contains(const std::string_view (&words)[N], std::string_view s) {
   return std::find(std::begin(words), std::end(words), s) != std::end(words);
@@ -60,7 +66,18 @@ bool is_cpp_identifier(std::string_view s) {
 }
 
 bool is_reserved_word(std::string_view s) {
-  return contains(kKeywords, s) || contains(kGeneratedCodeNames, s) || contains(kGiNaCNames, s);
+  return contains(kKeywords, s) || contains(kGeneratedCodeNames, s) || contains(kGiNaCNames, s) ||
+         is_macro_name(s);
+}
+
+bool is_macro_name(std::string_view s) {
+  return contains(kPredefinedMacros, s) || contains(kHeaderMacros, s);
+}
+
+std::vector<std::string_view> macro_names() {
+  std::vector<std::string_view> names(std::begin(kPredefinedMacros), std::end(kPredefinedMacros));
+  names.insert(names.end(), std::begin(kHeaderMacros), std::end(kHeaderMacros));
+  return names;
 }
 
 std::string name_problem(std::string_view name, NameUse use) {
@@ -69,6 +86,12 @@ std::string name_problem(std::string_view name, NameUse use) {
   if (name.find("__") != std::string_view::npos)
     return "names containing '__' are reserved in C++";
   if (contains(kKeywords, name)) return "'" + std::string(name) + "' is a C/C++ keyword";
+  if (contains(kPredefinedMacros, name))
+    return "'" + std::string(name) +
+           "' is a macro that C/C++ compilers predefine";
+  if (contains(kHeaderMacros, name))
+    return "'" + std::string(name) +
+           "' is a macro of the C/C++ headers the generated code includes";
   if (contains(kGiNaCNames, name))
     return "'" + std::string(name) + "' is a GiNaC function or constant";
   if (use == NameUse::Symbol && contains(kGeneratedCodeNames, name))

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace idapbc {
 
@@ -16,9 +17,18 @@ bool is_cpp_identifier(std::string_view s);
 
 /// True when `s` is a C or C++ keyword (C++20 and C23, alternative tokens
 /// included), a name the generated code uses (q, p, q_dot, prm, u, std, ...),
-/// or a name GiNaC's parser gives a meaning to (its functions, pi, Pi, I,
-/// Euler, Catalan, Digits).
+/// a name GiNaC's parser gives a meaning to (its functions, pi, Pi, I,
+/// Euler, Catalan, Digits), or a macro name (is_macro_name).
 bool is_reserved_word(std::string_view s);
+
+/// True when `s` is an object-like macro that gcc or clang predefine on some
+/// target (linux, unix, i386, sparc, ...) or that the headers the generated
+/// code includes define (NAN, HUGE_VAL, EOF, ...): see
+/// scripts/gen-macro-names.sh, which obtained the list from the compilers.
+bool is_macro_name(std::string_view s);
+
+/// Every name is_macro_name accepts (for the tests).
+std::vector<std::string_view> macro_names();
 
 /// What a user-chosen name is used for, which decides the words it must avoid.
 enum class NameUse {

@@ -1,10 +1,14 @@
 #include "spec/spec_loader.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cctype>
 #include <fstream>
-#include <sstream>
 
+#include "spec/input_limits.hpp"
 #include "spec/loader_steps.hpp"
+#include "spec/toml_guard.hpp"
 
 namespace idapbc {
 
@@ -69,6 +73,18 @@ Spec load_spec_text(const std::string& text, const std::string& path) {
   spec.path = path;
   spec.text = text;
 
+  if (text.size() > limits::kSpecBytes)
+    spec.fail({path, 0, 0}, fmt::format("the spec is {} bytes long; the limit is {} (1 MiB)",
+                                        text.size(), limits::kSpecBytes));
+  // toml++ 3.3 has undefined behaviour on some non-ASCII input (toml_guard.hpp).
+  if (const auto problem = toml_text_problem(text)) {
+    const std::size_t at = problem->offset;
+    const std::size_t newline = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
+    const std::size_t column = newline == std::string::npos ? at + 1 : at - newline;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    spec.fail({path, static_cast<int>(line), static_cast<int>(column)}, problem->what);
+  }
+
   toml::table root;
   try {
     root = toml::parse(std::string_view(text), std::string_view(path));
@@ -93,10 +109,15 @@ Spec load_spec_text(const std::string& text, const std::string& path) {
 Spec load_spec(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "cannot open the spec file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read one byte more than the limit, not the whole of a huge file.
+  std::string text(limits::kSpecBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw InputError({path, 0, 0}, "cannot read the spec file");
-  return load_spec_text(text.str(), path);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > limits::kSpecBytes)
+    throw InputError({path, 0, 0}, fmt::format("the spec is larger than {} bytes (1 MiB)",
+                                               limits::kSpecBytes));
+  return load_spec_text(text, path);
 }
 
 }  // namespace idapbc
