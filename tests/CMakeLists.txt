@@ -25,6 +25,10 @@ endfunction()
 
 idapbc_test(test_diagnostics LIBS idapbc_spec)
 idapbc_test(test_spec_loader LIBS idapbc_spec)
+idapbc_test(test_spec_limits LIBS idapbc_spec)
+# It asks the build's compilers which macros they predefine.
+target_compile_definitions(test_spec_limits PRIVATE IDAPBC_C_COMPILER="${CMAKE_C_COMPILER}"
+                           IDAPBC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 idapbc_test(test_zero LIBS idapbc_zero)
 idapbc_test(test_printer LIBS idapbc_emit)
 idapbc_test(test_cse LIBS idapbc_emit)

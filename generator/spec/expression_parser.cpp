@@ -344,8 +344,10 @@ class CostEstimate {
     double degree = 0;       ///< polynomial degree if expanded
     double terms = 1;        ///< number of terms if expanded
     int exponentials = 0;    ///< nesting of exp, sinh, cosh and x^y
-    std::size_t offset = std::numeric_limits<std::size_t>::max();  ///< of its first number
+    std::size_t offset = kNowhere;  ///< of its first number
+    std::size_t at = kNowhere;      ///< where to point when it is too much, if not there
   };
+  static constexpr std::size_t kNowhere = std::numeric_limits<std::size_t>::max();
 
   static Info merge_offsets(Info info, const Info& other) {
     info.offset = std::min(info.offset, other.offset);
@@ -358,10 +360,10 @@ class CostEstimate {
       fail(info, fmt::format("{} would have degree about {:.0f} if expanded; the limit is {:.0f}",
                              field_, info.degree, limits::kDegree));
     if (info.terms > limits::kExpandedTerms)
-      fail(info, fmt::format("{} would have about {:.3g} terms if expanded; the limit is {:.0f}",
+      fail(info, fmt::format("{} would have about {:.6g} terms if expanded; the limit is {:.0f}",
                              field_, info.terms, limits::kExpandedTerms));
     if (info.constant && info.digits > limits::kConstantDigits)
-      fail(info, fmt::format("a constant in {} would have about {:.3g} digits; the limit is {:.0f}",
+      fail(info, fmt::format("a constant in {} would have about {:.6g} digits; the limit is {:.0f}",
                              field_, info.digits, limits::kConstantDigits));
     if (info.exponentials > limits::kExponentialNesting)
       fail(info, fmt::format("{} nests exponentials (exp, sinh, cosh, x^y) {} deep; the limit "
@@ -370,16 +372,21 @@ class CostEstimate {
   }
 
   [[noreturn]] static void fail(const Info& info, const std::string& message) {
-    throw ExpressionError(info.offset == std::numeric_limits<std::size_t>::max() ? 0 : info.offset,
-                          message);
+    const std::size_t at = info.at != kNowhere ? info.at : info.offset;
+    throw ExpressionError(at != kNowhere ? at : 0, message);
   }
 
+  /// About log10 of the larger of the numerator and denominator of `x`: the
+  /// size of its exact form.
   static double digits_of(const GiNaC::numeric& x) {
-    if (x.is_zero()) return 0;
-    if (!x.is_rational()) return std::log10(std::abs(x.to_double()));
-    // Bits of the numerator and denominator: no conversion that could overflow.
-    const double bits = std::max(x.numer().int_length(), x.denom().int_length());
-    return bits * std::log10(2.0);
+    if (!x.is_rational()) return x.is_zero() ? 0 : std::log10(std::abs(x.to_double()));
+    const auto digits = [](const GiNaC::numeric& n) {
+      // int_length is the number of bits; below 1000 bits a double is exact enough.
+      const double bits = static_cast<double>(n.int_length());
+      return bits < 1000 ? std::log10(std::max(1.0, std::abs(n.to_double())))
+                         : bits * std::log10(2.0);
+    };
+    return std::max(digits(x.numer()), digits(x.denom()));
   }
 
   Info node(const GiNaC::ex& e) {
@@ -438,7 +445,7 @@ class CostEstimate {
         return info;
       }
       // Point at the exponent, the number that decides.
-      if (exponent.offset != std::numeric_limits<std::size_t>::max()) info.offset = exponent.offset;
+      info.at = exponent.offset;
       const double power = std::abs(exponent.value);
       if (!(power <= limits::kExponent))
         fail(info, fmt::format("the exponent of a power in {} must be at most {:.0f} in "

@@ -74,7 +74,7 @@ Spec load_spec_text(const std::string& text, const std::string& path) {
   spec.text = text;
 
   if (text.size() > limits::kSpecBytes)
-    spec.fail({path, 0, 0}, fmt::format("the spec is {} bytes long; the limit is {} (1 MiB)",
+    spec.fail({path, 0, 0}, fmt::format("the spec is {} bytes long; the limit is {} bytes (1 MiB)",
                                         text.size(), limits::kSpecBytes));
   // toml++ 3.3 has undefined behaviour on some non-ASCII input (toml_guard.hpp).
   if (const auto problem = toml_text_problem(text)) {
@@ -115,7 +115,7 @@ Spec load_spec(const std::string& path) {
   if (in.bad()) throw InputError({path, 0, 0}, "cannot read the spec file");
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > limits::kSpecBytes)
-    throw InputError({path, 0, 0}, fmt::format("the spec is larger than {} bytes (1 MiB)",
+    throw InputError({path, 0, 0}, fmt::format("the spec is longer than the limit of {} bytes (1 MiB)",
                                                limits::kSpecBytes));
   return load_spec_text(text, path);
 }
