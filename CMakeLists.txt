@@ -14,6 +14,9 @@ option(IDAPBC_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(IDAPBC_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
 option(IDAPBC_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 
+if(IDAPBC_SANITIZE AND IDAPBC_FUZZ)
+  message(FATAL_ERROR "IDAPBC_SANITIZE and IDAPBC_FUZZ are separate builds")
+endif()
 if(IDAPBC_SANITIZE)
   # Directory-wide, so the generated-code tests are covered too; but not in
   # CMAKE_CXX_FLAGS, which the runtime hands to the compiler that builds a
@@ -23,12 +26,25 @@ if(IDAPBC_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
+if(IDAPBC_FUZZ)
+  # Everything instrumented for coverage and the sanitizers; the harnesses in
+  # tests/fuzz add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
+if(IDAPBC_SANITIZE OR IDAPBC_FUZZ)
+  # Compile toml++'s parser into our code (header-only) so that the
+  # sanitizers and the fuzzer see inside it, not only the prebuilt library.
+  set_property(TARGET tomlplusplus::tomlplusplus PROPERTY INTERFACE_COMPILE_OPTIONS
+               -DTOML_HEADER_ONLY=1)
+endif()
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
