@@ -65,6 +65,7 @@ TEST_CASE("the issue's inputs get these messages, at these places", "[cli][harde
        ":28:6: error: V nests exponentials (exp, sinh, cosh, x^y) 3 deep; the limit is 2"},
       {"huge_constant.toml",
        ":28:20: error: a constant in V would have about 301030 digits; the limit is 10000"},
+      {"fuzz_pole_in_domain.toml", ":11:12: error: singular expression: division by zero"},
       {"toml_unreachable.toml", ":1:1: error: non-ASCII character U+016E outside a string or comment"},
       {"predefined_macro_name.toml",
        ":19:8: error: invalid name 'linux' for a parameter: 'linux' is a macro that C/C++ "
