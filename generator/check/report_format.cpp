@@ -45,7 +45,9 @@ std::string wrapped(const std::string& lead, const std::string& text, std::size_
     }
     std::size_t cut = text.rfind(' ', at + room);
     if (cut == std::string::npos || cut <= at) cut = at + room;  // no space: a hard cut
-    out += text.substr(at, cut - at);
+    std::string line = text.substr(at, cut - at);
+    while (!line.empty() && line.back() == ' ') line.pop_back();  // "a  [m]" cut at its second space
+    out += line;
     at = cut;
     while (at < text.size() && text[at] == ' ') ++at;
     out += "\n" + std::string(indent, ' ');

@@ -17,6 +17,24 @@ namespace {
 // expression, and the semicolon. Longer expressions are cut into temps.
 constexpr std::size_t kMaxExpressionLength = 100 - 2 - 24 - 1;
 
+/// A statement that is still longer than 98 columns (an n-ary sum of temps
+/// has nothing left to cut) broken at the spaces around + and - (the printer
+/// puts spaces nowhere else but after commas), continued 4 columns deeper.
+std::string wrapped_statement(const std::string& statement) {
+  constexpr std::size_t width = 100 - 2;  // the templates indent by 2
+  if (statement.size() <= width || statement.rfind("//", 0) == 0) return statement;
+  std::string out;
+  std::size_t at = 0, room = width;
+  while (statement.size() - at > room) {
+    std::size_t cut = statement.rfind(' ', at + room);
+    if (cut == std::string::npos || cut <= at) break;  // one long token: leave it
+    out += statement.substr(at, cut - at) + "\n      ";
+    at = cut + 1;
+    room = width - 4;
+  }
+  return out + statement.substr(at);
+}
+
 struct ArgInfo {
   const char* name;
   bool is_beta;  ///< size k rather than n
@@ -253,11 +271,11 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   if (target == Target::C)
     for (const std::string& u : unused) r.statements.push_back(fmt::format("(void){};", u));
   for (std::string& line : inverse_prelude(s, values, system, target, cse, precision))
-    r.statements.push_back(std::move(line));
+    r.statements.push_back(wrapped_statement(line));
   for (const auto& [name, value] : code.temps)
-    r.statements.push_back(fmt::format("const {} {} = {};", real, name, value));
+    r.statements.push_back(wrapped_statement(fmt::format("const {} {} = {};", real, name, value)));
   if (returns_scalar) {
-    r.statements.push_back(fmt::format("return {};", code.outputs[0]));
+    r.statements.push_back(wrapped_statement(fmt::format("return {};", code.outputs[0])));
     return r;
   }
   if (target == Target::Cpp) r.statements.push_back(fmt::format("{} out;", r.return_type));
@@ -267,8 +285,8 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
         target == Target::C ? o.name : (single ? std::string("out") : "out." + o.name);
     for (unsigned i = 0; i < o.value.rows(); ++i)
       for (unsigned j = 0; j < o.value.cols(); ++j)
-        r.statements.push_back(
-            fmt::format("{} = {};", entry(o, base, i, j, target), code.outputs[next++]));
+        r.statements.push_back(wrapped_statement(
+            fmt::format("{} = {};", entry(o, base, i, j, target), code.outputs[next++])));
   }
   if (target == Target::Cpp) r.statements.push_back("return out;");
   return r;

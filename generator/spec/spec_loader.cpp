@@ -4,12 +4,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 
+#include "spec/input_limits.hpp"
 #include "spec/loader_steps.hpp"
+#include "spec/toml_guard.hpp"
 
 namespace idapbc {
 
@@ -73,6 +78,18 @@ Spec load_spec_text(const std::string& text, const std::string& path) {
   Spec spec;
   spec.path = path;
   spec.text = text;
+
+  if (text.size() > limits::kSpecBytes)
+    spec.fail({path, 0, 0}, fmt::format("the spec is {} bytes long; the limit is {} bytes (1 MiB)",
+                                        text.size(), limits::kSpecBytes));
+  // toml++ 3.3 has undefined behaviour on some non-ASCII input (toml_guard.hpp).
+  if (const auto problem = toml_text_problem(text)) {
+    const std::size_t at = problem->offset;
+    const std::size_t newline = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
+    const std::size_t column = newline == std::string::npos ? at + 1 : at - newline;
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    spec.fail({path, static_cast<int>(line), static_cast<int>(column)}, problem->what);
+  }
 
   toml::table root;
   try {

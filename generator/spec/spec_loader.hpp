@@ -6,6 +6,8 @@
 // the accelerations) are enforced.
 #pragma once
 
+#include "spec/input_limits.hpp"
+
 #include <cstddef>
 #include <string>
 
@@ -14,7 +16,7 @@
 namespace idapbc {
 
 /// The largest spec file load_spec reads (1 MiB; the reference spec is 6 kB).
-inline constexpr std::size_t kMaxSpecBytes = std::size_t{1} << 20;
+inline constexpr std::size_t kMaxSpecBytes = limits::kSpecBytes;
 
 /// Reads and validates the spec file at `path`, which must be a regular file
 /// of at most kMaxSpecBytes. Throws InputError for any bad input, a file that
