@@ -63,7 +63,10 @@ void require_one_error(const std::string& err, const std::string& headline,
     REQUIRE(starts_with(lines[0], headline));
   else
     REQUIRE(lines[0] == headline);
-  REQUIRE(lines[1] == "    " + source_line);
+  // A line over 160 bytes is shown as the 160 around the column (diagnostics.cpp);
+  // every long line here has its column within the first 80.
+  const bool cut = source_line.size() > 160 && column <= 80;
+  REQUIRE(lines[1] == "    " + (cut ? source_line.substr(0, 160) + "..." : source_line));
   REQUIRE(lines[2] == "    " + std::string(static_cast<std::size_t>(column - 1), ' ') + "^");
 }
 
