@@ -1,5 +1,5 @@
 // The hot formulas of the ball and beam's adaptive IDA-PBC, derived and
-// simplified by hand from DESIGN.md sections 1 and 2. They are the baseline the
+// simplified by hand from docs/mathematics.md §7-§9 and §12. They are the baseline the
 // generated code is benchmarked against, and the hand-written runtime fixture
 // (tests/fixtures/hand_ball_and_beam.cpp) is built on them.
 //

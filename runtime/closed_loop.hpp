@@ -1,5 +1,5 @@
 // The right-hand side of a closed loop: controller, true plant and the
-// algebraic loop between them (DESIGN.md section 1, "Algebraic loop").
+// algebraic loop between them (docs/mathematics.md §9).
 #pragma once
 
 #include <Eigen/Dense>

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "output_file.hpp"
+#include "user_error.hpp"
 
 namespace idapbc::runtime {
 
@@ -52,7 +53,7 @@ void CsvWriter::close() {
 }
 
 void CsvWriter::fail(int error) {
-  throw std::runtime_error(fmt::format("cannot write {}: {}", path_.string(), std::strerror(error)));
+  throw UserError(fmt::format("cannot write {}: {}", path_.string(), std::strerror(error)));
 }
 
 void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,

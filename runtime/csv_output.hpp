@@ -20,7 +20,7 @@ std::string csv_file_name(Controller controller, bool failed);
 
 /// A CSV file written as the rows come (RowSink): the header line first, then
 /// the rows through a buffer, so a long run needs no memory for them. Throws
-/// std::runtime_error naming the path and the system's reason when the file
+/// UserError naming the path and the system's reason when the file
 /// cannot be created or written.
 class CsvWriter : public RowSink {
  public:
@@ -43,7 +43,7 @@ class CsvWriter : public RowSink {
   fmt::memory_buffer buffer_;
 };
 
-/// Writes `header` and the rows of `trajectory`; throws std::runtime_error when
+/// Writes `header` and the rows of `trajectory`; throws UserError when
 /// the file cannot be written.
 void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
                const Trajectory& trajectory);

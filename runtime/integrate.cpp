@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "signals.hpp"
+#include "user_error.hpp"
 
 namespace idapbc::runtime {
 
@@ -146,12 +147,12 @@ void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
 void validate_integration_options(const IntegrationOptions& options) {
   if (!(options.rtol > 0) || !(options.atol > 0) || !std::isfinite(options.rtol) ||
       !std::isfinite(options.atol))
-    throw std::invalid_argument(fmt::format("tolerances must be positive and finite, got rtol = {}, atol = {}",
+    throw UserError(fmt::format("tolerances must be positive and finite, got rtol = {}, atol = {}",
                                             options.rtol, options.atol));
   if (!(options.dt > 0) || !std::isfinite(options.dt))
-    throw std::invalid_argument(fmt::format("the output step dt must be positive, got {}", options.dt));
+    throw UserError(fmt::format("the output step dt must be positive, got {}", options.dt));
   if (!(options.rate_hz >= 0) || !std::isfinite(options.rate_hz))
-    throw std::invalid_argument(
+    throw UserError(
         fmt::format("the sample rate must be 0 (continuous) or positive, got {}", options.rate_hz));
 }
 

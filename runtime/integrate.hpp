@@ -22,7 +22,7 @@ struct IntegrationOptions {
   double rate_hz = 0;   ///< > 0: controller sampled at this rate and held in between
 };
 
-/// Throws std::invalid_argument unless rtol, atol and dt are positive and
+/// Throws UserError unless rtol, atol and dt are positive and
 /// rate_hz is not negative.
 void validate_integration_options(const IntegrationOptions& options);
 

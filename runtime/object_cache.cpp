@@ -16,6 +16,7 @@
 
 #include "output_file.hpp"
 #include "runtime_build_config.hpp"
+#include "user_error.hpp"
 
 namespace idapbc::runtime {
 
@@ -97,7 +98,7 @@ void write_manifest(const fs::path& so) {
   Descriptor d{::open(so.c_str(), O_RDONLY | O_CLOEXEC)};
   std::uint64_t hash = 0, bytes = 0;
   if (d.fd < 0 || !hash_descriptor(d.fd, hash, bytes))
-    throw std::runtime_error(fmt::format("cannot read {}: {}", so.string(), std::strerror(errno)));
+    throw UserError(fmt::format("cannot read {}: {}", so.string(), std::strerror(errno)));
   write_output_file(manifest_path(so),
                     fmt::format("{}\nobject {}\nbytes {}\nfnv1a64 {:016x}\ncompiler {}\nflags {}\n",
                                 kManifestHeader, so.filename().string(), bytes, hash,

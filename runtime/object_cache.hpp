@@ -35,7 +35,7 @@ std::filesystem::path manifest_path(const std::filesystem::path& so);
 
 /// Records the size and hash of the object at `so` (and the compiler and
 /// flags, for people) in manifest_path(so), written atomically. Throws
-/// std::runtime_error when the object cannot be read or the manifest written.
+/// UserError when the object cannot be read or the manifest written.
 void write_manifest(const std::filesystem::path& so);
 
 /// The object at `so`, loaded after its bytes were checked against its

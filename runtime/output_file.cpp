@@ -9,6 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "user_error.hpp"
+
 namespace idapbc::runtime {
 
 void write_output_file(const std::filesystem::path& path, std::string_view text) {
@@ -27,7 +29,7 @@ void write_output_file(const std::filesystem::path& path, std::string_view text)
   }
   if (!ok) {
     std::remove(temp.c_str());
-    throw std::runtime_error(
+    throw UserError(
         fmt::format("cannot write {}: {}", path.string(), std::strerror(error)));
   }
 }

@@ -8,7 +8,7 @@ namespace idapbc::runtime {
 
 /// Writes `text` to `path` through a temporary file in the same folder
 /// (".<name>.tmp-<pid>") renamed over `path`: an interrupted or failed write
-/// leaves the previous file, not a truncated one. Throws std::runtime_error
+/// leaves the previous file, not a truncated one. Throws UserError
 /// naming the path and the system's reason.
 void write_output_file(const std::filesystem::path& path, std::string_view text);
 

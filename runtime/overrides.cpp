@@ -10,6 +10,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "user_error.hpp"
+
 namespace idapbc::runtime {
 
 namespace {
@@ -17,7 +19,7 @@ namespace {
 const char* const kVectorNames[] = {"q0", "q_dot0", "beta_hat0", "beta_true", "gamma"};
 
 [[noreturn]] void fail(const std::string& assignment, const std::string& message) {
-  throw std::invalid_argument(fmt::format("--set '{}': {}", assignment, message));
+  throw UserError(fmt::format("--set '{}': {}", assignment, message));
 }
 
 std::string trim(const std::string& text) {

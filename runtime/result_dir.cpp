@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "stale_files.hpp"
+#include "user_error.hpp"
 
 namespace idapbc::runtime {
 
@@ -37,21 +38,21 @@ bool written_by_idapbc(const fs::directory_entry& entry) {
 void check_replaceable(const fs::path& dir) {
   const fs::path d = normalized(dir);
   if (d.empty() || d.filename().empty() || d.filename() == "." || d.filename() == "..")
-    throw std::invalid_argument(
+    throw UserError(
         fmt::format("the output folder '{}' must be named: idapbc replaces it as a whole", dir.string()));
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(d, ec);
   if (ec || !fs::exists(status)) return;
   if (!fs::is_directory(status))
-    throw std::invalid_argument(fmt::format("the output folder {} exists and is not a folder", d.string()));
+    throw UserError(fmt::format("the output folder {} exists and is not a folder", d.string()));
   for (const fs::directory_entry& entry : fs::directory_iterator(d, ec))
     if (!written_by_idapbc(entry))
-      throw std::invalid_argument(fmt::format(
+      throw UserError(fmt::format(
           "the output folder {} holds '{}', which idapbc did not write; results replace the "
           "whole folder, so give a new or empty one with --out",
           d.string(), entry.path().filename().string()));
   if (ec)
-    throw std::invalid_argument(fmt::format("cannot read the output folder {}: {}", d.string(), ec.message()));
+    throw UserError(fmt::format("cannot read the output folder {}: {}", d.string(), ec.message()));
 }
 
 ResultDir::ResultDir(const fs::path& dir) : destination_(normalized(dir)) {
@@ -61,13 +62,13 @@ ResultDir::ResultDir(const fs::path& dir) : destination_(normalized(dir)) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec)
-    throw std::runtime_error(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
+    throw UserError(fmt::format("cannot create {}: {}", parent.string(), ec.message()));
   // A killed run of this folder, and the summary.md of a killed --all.
   remove_stale_temporaries(parent, {destination_.filename().string(), "summary.md"});
   staging_ = parent / temporary_name(destination_.filename().string());
   fs::remove_all(staging_, ec);  // a leftover of an earlier process with this pid
   if (!fs::create_directory(staging_, ec) || ec)
-    throw std::runtime_error(fmt::format("cannot create {}: {}", staging_.string(),
+    throw UserError(fmt::format("cannot create {}: {}", staging_.string(),
                                          ec ? ec.message() : "it exists"));
 }
 
@@ -79,7 +80,7 @@ ResultDir::~ResultDir() {
 
 void ResultDir::commit() {
   const auto fail = [&](int error) {
-    throw std::runtime_error(
+    throw UserError(
         fmt::format("cannot move the results into {}: {}", destination_.string(), std::strerror(error)));
   };
   const auto unsupported = [](int error) { return error == EINVAL || error == ENOSYS; };

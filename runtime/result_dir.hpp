@@ -9,7 +9,7 @@
 
 namespace idapbc::runtime {
 
-/// Throws std::invalid_argument unless `dir` may be replaced by a result
+/// Throws UserError unless `dir` may be replaced by a result
 /// folder: it does not exist, or it is a folder holding only what idapbc
 /// writes there (CSV, JSON, gnuplot scripts and logs, PNG, temporaries). A
 /// user's own files are never deleted.
@@ -33,7 +33,7 @@ class ResultDir {
 
   /// Puts the staging folder in place of the destination: one atomic exchange
   /// (renameat2 RENAME_EXCHANGE) when the destination exists, then the
-  /// previous run is deleted. Throws std::runtime_error naming the folder.
+  /// previous run is deleted. Throws UserError naming the folder.
   void commit();
 
  private:

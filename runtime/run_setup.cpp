@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "user_error.hpp"
+
 namespace idapbc::runtime {
 
 const char* controller_name(Controller controller) {
@@ -35,7 +37,7 @@ int find_scenario(const idapbc_system& system, const std::string& name) {
     if (name == system.scenarios[i].name) return i;
     names.emplace_back(system.scenarios[i].name);
   }
-  throw std::invalid_argument(fmt::format("{} has no scenario '{}'; scenarios: {}", system.name,
+  throw UserError(fmt::format("{} has no scenario '{}'; scenarios: {}", system.name,
                                           name, fmt::join(names, ", ")));
 }
 
@@ -47,11 +49,11 @@ namespace {
 
 void check_size(const char* what, const std::vector<double>& v, int expected) {
   if (static_cast<int>(v.size()) != expected)
-    throw std::invalid_argument(
+    throw UserError(
         fmt::format("{}: expected {} values, got {}", what, expected, v.size()));
   for (double x : v)
     if (!std::isfinite(x))
-      throw std::invalid_argument(fmt::format("{}: {} is not a finite number", what, x));
+      throw UserError(fmt::format("{}: {} is not a finite number", what, x));
 }
 
 }  // namespace
@@ -63,19 +65,19 @@ void validate_setup(const idapbc_system& system, const RunSetup& setup) {
   check_size("beta_hat0", setup.beta_hat0, system.k);
   check_size("beta_true", setup.beta_true, system.k);
   if (!(setup.t_end > 0) || !std::isfinite(setup.t_end))
-    throw std::invalid_argument(fmt::format("t_end must be positive, got {}", setup.t_end));
+    throw UserError(fmt::format("t_end must be positive, got {}", setup.t_end));
   if (setup.law != IDAPBC_LAW_PAPER && setup.law != IDAPBC_LAW_MATCHED)
-    throw std::invalid_argument(fmt::format("unknown adaptive law {}", setup.law));
+    throw UserError(fmt::format("unknown adaptive law {}", setup.law));
   for (int i = 0; i < system.k; ++i) {
     const int index = gamma_index(system, i);
     if (!(setup.prm[index] > 0))
-      throw std::invalid_argument(fmt::format("{} must be positive, got {}",
+      throw UserError(fmt::format("{} must be positive, got {}",
                                               system.prm_info[index].name, setup.prm[index]));
   }
   for (int i = 0; i < system.n; ++i) {
     const double q = setup.q0[i];
     if (!(q >= system.domain_lo[i] && q <= system.domain_hi[i]))
-      throw std::invalid_argument(fmt::format("q0: {} = {} is outside the domain [{:.6g}, {:.6g}]",
+      throw UserError(fmt::format("q0: {} = {} is outside the domain [{:.6g}, {:.6g}]",
                                               system.coordinates[i].name, q,
                                               system.domain_lo[i], system.domain_hi[i]));
   }

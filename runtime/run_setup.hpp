@@ -9,7 +9,7 @@
 
 namespace idapbc::runtime {
 
-/// Which closed loop a run simulates (DESIGN.md section 1, "Control laws").
+/// Which closed loop a run simulates (docs/mathematics.md §7).
 enum class Controller { Adaptive, Standard };
 
 /// "adaptive" or "standard".
@@ -32,14 +32,14 @@ struct RunSetup {
 /// Scenario `index` of `system`, with the system's default adaptive law.
 RunSetup scenario_setup(const idapbc_system& system, int index);
 
-/// Index of the scenario called `name`; throws std::invalid_argument naming the
+/// Index of the scenario called `name`; throws UserError naming the
 /// scenarios there are.
 int find_scenario(const idapbc_system& system, const std::string& name);
 
 /// Position of gamma_i in prm (prm = [parameters, gains, gamma]).
 int gamma_index(const idapbc_system& system, int i);
 
-/// Throws std::invalid_argument when `setup` cannot be simulated: wrong vector
+/// Throws UserError when `setup` cannot be simulated: wrong vector
 /// sizes, t_end <= 0, a gamma_i <= 0 (Gamma must be positive definite), a
 /// non-finite number, or q0 outside the domain box.
 void validate_setup(const idapbc_system& system, const RunSetup& setup);

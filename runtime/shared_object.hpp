@@ -11,21 +11,23 @@
 #include <string>
 #include <vector>
 
+#include "user_error.hpp"
+
 #include "system_abi.h"
 
 namespace idapbc::runtime {
 
 /// The compiler rejected the generated code; what() quotes its output, which
 /// names the generated file (and the command is given too).
-class CompileError : public std::runtime_error {
+class CompileError : public UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 /// A shared object that cannot be loaded or does not hold a usable table.
-class LoadError : public std::runtime_error {
+class LoadError : public UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 /// The root of the cache: $IDAPBC_CACHE_DIR if set and not empty, else

@@ -28,7 +28,7 @@ struct ScenarioRuns {
 
 /// Integrates `controller` on `setup` and computes the run's metrics against
 /// the table's q_star. Never throws for a run that fails midway (see
-/// integrate()); throws std::invalid_argument for an invalid setup or options.
+/// integrate()); throws UserError for an invalid setup or options.
 RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controller controller,
                    const IntegrationOptions& options);
 

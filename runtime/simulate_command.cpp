@@ -16,6 +16,7 @@
 #include "run_budget.hpp"
 #include "run_setup.hpp"
 #include "summary.hpp"
+#include "user_error.hpp"
 
 namespace idapbc::runtime {
 
@@ -34,10 +35,10 @@ std::vector<int> selected_scenarios(const idapbc_system& system, const SimulateO
   } else {
     std::vector<std::string> names;
     for (int i = 0; i < system.n_scenarios; ++i) names.emplace_back(system.scenarios[i].name);
-    throw std::invalid_argument(fmt::format("{} has {} scenarios: choose one of {}, or all",
+    throw UserError(fmt::format("{} has {} scenarios: choose one of {}, or all",
                                             system.name, system.n_scenarios, fmt::join(names, ", ")));
   }
-  if (indices.empty()) throw std::invalid_argument(fmt::format("{} has no scenarios", system.name));
+  if (indices.empty()) throw UserError(fmt::format("{} has no scenarios", system.name));
   return indices;
 }
 
@@ -65,14 +66,14 @@ void write_text(const fs::path& path, const std::string& text) { write_output_fi
 int parse_law(const std::string& name) {
   if (name == "paper") return IDAPBC_LAW_PAPER;
   if (name == "matched") return IDAPBC_LAW_MATCHED;
-  throw std::invalid_argument(fmt::format("unknown law '{}' (expected paper or matched)", name));
+  throw UserError(fmt::format("unknown law '{}' (expected paper or matched)", name));
 }
 
 ControllerSelection parse_controller_selection(const std::string& name) {
   if (name == "both") return ControllerSelection::Both;
   if (name == "adaptive") return ControllerSelection::Adaptive;
   if (name == "standard") return ControllerSelection::Standard;
-  throw std::invalid_argument(
+  throw UserError(
       fmt::format("unknown controller '{}' (expected adaptive, standard or both)", name));
 }
 
@@ -97,7 +98,7 @@ int run_simulate(const idapbc_system& system, const SimulateOptions& options, st
     if (const std::string problem = budget_problem(estimate_work(
             system, setups, static_cast<int>(controllers.size()), options.integration));
         !problem.empty())
-      throw std::invalid_argument(problem);
+      throw UserError(problem);
   const fs::path system_dir =
       options.out_dir.empty() ? fs::path("results") / system.name : fs::path(options.out_dir);
   std::vector<fs::path> dirs;

@@ -34,14 +34,14 @@ struct SimulateOptions {
 };
 
 /// "paper" -> IDAPBC_LAW_PAPER, "matched" -> IDAPBC_LAW_MATCHED; throws
-/// std::invalid_argument otherwise.
+/// UserError otherwise.
 int parse_law(const std::string& name);
 
-/// "both", "adaptive" or "standard"; throws std::invalid_argument otherwise.
+/// "both", "adaptive" or "standard"; throws UserError otherwise.
 ControllerSelection parse_controller_selection(const std::string& name);
 
 /// Simulates the selected controllers on scenario `index` with the options'
-/// law, overrides and integration options. Throws std::invalid_argument for
+/// law, overrides and integration options. Throws UserError for
 /// bad overrides or options.
 ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
                                const SimulateOptions& options);
@@ -53,10 +53,10 @@ ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
 /// (memory does not grow with t_end) inside a fresh folder that replaces
 /// <dir> once complete (result_dir.hpp). Prints one summary per run on `out`
 /// and warnings (and progress) on `err`. Returns 0 when every run reached
-/// t_end, 1 otherwise. Throws std::invalid_argument for bad options, an
+/// t_end, 1 otherwise. Throws UserError for bad options, an
 /// output folder holding other files, or work past the limits of
 /// run_budget.hpp without `force` (all before anything is written), and
-/// std::runtime_error when an output file cannot be written.
+/// UserError when an output file cannot be written.
 int run_simulate(const idapbc_system& system, const SimulateOptions& options, std::ostream& out,
                  std::ostream& err);
 

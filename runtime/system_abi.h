@@ -74,7 +74,7 @@ typedef struct idapbc_system {
   /* H_d, y_d (m), grad_q H_d (n) and M_d^-1 p (n) */
   void (*energy)(const double* q, const double* p, const double* prm, double* H_d,
                  double* y_d, double* grad_q_Hd, double* Md_inv_p);
-  /* predicted d/dt H_d* of the adaptive loop (DESIGN.md remainder) */
+  /* predicted d/dt H_d* of the adaptive loop (docs/mathematics.md §8) */
   double (*dHd_star_dt)(int law, const double* q, const double* q_dot, const double* q_ddot,
                         const double* p, const double* beta_hat, const double* beta,
                         const double* prm);

@@ -17,6 +17,8 @@ packages=(
   libdtl-dev                       # unified diffs for `idapbc diff`
   nlohmann-json3-dev               # --json reports, run summaries
   gnuplot-nox                      # PNG figures
+  help2man                         # the idapbc.1 man page, from --help
+  dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)
 )
 
 missing=()

@@ -106,7 +106,7 @@ inline void require_agreement(const std::vector<idapbc::FunctionSpec>& table,
 }
 
 /// The nominal plant (beta = 0) driven by the standard controller u_es + u_di
-/// follows the target port-Hamiltonian dynamics of DESIGN.md,
+/// follows the target port-Hamiltonian dynamics of docs/mathematics.md §4,
 ///   p_dot = -M_d M^-1 grad_q H_d + (J2 - G Kv G^T) M_d^-1 p,
 /// with M_d, J2 and Kv evaluated by GiNaC; q_dot = M^-1 M_d (M_d^-1 p); and
 /// d/dt H_d = -y_d^T Kv y_d. Checked at `points` seeded points. The

@@ -360,7 +360,7 @@ TEST_CASE("--show prints J2, u_es, u_di, u_di*, the law and the remainder", "[cl
   for (const std::string& name : kShown) CHECK_FALSE(shown(r.out, name, " = ").empty());
 
   // The printed J2 and u_di, read back, are the ball and beam's
-  // (DESIGN.md section 2; u_di = -kv G^T M_d^-1 p with G = (0, 1)^T).
+  // (docs/mathematics.md §12; u_di = -kv G^T M_d^-1 p with G = (0, 1)^T).
   using namespace GiNaC;
   const possymbol L("L");
   const realsymbol q1("q1"), p1("p1"), p2("p2"), kv("kv");

@@ -1,7 +1,7 @@
 // The closed loop of runtime/closed_loop.hpp on the hand-written ball and
 // beam: the algebraic loop is solved exactly, a singular loop is reported and
 // not integrated, and along whole trajectories the energy balance of
-// DESIGN.md section 1 holds (standard loop on the nominal plant: d/dt H_d =
+// docs/mathematics.md §8 holds (standard loop on the nominal plant: d/dt H_d =
 // -y_d^T Kv y_d; adaptive loop on any plant: measured d/dt H_d* = the
 // predicted remainder).
 #include <catch2/catch.hpp>
@@ -66,7 +66,7 @@ TEST_CASE("the algebraic loop is solved exactly: M_true q_ddot = G (u0 + U1 q_dd
 }
 
 TEST_CASE("a singular loop matrix is reported with the time and state, not integrated") {
-  // DESIGN.md: the loop coefficient is L^2 + q1^2 + beta4 - beta_hat4; case 1
+  // docs/mathematics.md §12: the loop coefficient is L^2 + q1^2 + beta4 - beta_hat4; case 1
   // starts at q1 = 0 with beta_hat4 = 0.25 = L^2, so beta4 = 0 makes it zero.
   RunSetup setup = case_setup(0);
   setup.beta_true = {0, 0, 0, 0};
@@ -88,7 +88,7 @@ TEST_CASE("a singular loop matrix is reported with the time and state, not integ
 
   // Near-singular but regular: beta4 = 1e-3 makes the loop coefficient 1e-3
   // against entries of order 1; it integrates, and its first control is large
-  // (DESIGN.md: "with small beta4 its first control values are large").
+  // (docs/mathematics.md §12: "with small beta4 its first control values are large").
   setup.beta_true = {0.2, 0.4, 0.3, 1e-3};
   setup.t_end = 0.05;
   const RunResult small = simulate(sys(), setup, Controller::Adaptive, IntegrationOptions{});

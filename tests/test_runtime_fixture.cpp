@@ -1,4 +1,4 @@
-// The hand-written ball and beam table checked against DESIGN.md sections 1
+// The hand-written ball and beam table checked against docs/mathematics.md §3-§9
 // and 2, written out again independently here (M, V, M_d, V_d, J2, Phi) with
 // finite differences for every gradient.
 #include <catch2/catch.hpp>
@@ -19,7 +19,7 @@ using Prm = Eigen::Matrix<double, 8, 1>;
 
 const idapbc_system& sys() { return *hand_ball_and_beam(); }
 
-// --- DESIGN.md section 2, literally ---------------------------------------
+// --- docs/mathematics.md §12, literally ---------------------------------------
 Matrix2d M(const Vector2d& q, const Prm& prm) {
   return Eigen::Vector2d(1, prm[0] * prm[0] + q[0] * q[0]).asDiagonal();
 }
@@ -182,7 +182,7 @@ TEST_CASE("the table describes ball and beam and its three scenarios") {
   CHECK(s.scenarios[2].beta_hat0[2] == 0.05);
 }
 
-TEST_CASE("energy(): H_d, its q-gradient, M_d^-1 p and y_d agree with DESIGN.md") {
+TEST_CASE("energy(): H_d, its q-gradient, M_d^-1 p and y_d agree with docs/mathematics.md") {
   at_random_points([](const Point& x) {
     const Energy e = energy(x);
     const Vector2d v = M_d(x.q, x.prm).inverse() * x.p;
@@ -275,7 +275,7 @@ TEST_CASE("dHd_dt predicts d/dt H_d of the standard loop on the uncertain plant"
   });
 }
 
-TEST_CASE("adaptive control and both laws follow DESIGN.md, loop solved") {
+TEST_CASE("adaptive control and both laws follow docs/mathematics.md, loop solved") {
   for (int law : {IDAPBC_LAW_PAPER, IDAPBC_LAW_MATCHED}) {
     INFO("law " << law);
     at_random_points([law](const Point& x) {

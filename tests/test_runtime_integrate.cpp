@@ -9,7 +9,7 @@
 //     (beta3 - beta_hat3) q1 = kp/2 asinh(q1/L) sqrt(L^2 + q1^2).
 // The right side over q1 is >= kp/2 with equality only at q1 = 0, so when
 // beta3 - beta_hat3 < kp/2 the origin is the only equilibrium. Its
-// linearization (derived below from DESIGN.md's M, M_d, V_d, Phi, not from the
+// linearization (derived below from the M, M_d, V_d, Phi of docs/mathematics.md §12, not from the
 // table's code) has a slowest eigenvalue sigma, and a run that has reached the
 // linear regime decays like exp(sigma t). Several cases do not settle within
 // 100 s because sigma is small (case 1: about -0.0025 1/s, a time constant of

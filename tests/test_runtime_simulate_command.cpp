@@ -113,7 +113,7 @@ TEST_CASE("a failed run: exit 1, .failed.csv, failure in summary.json; others st
   const fs::path dir = scratch("failed");
   SimulateOptions o = short_runs(dir);
   o.scenario = "case1";
-  o.set.push_back("beta_true=0,0,0,0");  // adaptive loop singular at t = 0 (DESIGN.md)
+  o.set.push_back("beta_true=0,0,0,0");  // adaptive loop singular at t = 0 (docs/mathematics.md §12)
   std::ostringstream out, err;
   CHECK(run_simulate(sys(), o, out, err) == 1);
   CHECK(fs::exists(dir / "adaptive.failed.csv"));

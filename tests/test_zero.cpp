@@ -100,7 +100,7 @@ ZeroVerdict require_nonzero(const ex& residual) {
   return verdict;
 }
 
-// The ball and beam of DESIGN.md section 2.
+// The ball and beam of docs/mathematics.md §12.
 struct BallAndBeam {
   matrix M{{1, 0}, {0, f()}};
   matrix M_d{{r2() * half(f()), f()}, {f(), r2() * pow(f(), numeric(3, 2))}};

@@ -383,10 +383,10 @@ class Checker {
       const ex derived = derived_remainder(model_, d, law);
       const ZeroVerdict agree = tester_.test(derived - predicted);
       const ZeroVerdict vanishes = tester_.test(predicted);
-      r.method = "chain rule on H_d* vs DESIGN.md formula, " + describe(agree);
+      r.method = "chain rule on H_d* vs docs/mathematics.md §8, " + describe(agree);
       if (!agree.is_zero) {
         r.status = CheckStatus::Fail;
-        r.figure = "derivation disagrees with the DESIGN.md remainder";
+        r.figure = "derivation disagrees with the remainder of docs/mathematics.md §8";
         r.details.push_back("derived - predicted = " + str(agree.simplified));
         continue;
       }

@@ -1,4 +1,4 @@
-// `idapbc check`: every verification of DESIGN.md section 1 run on one spec,
+// `idapbc check`: every verification of docs/mathematics.md §11 run on one spec,
 // collected as one line per check (PASS / FAIL / INFO, the figure, the method).
 #pragma once
 
@@ -55,7 +55,7 @@ struct Verification {
   bool design_derived = false;
 };
 
-/// Runs every check on the spec (DESIGN.md section 1 and issue #2's list).
+/// Runs every check on the spec (docs/mathematics.md §11).
 Verification verify(const Spec& spec, const CheckOptions& options = {});
 
 }  // namespace idapbc

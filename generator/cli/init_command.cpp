@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/exit_codes.hpp"
 #include "spec/diagnostics.hpp"
 #include "spec/identifiers.hpp"
 #include "spec/spec_loader.hpp"
@@ -244,7 +245,7 @@ std::string spec_skeleton(const std::string& name, int dof, int inputs) {
   s += fmt::format("labels = {}\n", toml_strings(beta_labels));
   s += toml_matrix("Phi", diagonal(n, velocities));
   s += commented("gamma = " + toml_numbers(n, "0.1"), "adaptation gains: Gamma = diag(gamma) > 0");
-  s += commented("law = \"matched\"", "or \"paper\" (DESIGN.md section 1)");
+  s += commented("law = \"matched\"", "or \"paper\" (docs/mathematics.md §8)");
 
   std::vector<std::string> q0(n, "0");
   q0[0] = "0.1";
@@ -263,13 +264,21 @@ std::string spec_skeleton(const std::string& name, int dof, int inputs) {
   return s;
 }
 
+std::filesystem::path default_spec_path(const std::string& name) {
+  // A checkout (or a project laid out like one) keeps its specs in systems/;
+  // anywhere else the spec goes where the user is.
+  std::error_code ec;
+  const std::filesystem::path file = name + ".toml";
+  return std::filesystem::is_directory("systems", ec) ? "systems" / file : file;
+}
+
 CLI::App* add_init_command(CLI::App& app, InitArgs& args) {
   CLI::App* cmd = app.add_subcommand(
       "init", "Write a commented spec skeleton for a new system (it loads; check says what to fill in)");
   cmd->add_option("NAME", args.name, "System name (an identifier)")->required();
   cmd->add_option("--dof", args.dof, "Number of generalized coordinates n (default 2)");
   cmd->add_option("--inputs", args.inputs, "Number of control inputs m, 1 <= m <= n (default 1)");
-  cmd->add_option("-o,--out", args.out, "Spec file to write (default systems/NAME.toml)");
+  cmd->add_option("-o,--out", args.out, "Spec file to write (default systems/NAME.toml where ./systems exists, else NAME.toml)");
   return cmd;
 }
 
@@ -281,16 +290,14 @@ int init(const InitArgs& args) {
     std::cerr << "idapbc init: error: " << e.what() << "\n";
     return 2;
   }
-  const std::filesystem::path out =
-      args.out.empty() ? std::filesystem::path("systems") / (args.name + ".toml")
-                       : std::filesystem::path(args.out);
+  const std::filesystem::path out = args.out.empty() ? default_spec_path(args.name)
+                                                    : std::filesystem::path(args.out);
   // The promise of init: what it writes loads. A failure here is a bug in
   // spec_skeleton, reported before anything reaches the disk.
   try {
     load_spec_text(text, out.string());
   } catch (const InputError& e) {
-    std::cerr << "idapbc init: internal error: the skeleton does not load:\n" << e.what() << "\n";
-    return 2;
+    return report_internal_error(std::string("the skeleton of init does not load:\n") + e.what());
   }
 
   std::error_code ec;

@@ -1,20 +1,77 @@
-// The idapbc command line: parses options and hands them to cli/commands.
+// The idapbc command line: parses options, hands them to cli/commands, and
+// turns every error into one exit status (cli/exit_codes.hpp).
 #include <CLI/CLI.hpp>
+#include <ginac/ginac.h>
 
+#include <cstdlib>
+#include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 #include "cli/init_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/simulate_cli.hpp"
+#include "emit/atomic_files.hpp"
 #include "spec/diagnostics.hpp"
+#include "user_error.hpp"
+
+namespace idapbc::cli {
+
+const char* const kExitCodeHelp =
+    "Exit status:\n"
+    "  0  success: the checks passed, the files were written, every run settled\n"
+    "  1  a check failed (check, generate, diff: or the files differ; simulate: a\n"
+    "     run did not settle or failed)\n"
+    "  2  bad input: the spec, the command line, an output folder, or a generated\n"
+    "     system that does not compile\n"
+    "  3  internal error: a bug in idapbc (the message gives the version)\n";
+
+int report_internal_error(const std::string& what) {
+  std::cerr << "idapbc: internal error: " << what << "\n"
+            << "idapbc: this is a bug in idapbc " << IDAPBC_VERSION
+            << ", not in your input; please report it with the command line and the spec\n";
+  return kExitInternalError;
+}
+
+}  // namespace idapbc::cli
+
+namespace {
+
+const char* const kFooter =
+    "Environment:\n"
+    "  IDAPBC_CACHE_DIR  where `simulate` keeps the compiled systems of specs that\n"
+    "                    are not shipped (default $XDG_CACHE_HOME/idapbc, else\n"
+    "                    ~/.cache/idapbc)\n"
+    "\n"
+    "Files:\n"
+    "  `simulate` compiles a spec that is not shipped with the C++ compiler idapbc\n"
+    "  was built with, against Eigen and the runtime header system_abi.h, which an\n"
+    "  installed idapbc finds relative to its own executable (../include/idapbc).\n"
+    "  Shipped specs: ../share/idapbc/systems. Documentation: ../share/doc/idapbc,\n"
+    "  with the mathematics in docs/mathematics.md.\n";
+
+// Test hook, for tests/test_cli_exit_codes.cpp only: IDAPBC_TEST_INTERNAL_ERROR=1
+// throws a GiNaC exception where a subcommand would run, to check that an
+// error that is not the user's exits 3 with the internal-error message.
+void test_hook_internal_error() {
+  const char* hook = std::getenv("IDAPBC_TEST_INTERNAL_ERROR");
+  if (hook && std::string(hook) == "1")
+    throw GiNaC::pole_error("IDAPBC_TEST_INTERNAL_ERROR=1 (test hook)", 1);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  using namespace idapbc::cli;
   CLI::App app{"idapbc: verified, generated, adaptive IDA-PBC controllers from a system spec"};
   app.require_subcommand(1);
   app.set_version_flag("--version", IDAPBC_VERSION);
+  // Subcommands inherit the footer when they are added, so every --help has it.
+  app.footer(std::string("\n") + kExitCodeHelp + "\n" + kFooter);
 
-  idapbc::cli::CheckArgs check;
+  CheckArgs check;
   CLI::App* check_cmd = app.add_subcommand(
       "check", "Verify a spec: matching PDEs, equilibrium, stability, adaptive audit");
   check_cmd->add_option("SPEC", check.spec, "System spec (TOML)")->required();
@@ -27,7 +84,7 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--derivation", check.derivation, derivation_help)
       ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
 
-  idapbc::cli::GenerateArgs gen;
+  GenerateArgs gen;
   CLI::App* gen_cmd = app.add_subcommand(
       "generate", "Verify a spec and emit its controller, plant and runtime table");
   gen_cmd->add_option("SPEC", gen.spec, "System spec (TOML)")->required();
@@ -39,7 +96,7 @@ int main(int argc, char** argv) {
   gen_cmd->add_option("--derivation", gen.derivation, derivation_help)
       ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
 
-  idapbc::cli::GenerateArgs diff;
+  GenerateArgs diff;
   CLI::App* diff_cmd = app.add_subcommand(
       "diff", "Regenerate in memory and show a unified diff against DIR (exit 1 if different)");
   diff_cmd->add_option("SPEC", diff.spec, "System spec (TOML)")->required();
@@ -49,12 +106,12 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("--derivation", diff.derivation, derivation_help)
       ->check(CLI::IsMember({"auto", "symbolic", "structured"}));
 
-  idapbc::cli::InitArgs init;
-  CLI::App* init_cmd = idapbc::cli::add_init_command(app, init);
-  idapbc::cli::ListArgs list;
-  CLI::App* list_cmd = idapbc::cli::add_list_command(app, list);
-  idapbc::cli::SimulateArgs simulate;
-  CLI::App* simulate_cmd = idapbc::cli::add_simulate_command(app, simulate);
+  InitArgs init;
+  CLI::App* init_cmd = add_init_command(app, init);
+  ListArgs list;
+  CLI::App* list_cmd = add_list_command(app, list);
+  SimulateArgs simulate;
+  CLI::App* simulate_cmd = add_simulate_command(app, simulate);
 
   try {
     app.parse(argc, argv);
@@ -64,10 +121,15 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return 2;
+    return kExitBadInput;
   }
 
+  // Bad input is what the user can act on: the spec (InputError), an option
+  // value, a folder or the compiler (runtime::UserError), an output file
+  // (OutputError). Anything else, GiNaC's and CLN's exceptions included, is
+  // a bug here.
   try {
+    test_hook_internal_error();
     if (check_cmd->parsed()) return idapbc::cli::check(check);
     if (gen_cmd->parsed()) return idapbc::cli::generate(gen);
     if (diff_cmd->parsed()) return idapbc::cli::diff(diff);
@@ -76,10 +138,17 @@ int main(int argc, char** argv) {
     if (simulate_cmd->parsed()) return idapbc::cli::simulate(simulate);
   } catch (const idapbc::InputError& e) {
     std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
+    return kExitBadInput;
+  } catch (const idapbc::runtime::UserError& e) {
     std::cerr << "idapbc: error: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
+  } catch (const idapbc::OutputError& e) {
+    std::cerr << "idapbc: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    return report_internal_error(e.what());
+  } catch (...) {
+    return report_internal_error("an exception that is not a std::exception");
   }
-  return 0;
+  return kExitSuccess;
 }

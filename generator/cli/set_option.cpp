@@ -7,6 +7,7 @@
 #include "spec/expression_parser.hpp"
 #include "spec/set_values.hpp"
 #include "spec/value_reader.hpp"
+#include "user_error.hpp"
 
 namespace idapbc::cli {
 
@@ -26,7 +27,7 @@ std::vector<std::string> checked_set_values(const Spec& spec,
   std::vector<std::string> checked;
   for (const std::string& assignment : assignments) {
     const auto fail = [&](const std::string& message) {
-      throw std::invalid_argument(fmt::format("--set '{}': {}", assignment, message));
+      throw runtime::UserError(fmt::format("--set '{}': {}", assignment, message));
     };
     const std::size_t equals = assignment.find('=');
     if (equals == std::string::npos) fail("expected NAME=VALUE");

@@ -15,7 +15,7 @@ namespace idapbc::cli {
 /// The assignments with every value checked and rewritten as the shortest
 /// decimal that reads back as the same double (the runtime reads them back
 /// exactly). Names are left to the runtime, which knows the vectors (q0, ...).
-/// Throws std::invalid_argument "--set 'ASSIGNMENT': WHAT IS WRONG".
+/// Throws runtime::UserError "--set 'ASSIGNMENT': WHAT IS WRONG".
 std::vector<std::string> checked_set_values(const Spec& spec,
                                             const std::vector<std::string>& assignments);
 

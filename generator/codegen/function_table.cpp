@@ -21,64 +21,64 @@ std::vector<FunctionSpec> function_table(const Verification& v) {
   using A = Arg;
   std::vector<FunctionSpec> f;
 
-  f.push_back({"momentum", "Momentum of the nominal model.", "p = M(q) q_dot (DESIGN.md 1, momentum convention)",
+  f.push_back({"momentum", "Momentum of the nominal model.", "p = M(q) q_dot (docs/mathematics.md §1)",
                {A::Q, A::QDot}, {{"p", "n", d.momentum}}, "", false});
   f.push_back({"u_es", "Energy-shaping control of standard IDA-PBC.",
-               "u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (DESIGN.md 1, control laws)",
+               "u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (docs/mathematics.md §7)",
                {A::Q, A::P}, {{"u_es", "m", d.u_es}}, "", false});
   f.push_back({"u_di", "Damping injection of standard IDA-PBC.",
-               "u_di = -Kv G^T M_d^-1 p (DESIGN.md 1, control laws)",
+               "u_di = -Kv G^T M_d^-1 p (docs/mathematics.md §7)",
                {A::Q, A::P}, {{"u_di", "m", d.u_di}}, "", false});
   f.push_back({"u_standard", "Standard IDA-PBC control (Ortega et al. 2002).",
-               "u = u_es + u_di (DESIGN.md 1, control laws)",
+               "u = u_es + u_di (docs/mathematics.md §7)",
                {A::Q, A::P}, {{"u", "m", d.u_es.add(d.u_di)}}, "", false});
   f.push_back({"compensation", "Adaptive compensation of the matched uncertainty.",
-               "(G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, u_di*)",
+               "(G^T G)^-1 G^T Phi^T beta_hat (docs/mathematics.md §7)",
                {A::Q, A::QDot, A::QDdot, A::BetaHat}, {{"u_c", "m", d.compensation}}, "", false});
   f.push_back({"u_star", "Adaptive IDA-PBC control.",
-               "u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (DESIGN.md 1, control laws)",
+               "u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (docs/mathematics.md §7)",
                {A::Q, A::QDot, A::QDdot, A::P, A::BetaHat}, {{"u", "m", d.u_star}}, "", false});
   f.push_back({"beta_hat_dot_paper", "Adaptive law \"paper\" (the seed paper's eq. 26, sign derived).",
-               "beta_hat_dot = -Gamma Phi M_d^-1 p (DESIGN.md 1, adaptive law)",
+               "beta_hat_dot = -Gamma Phi M_d^-1 p (docs/mathematics.md §8)",
                {A::Q, A::QDot, A::QDdot, A::P}, {{"beta_hat_dot", "k", d.paper.beta_hat_dot}}, "", false});
   f.push_back({"beta_hat_dot_matched", "Adaptive law \"matched\".",
-               "beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (DESIGN.md 1, adaptive law)",
+               "beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8)",
                {A::Q, A::QDot, A::QDdot, A::P}, {{"beta_hat_dot", "k", d.matched.beta_hat_dot}}, "", false});
   for (const auto& [name, law] : {std::pair<std::string, const AdaptiveLawDesign*>{"paper", &d.paper},
                                   {"matched", &d.matched}})
     f.push_back({"adaptive_" + name,
                  "u* and the \"" + name + "\" law, split affinely in the acceleration.",
-                 "u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (DESIGN.md 1, algebraic loop)",
+                 "u* = u0 + U1 q_ddot, beta_hat_dot = b0 + B1 q_ddot (docs/mathematics.md §9)",
                  {A::Q, A::QDot, A::P, A::BetaHat},
                  {{"u0", "m", d.u0}, {"U1", "mn", d.U1}, {"b0", "k", law->b0}, {"B1", "kn", law->B1}},
                  "AdaptiveStep", false});
   f.push_back({"energy", "Desired energy and its derivatives.",
-               "H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (DESIGN.md 1)",
+               "H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (docs/mathematics.md §4)",
                {A::Q, A::P},
                {{"H_d", "scalar", scalar(d.H_d)}, {"y_d", "m", d.y_d},
                 {"grad_q_Hd", "n", d.grad_q_Hd}, {"Md_inv_p", "n", d.Md_inv_p}},
                "Energy", false});
   f.push_back({"dHd_star_dt_paper", "Predicted d/dt H_d* of the adaptive loop with law \"paper\".",
-               "-y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (DESIGN.md 1)",
+               "-y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta_hat (docs/mathematics.md §8)",
                {A::Q, A::QDot, A::QDdot, A::P, A::BetaHat},
                {{"rate", "scalar", scalar(-d.damping + d.paper.remainder)}}, "", false});
   f.push_back({"dHd_star_dt_matched", "Predicted d/dt H_d* of the adaptive loop with law \"matched\".",
-               "-y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (DESIGN.md 1)",
+               "-y_d^T Kv y_d - (M_d^-1 p)^T (I - Pi_G) Phi^T beta (docs/mathematics.md §8)",
                {A::Q, A::QDot, A::QDdot, A::P, A::Beta},
                {{"rate", "scalar", scalar(-d.damping + d.matched.remainder)}}, "", false});
   f.push_back({"dHd_dt_standard", "Predicted d/dt H_d of the standard loop on the true plant.",
-               "-y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (DESIGN.md 1)",
+               "-y_d^T Kv y_d - (M_d^-1 p)^T Phi^T beta (docs/mathematics.md §8)",
                {A::Q, A::QDot, A::QDdot, A::P, A::Beta},
                {{"rate", "scalar", scalar(d.dHd_dt_standard)}}, "", false});
 
   f.push_back({"dynamics", "The true plant in Lagrangian form: mass q_ddot = G u + force.",
                "(M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), "
-               "Phi^T beta = A q_ddot + b (DESIGN.md 1, true plant)",
+               "Phi^T beta = A q_ddot + b (docs/mathematics.md §3)",
                {A::Q, A::QDot, A::Beta},
                {{"mass", "nn", d.plant_mass}, {"force", "n", d.plant_force}, {"G", "nm", s.G}},
                "Dynamics", true});
   f.push_back({"momentum_rate", "Rate of the momentum along a motion.",
-               "p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (DESIGN.md 1)",
+               "p_dot = d/dt(M(q) q_dot) = M q_ddot + M_dot q_dot (docs/mathematics.md §3)",
                {A::Q, A::QDot, A::QDdot}, {{"p_dot", "n", d.momentum_rate}}, "", true});
   return f;
 }

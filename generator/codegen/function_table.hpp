@@ -23,14 +23,14 @@ struct FunctionOutput {
 struct FunctionSpec {
   std::string name;       ///< e.g. "u_es"
   std::string brief;      ///< one line: what it computes
-  std::string equation;   ///< the formula it implements, with its DESIGN.md section
+  std::string equation;   ///< the formula it implements, with its section of docs/mathematics.md
   std::vector<Arg> args;
   std::vector<FunctionOutput> outputs;  ///< one output: returned; several: a struct
   std::string result_type;  ///< struct name when several outputs, e.g. "AdaptiveStep"
   bool plant = false;       ///< belongs to the plant header, not the controller
 };
 
-/// Every function of DESIGN.md section 1 for this system, in a stable order.
+/// Every function of docs/mathematics.md for this system, in a stable order.
 std::vector<FunctionSpec> function_table(const Verification& verification);
 
 }  // namespace idapbc

@@ -68,7 +68,7 @@ ControlDesign derive_control(const SymbolicModel& s) {
   d.y_d = simplified(s, Gt.mul(d.Md_inv_p));
   d.damping = simplified(s, dot(d.y_d, s.Kv.mul(d.y_d)));
 
-  // Energy shaping and damping injection (DESIGN.md, control laws).
+  // Energy shaping and damping injection (docs/mathematics.md §7).
   const matrix shaped = d.grad_q_H.sub(s.Md_Minv.mul(d.grad_q_Hd))
                             .add(s.J2.mul(d.Md_inv_p));
   d.u_es = simplified(s, G_left.mul(shaped));

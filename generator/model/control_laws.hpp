@@ -1,5 +1,5 @@
 // Everything the controller and the runtime compute, derived symbolically
-// from a verified model (DESIGN.md section 1: control laws, adaptive laws,
+// from a verified model (docs/mathematics.md §3, §7-§9: control laws, adaptive laws,
 // the affine q_ddot split, the d/dt H_d* remainders and the true plant).
 #pragma once
 
@@ -11,7 +11,7 @@ namespace idapbc {
 struct AdaptiveLawDesign {
   GiNaC::matrix beta_hat_dot;  ///< k x 1, in (q, q_dot, q_ddot, p)
   GiNaC::matrix b0, B1;        ///< beta_hat_dot = b0 + B1 q_ddot (k x 1, k x n)
-  /// DESIGN.md's predicted d/dt H_d* + y_d^T Kv y_d (in q, p, q_dot, q_ddot, beta, beta_hat).
+  /// The predicted d/dt H_d* (docs/mathematics.md §8) + y_d^T Kv y_d (in q, p, q_dot, q_ddot, beta, beta_hat).
   GiNaC::ex remainder;
 };
 
@@ -51,7 +51,7 @@ ControlDesign derive_control(const SymbolicModel& model);
 
 /// d/dt H_d* along the adaptive closed loop, derived from first principles
 /// (chain rule on H_d* with the true plant's p_dot and the law's beta_hat_dot),
-/// plus y_d^T Kv y_d: what DESIGN.md's remainder formula must equal.
+/// plus y_d^T Kv y_d: what the remainder formula of docs/mathematics.md §8 must equal.
 GiNaC::ex derived_remainder(const SymbolicModel& model, const ControlDesign& design,
                             AdaptiveLaw law);
 

@@ -1,4 +1,4 @@
-// The matching PDEs of IDA-PBC (DESIGN.md section 1) and the solver that
+// The matching PDEs of IDA-PBC (docs/mathematics.md §5, §6) and the solver that
 // finds J2 from the kinetic one.
 #pragma once
 

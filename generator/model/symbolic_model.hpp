@@ -1,5 +1,5 @@
 // The nominal model, the design and the uncertainty of one spec as GiNaC
-// matrices (DESIGN.md section 1), with the symbol lists every later stage
+// matrices (docs/mathematics.md §2-§5), with the symbol lists every later stage
 // differentiates by and the sampling boxes the zero tester draws from.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Step 2 of loading: the expressions of [model], [design] and [uncertainty],
-// each parsed against the symbols its field may use (DESIGN.md section 1),
+// each parsed against the symbols its field may use (docs/mathematics.md §2-§4),
 // then the matrix checks.
 #include <fmt/format.h>
 

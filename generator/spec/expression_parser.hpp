@@ -56,7 +56,7 @@ class SymbolTable {
 };
 
 /// The field an expression belongs to and the kinds of symbols it may use
-/// (DESIGN.md section 1: M, G, V depend on q and parameters only, ...).
+/// (docs/mathematics.md §2: M, G, V depend on q and parameters only, ...).
 struct ExpressionField {
   std::string name;                  ///< as in messages: "M", "V_d", "q0"
   std::vector<SymbolKind> allowed;   ///< empty: a constant expression

@@ -1,4 +1,4 @@
-// Load-time checks on the matrices of a spec (DESIGN.md section 1): each
+// Load-time checks on the matrices of a spec (docs/mathematics.md §2, §4): each
 // fails with an InputError at the offending entry, saying which entries.
 #pragma once
 

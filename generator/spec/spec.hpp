@@ -79,7 +79,7 @@ struct Scenario {
   SourceLoc loc;
 };
 
-/// Which adaptive law the design uses (DESIGN.md section 1).
+/// Which adaptive law the design uses (docs/mathematics.md §8).
 enum class AdaptiveLaw { Paper, Matched };
 
 struct Spec {

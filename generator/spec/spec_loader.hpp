@@ -1,7 +1,7 @@
 // Loading a system spec (systems/*.toml, format in docs/spec-format.md):
 // TOML is parsed with source regions, every name is checked, every
 // expression is parsed into GiNaC against the symbols its field may use,
-// and the structural conditions of DESIGN.md section 1 that can be checked
+// and the structural conditions of docs/mathematics.md §2-§4 that can be checked
 // before any derivation (sizes, symmetry, skewness, rank of G, Phi affine in
 // the accelerations) are enforced.
 #pragma once

@@ -1,4 +1,4 @@
-// The zero test (DESIGN.md, "Zero testing"): a residual counts as zero when
+// The zero test (docs/mathematics.md §11.1): a residual counts as zero when
 // it simplifies to 0 symbolically or, where simplification is inconclusive,
 // when it is below a relative tolerance at many seeded random points of the
 // declared domain, evaluated at high precision. The verdict says which
