@@ -32,6 +32,7 @@ add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(generated)
 add_subdirectory(generator/cli)
+include(cmake/IdapbcInstall.cmake)
 
 if(IDAPBC_BUILD_TESTS)
   enable_testing()

@@ -6,8 +6,9 @@
 #     <system>_controller.hpp and <system>_plant.hpp (needs Eigen3::Eigen).
 #   LANGUAGE c: a STATIC library compiled from <system>_controller.c.
 # The spec is verified first; a design that does not verify fails the build.
-# The `idapbc` executable is the in-tree target when there is one, otherwise
-# the IDAPBC_EXECUTABLE cache variable.
+# The `idapbc` program is the in-tree target when there is one, else the
+# imported idapbc::idapbc of find_package(idapbc CONFIG), else the
+# IDAPBC_EXECUTABLE variable (include() of this file from a checkout).
 function(idapbc_generate)
   cmake_parse_arguments(G "" "TARGET;SPEC;LANGUAGE;OUTPUT_DIR" "" ${ARGN})
   if(NOT G_TARGET OR NOT G_SPEC)
@@ -32,11 +33,15 @@ function(idapbc_generate)
   if(TARGET idapbc)
     set(exe $<TARGET_FILE:idapbc>)
     set(exe_dep idapbc)
+  elseif(TARGET idapbc::idapbc)
+    set(exe $<TARGET_FILE:idapbc::idapbc>)
+    set(exe_dep $<TARGET_FILE:idapbc::idapbc>)
   elseif(IDAPBC_EXECUTABLE)
     set(exe ${IDAPBC_EXECUTABLE})
     set(exe_dep ${IDAPBC_EXECUTABLE})
   else()
-    message(FATAL_ERROR "idapbc_generate: set IDAPBC_EXECUTABLE to the idapbc program")
+    message(FATAL_ERROR "idapbc_generate: no idapbc program: find_package(idapbc CONFIG) or set "
+                        "IDAPBC_EXECUTABLE")
   endif()
 
   if(G_LANGUAGE STREQUAL "cpp")
@@ -57,9 +62,10 @@ function(idapbc_generate)
   if(G_LANGUAGE STREQUAL "cpp")
     add_library(${G_TARGET} INTERFACE)
     target_include_directories(${G_TARGET} INTERFACE ${G_OUTPUT_DIR})
-    if(TARGET Eigen3::Eigen)
-      target_link_libraries(${G_TARGET} INTERFACE Eigen3::Eigen)
+    if(NOT TARGET Eigen3::Eigen)  # the generated headers include <Eigen/Core>
+      find_package(Eigen3 3.3 REQUIRED NO_MODULE)
     endif()
+    target_link_libraries(${G_TARGET} INTERFACE Eigen3::Eigen)
   else()
     add_library(${G_TARGET} STATIC ${G_OUTPUT_DIR}/${system}_controller.c)
     target_include_directories(${G_TARGET} PUBLIC ${G_OUTPUT_DIR})

@@ -24,5 +24,13 @@ set(IDAPBC_CXX_FLAGS "")
 foreach(flag IN LISTS cxx_flags)
   string(APPEND IDAPBC_CXX_FLAGS "R\"idapbc(${flag})idapbc\", ")
 endforeach()
-set(IDAPBC_RUNTIME_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+# system_abi.h: installed under include/idapbc and found relative to the
+# executable (so the prefix can move), or from the source tree in a build.
+include(GNUInstallDirs)
+file(RELATIVE_PATH IDAPBC_INCLUDE_DIR_FROM_BINDIR "/prefix/${CMAKE_INSTALL_BINDIR}"
+     "/prefix/${CMAKE_INSTALL_INCLUDEDIR}/idapbc")
+set(IDAPBC_SOURCE_RUNTIME_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 configure_file(build_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/runtime_build_config.hpp @ONLY)
+
+# What a user's generated system.cpp includes besides its own files.
+install(FILES system_abi.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/idapbc)

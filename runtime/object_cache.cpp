@@ -14,6 +14,7 @@
 #include <sstream>
 #include <vector>
 
+#include "install_paths.hpp"
 #include "output_file.hpp"
 #include "runtime_build_config.hpp"
 #include "user_error.hpp"
@@ -25,6 +26,13 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kManifestHeader = "idapbc object manifest 1";
+
+// The compile flags as one line (build_config holds them one argument each).
+std::string flags_text() {
+  std::string text;
+  for (const char* flag : build_config::cxx_flags) text += (text.empty() ? "" : " ") + std::string(flag);
+  return text;
+}
 
 // An open file descriptor, closed when it goes.
 struct Descriptor {
@@ -87,9 +95,9 @@ std::string build_key(const std::string& compiler, const std::string& flags,
 }
 
 std::string current_build_key() {
-  return build_key(build_config::cxx_compiler, build_config::cxx_flags,
-                   fmt::format("{}|{}", build_config::eigen_include_dir,
-                               build_config::runtime_include_dir));
+  return build_key(build_config::cxx_compiler, flags_text(),
+                   fmt::format("{}|{}", eigen_include_dir().string(),
+                               runtime_include_dir().string()));
 }
 
 fs::path manifest_path(const fs::path& so) { return fs::path(so.string() + ".manifest"); }
@@ -100,9 +108,11 @@ void write_manifest(const fs::path& so) {
   if (d.fd < 0 || !hash_descriptor(d.fd, hash, bytes))
     throw UserError(fmt::format("cannot read {}: {}", so.string(), std::strerror(errno)));
   write_output_file(manifest_path(so),
-                    fmt::format("{}\nobject {}\nbytes {}\nfnv1a64 {:016x}\ncompiler {}\nflags {}\n",
+                    fmt::format("{}\nobject {}\nbytes {}\nfnv1a64 {:016x}\ncompiler {}\nflags {}\n"
+                                "include {} {}\n",
                                 kManifestHeader, so.filename().string(), bytes, hash,
-                                build_config::cxx_compiler, build_config::cxx_flags));
+                                build_config::cxx_compiler, flags_text(),
+                                eigen_include_dir().string(), runtime_include_dir().string()));
 }
 
 std::unique_ptr<LoadedSystem> load_verified(const fs::path& so, std::string& problem) {

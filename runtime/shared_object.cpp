@@ -9,8 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "runtime_build_config.hpp"
+#include "install_paths.hpp"
 #include "process.hpp"
+#include "runtime_build_config.hpp"
 
 namespace idapbc::runtime {
 
@@ -57,8 +58,7 @@ std::vector<std::string> compile_command(const fs::path& entry, const std::strin
   std::vector<std::string> argv = {build_config::cxx_compiler};
   for (const char* flag : build_config::cxx_flags) argv.emplace_back(flag);
   for (const char* arg : {"-fPIC", "-shared", "-DIDAPBC_SHARED_ENTRY"}) argv.emplace_back(arg);
-  for (const fs::path& dir : {fs::path(build_config::eigen_include_dir),
-                              fs::path(build_config::runtime_include_dir), entry})
+  for (const fs::path& dir : {eigen_include_dir(), runtime_include_dir(), entry})
     argv.push_back("-I" + dir.string());
   argv.push_back((entry / (system + "_system.cpp")).string());
   argv.push_back("-o");

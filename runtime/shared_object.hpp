@@ -48,8 +48,9 @@ std::filesystem::path shared_object_path(const std::filesystem::path& entry,
 
 /// The compiler's argv that compiles <entry>/<system>_system.cpp into
 /// `output`: the project's compiler and flags (build_config.hpp), -fPIC
-/// -shared, -DIDAPBC_SHARED_ENTRY, and the include paths of Eigen, runtime/
-/// and `entry`. It is run without a shell (process.hpp).
+/// -shared, -DIDAPBC_SHARED_ENTRY, and the include paths of Eigen, of
+/// system_abi.h (install_paths.hpp) and `entry`. Throws UserError when Eigen
+/// or system_abi.h cannot be found. It is run without a shell (process.hpp).
 std::vector<std::string> compile_command(const std::filesystem::path& entry, const std::string& system,
                             const std::filesystem::path& output);
 
