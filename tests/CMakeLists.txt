@@ -11,34 +11,72 @@ set(IDAPBC_TEST_DEFS
   IDAPBC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   IDAPBC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# Test tiers, as ctest labels (every test has one, and a timeout):
+#   unit    one stage or runtime unit in-process        ctest -L unit
+#   golden  committed generated/ output: reproduced byte for byte, compiled
+#           and checked against GiNaC and the physics   ctest -L golden
+#   e2e     the real `idapbc` program, CMake scripts, the installed package
+#   slow    any of the above that takes more than about a minute
+# `ctest` without -L (scripts/test.sh) runs every tier.
+set(IDAPBC_TIMEOUT_unit 300)
+set(IDAPBC_TIMEOUT_golden 300)
+set(IDAPBC_TIMEOUT_e2e 600)
+set(IDAPBC_TIMEOUT_slow 1800)
+
+# idapbc_test_properties(<test> <tier> [slow]): the tier's label and timeout
+# (the slow one when `slow` is given).
+function(idapbc_test_properties name tier)
+  set(labels ${tier})
+  set(timeout ${IDAPBC_TIMEOUT_${tier}})
+  if(ARGN STREQUAL "slow")
+    list(APPEND labels slow)
+    set(timeout ${IDAPBC_TIMEOUT_slow})
+  elseif(ARGN)
+    message(FATAL_ERROR "idapbc_test_properties(${name}): unexpected ${ARGN}")
+  endif()
+  if(NOT timeout)
+    message(FATAL_ERROR "idapbc_test_properties(${name}): unknown tier '${tier}'")
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+endfunction()
+
+# idapbc_test(<name> TIER <tier> [SLOW] LIBS ...): tests/<name>.cpp as a
+# Catch2 executable. A declared test without its source is a configure error.
 function(idapbc_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "SLOW" "TIER" "LIBS" ${ARGN})
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    return()
+    message(FATAL_ERROR "idapbc_test(${name}): tests/${name}.cpp does not exist")
+  endif()
+  if(NOT T_TIER)
+    message(FATAL_ERROR "idapbc_test(${name}): TIER unit|golden|e2e is required")
   endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE idapbc_catch_main idapbc_warnings ${T_LIBS})
   target_compile_definitions(${name} PRIVATE ${IDAPBC_TEST_DEFS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set(slow "")
+  if(T_SLOW)
+    set(slow slow)
+  endif()
+  idapbc_test_properties(${name} ${T_TIER} ${slow})
 endfunction()
 
-idapbc_test(test_diagnostics LIBS idapbc_spec)
-idapbc_test(test_spec_loader LIBS idapbc_spec)
-idapbc_test(test_zero LIBS idapbc_zero)
-idapbc_test(test_printer LIBS idapbc_emit)
-idapbc_test(test_cse LIBS idapbc_emit)
-idapbc_test(test_horner LIBS idapbc_emit)
-idapbc_test(test_model LIBS idapbc_model)
-idapbc_test(test_check LIBS idapbc_check)
-idapbc_test(test_structured LIBS idapbc_check)
+idapbc_test(test_diagnostics TIER unit LIBS idapbc_spec)
+idapbc_test(test_spec_loader TIER unit LIBS idapbc_spec)
+idapbc_test(test_zero TIER unit LIBS idapbc_zero)
+idapbc_test(test_printer TIER unit LIBS idapbc_emit)
+idapbc_test(test_cse TIER unit LIBS idapbc_emit)
+idapbc_test(test_horner TIER unit LIBS idapbc_emit)
+idapbc_test(test_model TIER unit LIBS idapbc_model)
+idapbc_test(test_check TIER unit LIBS idapbc_check)
+idapbc_test(test_structured TIER unit LIBS idapbc_check)
 
 # The runtime, developed against a hand-written ball and beam table.
 add_library(idapbc_hand_ball_and_beam STATIC fixtures/hand_ball_and_beam.cpp)
 target_link_libraries(idapbc_hand_ball_and_beam PUBLIC idapbc_runtime PRIVATE idapbc_warnings)
-foreach(unit fixture closed_loop integrate metrics csv overrides summary plots shared_object
-             simulate_command)
-  idapbc_test(test_runtime_${unit} LIBS idapbc_runtime idapbc_hand_ball_and_beam)
+foreach(unit fixture closed_loop integrate metrics plots shared_object simulate_command)
+  idapbc_test(test_runtime_${unit} TIER unit LIBS idapbc_runtime idapbc_hand_ball_and_beam)
 endforeach()
 
 # Generated code of every shipped system, compiled with -Werror in C++ and C99,
@@ -61,6 +99,7 @@ foreach(test_source IN LISTS generated_tests)
   target_link_libraries(${test_name} PRIVATE idapbc_catch_main idapbc_warnings idapbc_core m)
   target_compile_definitions(${test_name} PRIVATE ${IDAPBC_TEST_DEFS})
   add_test(NAME ${test_name} COMMAND ${test_name})
+  idapbc_test_properties(${test_name} golden)
 endforeach()
 
 # Code of the structured derivation, generated at build time: the ball and
@@ -96,6 +135,7 @@ target_link_libraries(test_generated_structured PRIVATE idapbc_catch_main idapbc
                       idapbc_core m)
 target_compile_definitions(test_generated_structured PRIVATE ${IDAPBC_TEST_DEFS})
 add_test(NAME test_generated_structured COMMAND test_generated_structured)
+idapbc_test_properties(test_generated_structured golden)
 
 # Golden: regenerating every shipped spec (systems/<s>.toml with a
 # generated/<s>/) reproduces generated/ byte for byte, C++ and C99.
@@ -106,12 +146,15 @@ foreach(spec IN LISTS shipped_specs)
   if(IS_DIRECTORY ${dir})
     add_test(NAME golden_${system}_cpp COMMAND $<TARGET_FILE:idapbc> diff ${spec} ${dir})
     add_test(NAME golden_${system}_c COMMAND $<TARGET_FILE:idapbc> diff ${spec} ${dir}/c --target c)
+    idapbc_test_properties(golden_${system}_cpp golden)
+    idapbc_test_properties(golden_${system}_c golden)
     # Two runs in separate processes write the same bytes (tests/golden_repeatable.cmake).
     add_test(NAME golden_${system}_repeatable
              COMMAND ${CMAKE_COMMAND} -DIDAPBC_EXECUTABLE=$<TARGET_FILE:idapbc>
                      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=${system}
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/golden_${system}_repeatable
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_repeatable.cmake)
+    idapbc_test_properties(golden_${system}_repeatable golden)
   endif()
 endforeach()
 # The same for specs that are not shipped: one whose report printed a
@@ -126,27 +169,50 @@ foreach(case iwp_absolute:${CMAKE_CURRENT_SOURCE_DIR}/data/iwp_absolute.toml
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=${system} -DSPEC=${spec} -DRUNS=4
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/repeatable_${system}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_repeatable.cmake)
+  idapbc_test_properties(repeatable_${system} golden)
 endforeach()
 # Command-line behaviour checked by CMake scripts (tests/<name>.cmake), each in
 # its own scratch directory: diff reports changes, hostile names and failing
-# designs write nothing, a downstream project builds with idapbc_generate().
-foreach(script golden_diff_detects cli_hostile_names cli_generate_exit_codes downstream)
+# designs write nothing.
+foreach(case golden_diff_detects:golden cli_hostile_names:e2e cli_generate_exit_codes:e2e)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 script)
+  list(GET parts 1 tier)
   add_test(NAME ${script}
            COMMAND ${CMAKE_COMMAND} -DIDAPBC_EXECUTABLE=$<TARGET_FILE:idapbc>
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=ball_and_beam
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/${script}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}.cmake)
+  idapbc_test_properties(${script} ${tier})
+endforeach()
+
+# The installed package: `cmake --install` into a scratch prefix (a fixture),
+# then a downstream project copied away from the source tree builds against
+# it with find_package(idapbc CONFIG REQUIRED), and a moved copy of the prefix
+# still simulates a spec that is not shipped (tests/downstream.cmake,
+# tests/install_relocatable.cmake).
+set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/scratch/install/prefix)
+add_test(NAME install_scratch
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${install_prefix}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_scratch.cmake)
+idapbc_test_properties(install_scratch e2e)
+set_tests_properties(install_scratch PROPERTIES FIXTURES_SETUP idapbc_installed)
+foreach(script downstream install_relocatable)
+  add_test(NAME ${script}
+           COMMAND ${CMAKE_COMMAND} -DPREFIX=${install_prefix} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/${script}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}.cmake)
+  idapbc_test_properties(${script} e2e slow)
+  set_tests_properties(${script} PROPERTIES FIXTURES_REQUIRED idapbc_installed)
 endforeach()
 
 # Documents whose ```console commands are run, with their documented exit codes
 # and output, so they cannot go stale (tests/docs/run_doc_commands.sh).
 foreach(doc tutorial)
-  set(doc_file ${PROJECT_SOURCE_DIR}/docs/${doc}.md)
-  if(EXISTS ${doc_file})
-    add_test(NAME doc_${doc}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.sh ${doc_file}
-                     $<TARGET_FILE:idapbc> ${PROJECT_SOURCE_DIR})
-  endif()
+  add_test(NAME doc_${doc}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.sh
+                   ${PROJECT_SOURCE_DIR}/docs/${doc}.md $<TARGET_FILE:idapbc> ${PROJECT_SOURCE_DIR})
+  idapbc_test_properties(doc_${doc} e2e)
 endforeach()
 
 # End-to-end tests of the command line (tests/test_cli_*.cpp): they run the
@@ -157,18 +223,29 @@ get_target_property(test_eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET test_eigen_dirs 0 test_eigen_dir)
 foreach(test_source IN LISTS cli_tests)
   get_filename_component(test_name ${test_source} NAME_WE)
-  idapbc_test(${test_name} LIBS idapbc_spec nlohmann_json::nlohmann_json)
+  idapbc_test(${test_name} TIER e2e LIBS idapbc_spec nlohmann_json::nlohmann_json)
   target_compile_definitions(${test_name} PRIVATE IDAPBC_EXE="$<TARGET_FILE:idapbc>"
                              IDAPBC_CXX="${CMAKE_CXX_COMPILER}" IDAPBC_EIGEN_DIR="${test_eigen_dir}")
   add_dependencies(${test_name} idapbc)
 endforeach()
 
 # `idapbc simulate` end to end (tests/test_simulate_*.cpp), through the real
-# executable; the cached-compile test builds into a temporary cache.
+# executable; the cached-compile tests build into a temporary cache.
 file(GLOB simulate_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_simulate_*.cpp)
 foreach(test_source IN LISTS simulate_tests)
   get_filename_component(test_name ${test_source} NAME_WE)
-  idapbc_test(${test_name} LIBS nlohmann_json::nlohmann_json)
+  idapbc_test(${test_name} TIER e2e SLOW LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(${test_name} PRIVATE IDAPBC_EXE="$<TARGET_FILE:idapbc>")
   add_dependencies(${test_name} idapbc)
+endforeach()
+
+# Every test has a tier and a timeout: a test added without them is a
+# configure error, not a test that hangs CI or escapes `ctest -L`.
+get_property(all_tests DIRECTORY PROPERTY TESTS)
+foreach(test IN LISTS all_tests)
+  get_test_property(${test} LABELS labels)
+  get_test_property(${test} TIMEOUT timeout)
+  if(NOT labels OR NOT timeout)
+    message(FATAL_ERROR "test ${test} has no tier label or no timeout (idapbc_test_properties)")
+  endif()
 endforeach()

@@ -57,6 +57,27 @@ TEST_CASE("init writes systems/NAME.toml, which loads and fails check on V_d", "
         != std::string::npos);
 }
 
+TEST_CASE("init outside a checkout writes NAME.toml where the user is", "[cli][init]") {
+  // A user's own project: no systems/ folder, no source tree around.
+  const ScratchDir dir;
+  const Run init = run_idapbc({"init", "arm"}, dir.path());
+  INFO(init.out << init.err);
+  REQUIRE(init.exit_code == 0);
+  CHECK(init.err.empty());
+  CHECK(init.out == "wrote arm.toml (n = 2, m = 1): fill in [model] and [design], then run\n"
+                    "  idapbc check arm.toml\n");
+  REQUIRE(dir.files() == std::vector<std::string>{"arm.toml"});
+  CHECK(idapbc::load_spec((dir / "arm.toml").string()).name == "arm");
+  // A second init of the same name refuses, as in a checkout.
+  const Run again = run_idapbc({"init", "arm"}, dir.path());
+  CHECK(again.exit_code == 2);
+  CHECK(again.err == "arm.toml: error: already exists; not overwritten (choose another NAME or -o FILE)\n");
+  // Once the project has a systems/ folder, that is where specs go.
+  fs::create_directory(dir / "systems");
+  REQUIRE(run_idapbc({"init", "arm"}, dir.path()).exit_code == 0);
+  CHECK(dir.files() == std::vector<std::string>{"arm.toml", "systems/arm.toml"});
+}
+
 TEST_CASE("init sizes the skeleton with --dof and --inputs", "[cli][init]") {
   const ScratchDir dir;
   for (const auto& [n, m] : std::vector<std::pair<int, int>>{{1, 1}, {3, 2}, {4, 1}, {3, 3}}) {

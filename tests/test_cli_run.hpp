@@ -73,8 +73,10 @@ class ScratchDir {
 };
 
 /// Runs `idapbc args...` in `cwd` (no shell involved), capturing stdout and
-/// stderr through files in a scratch directory.
-inline Run run_idapbc(const std::vector<std::string>& args, const fs::path& cwd = fs::current_path()) {
+/// stderr through files in a scratch directory; `env` entries (NAME=VALUE)
+/// are added to the child's environment.
+inline Run run_idapbc(const std::vector<std::string>& args, const fs::path& cwd = fs::current_path(),
+                      const std::vector<std::string>& env = {}) {
   const ScratchDir capture;
   const std::string out_path = (capture / "stdout").string();
   const std::string err_path = (capture / "stderr").string();
@@ -91,6 +93,11 @@ inline Run run_idapbc(const std::vector<std::string>& args, const fs::path& cwd 
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0 || chdir(cwd.c_str()) != 0)
       _exit(126);
+    for (const std::string& assignment : env) {
+      const auto equals = assignment.find('=');
+      if (setenv(assignment.substr(0, equals).c_str(), assignment.substr(equals + 1).c_str(), 1) != 0)
+        _exit(126);
+    }
     execv(argv[0], argv.data());
     _exit(127);
   }

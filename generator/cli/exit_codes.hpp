@@ -1,9 +1,9 @@
 // The exit status of every `idapbc` command, as compilers have one policy
 // for all their diagnostics (documented in docs/spec-format.md, "Exit codes",
 // and in `idapbc --help`):
-//   0  success: the checks passed, the files were written, the runs settled
-//   1  a check failed (check, generate, diff: the files differ; simulate: a
-//      run did not settle or failed)
+//   0  success: the checks passed, the files were written, every run finished
+//   1  a check failed (check, generate, simulate of a spec that is not
+//      shipped; diff: also when the files differ; simulate: a run failed)
 //   2  bad input: the spec (InputError), the command line (CLI11), or what
 //      the user controls around a run (runtime::UserError: options, output
 //      folders, the compiler of a generated system)

@@ -21,9 +21,9 @@ namespace idapbc::cli {
 
 const char* const kExitCodeHelp =
     "Exit status:\n"
-    "  0  success: the checks passed, the files were written, every run settled\n"
-    "  1  a check failed (check, generate, diff: or the files differ; simulate: a\n"
-    "     run did not settle or failed)\n"
+    "  0  success: the checks passed, the files were written, every run finished\n"
+    "  1  a check failed (check, generate, simulate of a spec that is not shipped;\n"
+    "     diff: also when the files differ; simulate: a run failed)\n"
     "  2  bad input: the spec, the command line, an output folder, or a generated\n"
     "     system that does not compile\n"
     "  3  internal error: a bug in idapbc (the message gives the version)\n";

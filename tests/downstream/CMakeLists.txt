@@ -1,6 +1,7 @@
-# A downstream project, as a user would write one: it generates the ball and
-# beam controller at build time with idapbc_generate() (C++ and C99 targets)
-# and links a small program against each. tests/downstream.cmake configures,
+# A downstream project, as a user would write one: it finds the installed
+# idapbc package, generates the ball and beam controller at build time with
+# idapbc_generate() (C++ and C99 targets) and links a small program against
+# each. tests/downstream.cmake copies it out of the source tree, configures,
 # builds and runs it from ctest.
 cmake_minimum_required(VERSION 3.25)
 project(idapbc_downstream LANGUAGES C CXX)
@@ -10,15 +11,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 
-# Where idapbc keeps its CMake module and which spec to build; the idapbc
-# program itself comes from IDAPBC_EXECUTABLE (there is no in-tree target here).
-set(IDAPBC_CMAKE_DIR "" CACHE PATH "Directory holding IdapbcGenerate.cmake")
-set(IDAPBC_SPEC "" CACHE FILEPATH "System spec to generate (name = \"ball_and_beam\")")
-include(${IDAPBC_CMAKE_DIR}/IdapbcGenerate.cmake)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(idapbc 0.1 CONFIG REQUIRED)
 
-idapbc_generate(TARGET bb_cpp SPEC ${IDAPBC_SPEC} LANGUAGE cpp)
-idapbc_generate(TARGET bb_c SPEC ${IDAPBC_SPEC} LANGUAGE c)
+# The shipped spec, from the package (a project of your own names its own).
+idapbc_generate(TARGET bb_cpp SPEC ${idapbc_SYSTEMS_DIR}/ball_and_beam.toml LANGUAGE cpp)
+idapbc_generate(TARGET bb_c SPEC ${idapbc_SYSTEMS_DIR}/ball_and_beam.toml LANGUAGE c)
 
 # The generated code must build cleanly under a user's strict warnings.
 add_executable(controller_cpp main.cpp)
