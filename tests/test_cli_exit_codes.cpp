@@ -17,11 +17,11 @@ TEST_CASE("exit 0 for a design that verifies", "[cli][exit]") {
 TEST_CASE("exit 1 when a check fails", "[cli][exit]") {
   const ScratchDir dir;
   std::string text = read_file(reference_spec_path());
-  // kp < 0: Hess V_d(q*) is not positive definite.
-  const std::string from = "label = \"potential shaping gain\"\nvalue = 1";
+  // q* off the minimum of V_d: grad V_d(q*) = 0 fails.
+  const std::string from = "q_star = [\"0\", \"0\"]";
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), "label = \"potential shaping gain\"\nvalue = -1");
+  text.replace(at, from.size(), "q_star = [\"0.1\", \"0\"]");
   write_file(dir / "ball_and_beam.toml", text);
   const Run r = run_idapbc({"check", "ball_and_beam.toml"}, dir.path());
   INFO(r.out << r.err);
@@ -38,7 +38,7 @@ TEST_CASE("exit 2 for bad input: the spec, the command line, run options", "[cli
   const std::vector<Case> cases = {
       {{"check", "missing.toml"}, "missing.toml"},            // InputError
       {{"check", reference_spec_path(), "--frobnicate"}, "--frobnicate"},  // CLI11
-      {{"frobnicate"}, "frobnicate"},                          // CLI11
+      {{"frobnicate"}, "A subcommand is required"},            // CLI11
       {{"simulate", reference_spec_path(), "--scenario", "nope", "--no-plot"},
        "idapbc: error: ball_and_beam has no scenario 'nope'"},  // runtime::UserError
       {{"simulate", reference_spec_path(), "--set", "kv", "--no-plot"},

@@ -80,7 +80,7 @@ TEST_CASE("G_perp of a constant G picks an invertible block, whatever the row or
   CHECK(left_annihilator(matrix{{1, 0}, {0, 1}}, Symbols{q1, q2}, point).rows() == 0);
 }
 
-TEST_CASE("J2 for n = 3, m = 2: 6 equations in 9 unknowns, rank 6, 3 left free", "[model]") {
+TEST_CASE("J2 for n = 3, m = 2: 6 equations in 9 unknowns, rank 5, 4 left free", "[model]") {
   const Spec spec = load_spec(test_data("synthetic_3dof.toml"));
   for (Derivation derivation : {Derivation::Symbolic, Derivation::Structured}) {
     INFO((derivation == Derivation::Symbolic ? "symbolic" : "structured"));
@@ -92,8 +92,12 @@ TEST_CASE("J2 for n = 3, m = 2: 6 equations in 9 unknowns, rank 6, 3 left free",
     CHECK(sol.unknowns == 9);
     // (n - m) rows, each a quadratic form in p with n(n+1)/2 coefficients.
     CHECK(sol.equations == 6);
-    CHECK(sol.rank == 6);
-    CHECK(sol.free_unknowns.size() == sol.unknowns - sol.rank);
+    // With G_perp = (0, g2, g3), the unknowns enter only through the three
+    // combinations g2 beta_12 + g3 beta_13 and the three beta_23, and the
+    // z2z2, z2z3, z3z3 equations hold two of the latter: rank 3 + 2
+    // (docs/mathematics.md §6.1), one consistency condition.
+    CHECK(sol.rank == 5);
+    CHECK(sol.free_unknowns.size() == 4);
     // M_d = M: the kinetic PDE holds with J2 = 0, the member the solver picks.
     CHECK(all_zero(t, sol.J2));
     CHECK(all_zero(t, sol.J2.add(sol.J2.transpose())));
@@ -129,22 +133,20 @@ TEST_CASE("J2 of the ball and beam: the closed form, in both derivations", "[mod
 
 TEST_CASE("an M_d that cannot match makes the J2 system inconsistent, naming the equation",
           "[model]") {
-  // M_d = diag(1, 2) against the ball and beam's M = diag(1, L^2 + q1^2).
-  std::string text;
-  {
-    const Spec reference = load_spec(shipped("ball_and_beam"));
-    text = reference.text;
-  }
-  const std::string from = "M_d = ";
-  const auto at = text.find(from);
+  // M_d = diag(1 + q1^2, 1) against the ball and beam's M = diag(1, L^2 + q1^2):
+  // the kinetic row gets a p1^2 term, 2 q1 p1^2 / (1 + q1^2), and J2 M_d^-1 p
+  // has none (its first entry is J2_12 p2), so no J2 linear in p matches.
+  std::string text = load_spec(shipped("ball_and_beam")).text;
+  const auto at = text.find("M_d = ");
   REQUIRE(at != std::string::npos);
   const auto end = text.find("]]", at) + 2;  // M_d spans two lines
-  text.replace(at, end - at, "M_d = [[\"1\", \"0\"], [\"0\", \"2\"]]");
+  text.replace(at, end - at, "M_d = [[\"1 + q1^2\", \"0\"], [\"0\", \"1\"]]");
   const Spec spec = load_spec_text(text, "inconsistent_ball_and_beam.toml");
   SymbolicModel s = build_model(spec, Derivation::Symbolic);
   const J2Solution sol = solve_J2(s, tester_for(s));
+  INFO(sol.failing_equation);
   CHECK_FALSE(sol.consistent);
-  CHECK(sol.failing_equation.find("kinetic row 1") != std::string::npos);
+  CHECK(sol.failing_equation == "coefficient of p1*p1 in kinetic row 1");
   CHECK_FALSE(sol.failing_residual.is_zero());
 }
 
