@@ -16,7 +16,8 @@ set(IDAPBC_TEST_DEFS
 #   golden  committed generated/ output: reproduced byte for byte, compiled
 #           and checked against GiNaC and the physics   ctest -L golden
 #   e2e     the real `idapbc` program, CMake scripts, the installed package
-#   slow    any of the above that takes more than about a minute
+#   slow    any of the above that takes about ten seconds or more on two
+#           loaded cores (repeatability runs, `simulate` end to end)
 # `ctest` without -L (scripts/test.sh) runs every tier.
 set(IDAPBC_TIMEOUT_unit 300)
 set(IDAPBC_TIMEOUT_golden 300)
@@ -154,7 +155,7 @@ foreach(spec IN LISTS shipped_specs)
                      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=${system}
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/golden_${system}_repeatable
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_repeatable.cmake)
-    idapbc_test_properties(golden_${system}_repeatable golden)
+    idapbc_test_properties(golden_${system}_repeatable golden slow)
   endif()
 endforeach()
 # The same for specs that are not shipped: one whose report printed a
@@ -169,7 +170,7 @@ foreach(case iwp_absolute:${CMAKE_CURRENT_SOURCE_DIR}/data/iwp_absolute.toml
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSYSTEM=${system} -DSPEC=${spec} -DRUNS=4
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/repeatable_${system}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_repeatable.cmake)
-  idapbc_test_properties(repeatable_${system} golden)
+  idapbc_test_properties(repeatable_${system} golden slow)
 endforeach()
 # Command-line behaviour checked by CMake scripts (tests/<name>.cmake), each in
 # its own scratch directory: diff reports changes, hostile names and failing
@@ -192,9 +193,13 @@ endforeach()
 # still simulates a spec that is not shipped (tests/downstream.cmake,
 # tests/install_relocatable.cmake).
 set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/scratch/install/prefix)
+set(man_page "")
+if(IDAPBC_HELP2MAN)  # cmake/IdapbcInstall.cmake makes idapbc.1 when help2man is there
+  set(man_page ${CMAKE_INSTALL_MANDIR}/man1/idapbc.1)
+endif()
 add_test(NAME install_scratch
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${install_prefix}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_scratch.cmake)
+                 -DMAN_PAGE=${man_page} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_scratch.cmake)
 idapbc_test_properties(install_scratch e2e)
 set_tests_properties(install_scratch PROPERTIES FIXTURES_SETUP idapbc_installed)
 foreach(script downstream install_relocatable)
@@ -202,7 +207,7 @@ foreach(script downstream install_relocatable)
            COMMAND ${CMAKE_COMMAND} -DPREFIX=${install_prefix} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/${script}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}.cmake)
-  idapbc_test_properties(${script} e2e slow)
+  idapbc_test_properties(${script} e2e)
   set_tests_properties(${script} PROPERTIES FIXTURES_REQUIRED idapbc_installed)
 endforeach()
 

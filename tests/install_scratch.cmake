@@ -1,7 +1,8 @@
 # ctest fixture: installs this build into a fresh scratch prefix, as a user's
 # `cmake --install build --prefix P` would, for tests/downstream.cmake and
 # tests/install_relocatable.cmake.
-#   cmake -DBUILD_DIR=<build> -DPREFIX=<scratch prefix> -P install_scratch.cmake
+#   cmake -DBUILD_DIR=<build> -DPREFIX=<scratch prefix> [-DMAN_PAGE=share/man/man1/idapbc.1]
+#         -P install_scratch.cmake
 foreach(var BUILD_DIR PREFIX)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "install_scratch.cmake: -D${var}=... is required")
@@ -18,7 +19,7 @@ foreach(file ${CMAKE_INSTALL_BINDIR}/idapbc ${CMAKE_INSTALL_INCLUDEDIR}/idapbc/s
              ${CMAKE_INSTALL_DATADIR}/idapbc/systems/ball_and_beam.toml
              ${CMAKE_INSTALL_DATADIR}/doc/idapbc/LICENSE
              ${CMAKE_INSTALL_DATADIR}/doc/idapbc/docs/mathematics.md
-             ${CMAKE_INSTALL_MANDIR}/man1/idapbc.1)
+             ${MAN_PAGE})
   if(NOT EXISTS ${PREFIX}/${file})
     message(FATAL_ERROR "install_scratch: ${PREFIX}/${file} was not installed")
   endif()

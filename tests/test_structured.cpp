@@ -144,7 +144,10 @@ TEST_CASE("structured laws equal their definitions evaluated numerically (n = 3)
   for (const std::string& path :
        {shipped("pvtol"), std::string(IDAPBC_SOURCE_DIR) + "/bench/specs/nlink3.toml"}) {
     INFO(path);
-    const Verification v = verify(load_spec(path));
+    // The model points into the spec: keep it alive (a temporary here was a
+    // use after free, a bus error in SymbolicModel::nominal()).
+    const Spec spec = load_spec(path);
+    const Verification v = verify(spec);
     INFO(format_report_text(v.report));
     REQUIRE(v.report.passed());
     REQUIRE(v.model.structured);
