@@ -14,8 +14,10 @@
 #include <sstream>
 #include <vector>
 
+#include "install_paths.hpp"
 #include "output_file.hpp"
 #include "runtime_build_config.hpp"
+#include "user_error.hpp"
 
 namespace idapbc::runtime {
 
@@ -24,6 +26,13 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kManifestHeader = "idapbc object manifest 1";
+
+// The compile flags as one line (build_config holds them one argument each).
+std::string flags_text() {
+  std::string text;
+  for (const char* flag : build_config::cxx_flags) text += (text.empty() ? "" : " ") + std::string(flag);
+  return text;
+}
 
 // An open file descriptor, closed when it goes.
 struct Descriptor {
@@ -85,18 +94,10 @@ std::string build_key(const std::string& compiler, const std::string& flags,
   return fmt::format("{:016x}", fnv1a64(text));
 }
 
-/// The compile flags (separate arguments of the compiler) joined by spaces,
-/// for the cache key and the manifest.
-static std::string flags_line() {
-  std::string line;
-  for (const char* flag : build_config::cxx_flags) line += (line.empty() ? "" : " ") + std::string(flag);
-  return line;
-}
-
 std::string current_build_key() {
-  return build_key(build_config::cxx_compiler, flags_line(),
-                   fmt::format("{}|{}", build_config::eigen_include_dir,
-                               build_config::runtime_include_dir));
+  return build_key(build_config::cxx_compiler, flags_text(),
+                   fmt::format("{}|{}", eigen_include_dir().string(),
+                               runtime_include_dir().string()));
 }
 
 fs::path manifest_path(const fs::path& so) { return fs::path(so.string() + ".manifest"); }
@@ -105,11 +106,13 @@ void write_manifest(const fs::path& so) {
   Descriptor d{::open(so.c_str(), O_RDONLY | O_CLOEXEC)};
   std::uint64_t hash = 0, bytes = 0;
   if (d.fd < 0 || !hash_descriptor(d.fd, hash, bytes))
-    throw std::runtime_error(fmt::format("cannot read {}: {}", so.string(), std::strerror(errno)));
+    throw UserError(fmt::format("cannot read {}: {}", so.string(), std::strerror(errno)));
   write_output_file(manifest_path(so),
-                    fmt::format("{}\nobject {}\nbytes {}\nfnv1a64 {:016x}\ncompiler {}\nflags {}\n",
+                    fmt::format("{}\nobject {}\nbytes {}\nfnv1a64 {:016x}\ncompiler {}\nflags {}\n"
+                                "include {} {}\n",
                                 kManifestHeader, so.filename().string(), bytes, hash,
-                                build_config::cxx_compiler, flags_line()));
+                                build_config::cxx_compiler, flags_text(),
+                                eigen_include_dir().string(), runtime_include_dir().string()));
 }
 
 std::unique_ptr<LoadedSystem> load_verified(const fs::path& so, std::string& problem) {

@@ -18,6 +18,8 @@ packages=(
   nlohmann-json3-dev               # --json reports, run summaries
   gnuplot-nox                      # PNG figures
   gcc-arm-none-eabi libnewlib-arm-none-eabi  # the Cortex-M4F build check (scripts/cortex-m.sh)
+  help2man                         # the idapbc.1 man page, from --help
+  dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)
 )
 
 missing=()
