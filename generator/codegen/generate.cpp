@@ -21,10 +21,63 @@ namespace mustache = kainjow::mustache;
 
 namespace {
 
+/// Items joined by ", ", a new line (indented by 4) started before the
+/// line would pass 60 characters of items: with the declaration in front of
+/// it, no generated line passes 100 columns.
+std::string join_wrapped(const std::vector<std::string>& parts) {
+  std::string out;
+  std::size_t line = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i > 0) {
+      if (line + 2 + parts[i].size() > 60) {
+        out += ",\n    ";
+        line = 0;
+      } else {
+        out += ", ";
+        line += 2;
+      }
+    }
+    out += parts[i];
+    line += parts[i].size();
+  }
+  return out;
+}
+
+/// `text` broken at spaces so that `first` + the first line, and
+/// `continuation` + each further line, plus `tail` on the last, fit in 100
+/// columns; the lines after the first start with a newline and `continuation`.
+std::string comment_lines(const std::string& text, std::size_t first, const std::string& continuation,
+                          std::size_t tail) {
+  std::string out;
+  std::size_t at = 0, room = 100 - first;
+  while (text.size() - at + tail > room) {
+    std::size_t cut = text.rfind(' ', at + room);
+    if (cut == std::string::npos || cut <= at) break;
+    out += text.substr(at, cut - at) + "\n" + continuation;
+    at = cut + 1;
+    room = 100 - continuation.size();
+  }
+  return out + text.substr(at);
+}
+
 std::string join_doubles(const std::vector<double>& xs) {
   std::vector<std::string> parts;
   for (double x : xs) parts.push_back(format_double(x));
-  return fmt::format("{}", fmt::join(parts, ", "));
+  return join_wrapped(parts);
+}
+
+/// A C string literal for `text`, cut at spaces into adjacent literals of at
+/// most 60 characters on lines indented by 6 (the compiler joins them).
+std::string wrapped_string_literal(const std::string& text) {
+  std::string out;
+  std::size_t at = 0;
+  while (text.size() - at > 60) {
+    const std::size_t cut = text.rfind(' ', at + 60);
+    if (cut == std::string::npos || cut <= at) break;
+    out += c_string_literal(text.substr(at, cut + 1 - at)) + "\n      ";
+    at = cut + 1;
+  }
+  return out + c_string_literal(text.substr(at));
 }
 
 std::string comment_of(const std::string& label, const std::string& unit) {
@@ -89,12 +142,17 @@ mustache::data common_data(const Spec& spec, Precision precision) {
   return d;
 }
 
-mustache::data function_data(const RenderedFunction& r) {
+/// A function's data for the templates; the comment lines are wrapped to
+/// the template's comment style (C++ `/// `, C ` * `).
+mustache::data function_data(const RenderedFunction& r, Target target) {
   mustache::data d;
   d.set("name", r.name);
   d.set("cname", r.cname);
-  d.set("brief", r.brief);
-  d.set("equation", r.equation);
+  const std::string lead = target == Target::Cpp ? "/// " : " * ";
+  d.set("brief", comment_lines(r.brief, target == Target::Cpp ? 4 : 3, lead, 0));
+  // "Implements " then the equation, and "." (C++) or ". */" (C) after it.
+  d.set("equation",
+        comment_lines(r.equation, lead.size() + 11, lead + "  ", target == Target::Cpp ? 1 : 4));
   d.set("return_type", r.return_type);
   d.set("signature", r.signature);
   mustache::list statements;
@@ -172,8 +230,10 @@ void add_system_data(mustache::data& d, const Spec& spec, const Verification& v)
   for (const Scenario& sc : spec.scenarios) {
     mustache::data s;
     s.set("name", sc.name);
-    s.set("title", c_string_literal(sc.title));
-    s.set("title_comment", comment_text(sc.title));
+    s.set("title", wrapped_string_literal(sc.title));
+    s.set("title_comment", comment_lines(comment_text(sc.title),
+                                         sc.name.size() + std::string("// Scenario \"\": ").size(),
+                                         "//   ", 0));
     s.set("t_end", format_double(sc.t_end));
     s.set("q0", join_doubles(sc.q0));
     s.set("q_dot0", join_doubles(sc.q_dot0));
@@ -181,8 +241,8 @@ void add_system_data(mustache::data& d, const Spec& spec, const Verification& v)
     s.set("beta_true", join_doubles(sc.beta_true));
     s.set("prm", join_doubles(scenario_prm(spec, sc)));
     std::vector<std::string> claims;
-    for (const std::string& c : sc.claims) claims.push_back(c_string_literal(c));
-    s.set("claims", fmt::format("{}", fmt::join(claims, ", ")));
+    for (const std::string& c : sc.claims) claims.push_back(wrapped_string_literal(c));
+    s.set("claims", fmt::format("{}", fmt::join(claims, ",\n    ")));
     s.set("n_claims", std::to_string(claims.size()));
     s.set("has_claims", !claims.empty());
     scenarios.push_back(s);
@@ -222,7 +282,8 @@ std::vector<GeneratedFile> generate_files(const Spec& spec, const Verification& 
   for (const FunctionSpec& f : table) {
     const mustache::data fd =
         function_data(render_function(f, v.model, spec.name, target, options.cse,
-                                      target == Target::C ? options.precision : Precision::Double));
+                                      target == Target::C ? options.precision : Precision::Double),
+                      target);
     (f.plant ? plant_functions : controller_functions).push_back(fd);
     all_functions.push_back(fd);
     if (f.outputs.size() > 1 && struct_types.insert(f.result_type).second)
