@@ -72,7 +72,8 @@ inline VecN momentum(const VecN& q, const VecN& q_dot, const Params& prm) {
 }
 
 /// Energy-shaping control of standard IDA-PBC.
-/// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (docs/mathematics.md §7).
+/// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
+///   (docs/mathematics.md §7).
 inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = prm.L*prm.L;
   const double t1 = q[0]*q[0];
@@ -197,7 +198,8 @@ inline VecK beta_hat_dot_paper(const VecN& q,
 }
 
 /// Adaptive law "matched".
-/// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8).
+/// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md
+///   §8).
 inline VecK beta_hat_dot_matched(const VecN& q,
                                  const VecN& q_dot,
                                  const VecN& q_ddot,
@@ -337,8 +339,10 @@ inline VecM step_standard(const VecN& q, const VecN& q_dot, const Params& prm) {
   return out;
 }
 
-/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
-/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9).
+/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an
+/// estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+///   (docs/mathematics.md §7-9).
 inline ControllerStep step_paper(const VecN& q,
                                  const VecN& q_dot,
                                  const VecN& q_ddot,
@@ -392,8 +396,10 @@ inline ControllerStep step_paper(const VecN& q,
   return out;
 }
 
-/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
-/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9).
+/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an
+/// estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+///   (docs/mathematics.md §7-9).
 inline ControllerStep step_matched(const VecN& q,
                                    const VecN& q_dot,
                                    const VecN& q_ddot,
@@ -443,7 +449,8 @@ inline ControllerStep step_matched(const VecN& q,
 }
 
 /// Desired energy and its derivatives.
-/// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (docs/mathematics.md §4).
+/// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
+///   (docs/mathematics.md §4).
 inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = 1.4142135623730951*std::asinh(q[0]/prm.L) - 2.0*q[1];
   const double t1 = prm.L*prm.L;

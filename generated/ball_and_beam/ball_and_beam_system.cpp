@@ -139,7 +139,9 @@ const double case1_q_dot0[] = { 0.0, 0.0 };
 const double case1_beta_hat0[] = { 0.1, 0.2, 0.5, 0.25 };
 const double case1_beta_true[] = { 0.2, 0.4, 0.3, 0.05 };
 const double case1_prm[] = { 0.5, 9.81, 1.0, 20.0, 0.001, 0.1, 0.5, 0.01 };
-const char* const case1_claims[] = { "adaptive: ball settles in about 20 s", "standard: ball settles after about 70 s" };
+const char* const case1_claims[] = {
+    "adaptive: ball settles in about 20 s",
+    "standard: ball settles after about 70 s" };
 
 // Scenario "case2": Paper case 2: q(0) = (0, 91.7 deg), kv = 1, L = 0.5
 const double case2_q0[] = { 0.0, 1.6004669240788003 };
@@ -147,7 +149,10 @@ const double case2_q_dot0[] = { 0.0, 0.0 };
 const double case2_beta_hat0[] = { 0.1, 0.2, 0.5, 0.25 };
 const double case2_beta_true[] = { 0.2, 0.4, 0.3, 0.05 };
 const double case2_prm[] = { 0.5, 9.81, 1.0, 1.0, 0.001, 0.5, 1.0, 0.01 };
-const char* const case2_claims[] = { "adaptive: ball settles in about 10 s, beam in about 20 s", "standard: beam swings to about 71 deg near 30 s, settles after 50 s" };
+const char* const case2_claims[] = {
+    "adaptive: ball settles in about 10 s, beam in about 20 s",
+    "standard: beam swings to about 71 deg near 30 s, settles "
+      "after 50 s" };
 
 // Scenario "case3": Paper case 3: q(0) = (10, 0), kv = 50, L = 10
 const double case3_q0[] = { 10.0, 0.0 };
@@ -155,16 +160,24 @@ const double case3_q_dot0[] = { 0.0, 0.0 };
 const double case3_beta_hat0[] = { 0.1, 0.2, 0.05, 0.25 };
 const double case3_beta_true[] = { 0.2, 0.4, 0.3, 0.05 };
 const double case3_prm[] = { 10.0, 9.81, 1.0, 50.0, 0.01, 0.2, 0.1, 0.01 };
-const char* const case3_claims[] = { "adaptive: settles in about 50 s", "standard: keeps oscillating" };
+const char* const case3_claims[] = {
+    "adaptive: settles in about 50 s",
+    "standard: keeps oscillating" };
 
 const idapbc_scenario scenarios[] = {
-    { "case1", "Paper case 1: q(0) = (0, 91.7 deg), kv = 20, L = 0.5", 100.0, case1_q0, case1_q_dot0,
+    { "case1",
+      "Paper case 1: q(0) = (0, 91.7 deg), kv = 20, L = 0.5",
+      100.0, case1_q0, case1_q_dot0,
       case1_beta_hat0, case1_beta_true,
       case1_prm, 2, case1_claims },
-    { "case2", "Paper case 2: q(0) = (0, 91.7 deg), kv = 1, L = 0.5", 100.0, case2_q0, case2_q_dot0,
+    { "case2",
+      "Paper case 2: q(0) = (0, 91.7 deg), kv = 1, L = 0.5",
+      100.0, case2_q0, case2_q_dot0,
       case2_beta_hat0, case2_beta_true,
       case2_prm, 2, case2_claims },
-    { "case3", "Paper case 3: q(0) = (10, 0), kv = 50, L = 10", 100.0, case3_q0, case3_q_dot0,
+    { "case3",
+      "Paper case 3: q(0) = (10, 0), kv = 50, L = 10",
+      100.0, case3_q0, case3_q_dot0,
       case3_beta_hat0, case3_beta_true,
       case3_prm, 2, case3_claims },
 };

@@ -78,7 +78,8 @@ inline VecN momentum(const VecN& q, const VecN& q_dot, const Params& prm) {
 }
 
 /// Energy-shaping control of standard IDA-PBC.
-/// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (docs/mathematics.md §7).
+/// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
+///   (docs/mathematics.md §7).
 inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = std::tan(q[0]);
   const double t1 = std::asinh(t0);
@@ -478,7 +479,8 @@ inline VecK beta_hat_dot_paper(const VecN& q,
 }
 
 /// Adaptive law "matched".
-/// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8).
+/// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md
+///   §8).
 inline VecK beta_hat_dot_matched(const VecN& q,
                                  const VecN& q_dot,
                                  const VecN& q_ddot,
@@ -966,8 +968,10 @@ inline VecM step_standard(const VecN& q, const VecN& q_dot, const Params& prm) {
   return out;
 }
 
-/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
-/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9).
+/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an
+/// estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+///   (docs/mathematics.md §7-9).
 inline ControllerStep step_paper(const VecN& q,
                                  const VecN& q_dot,
                                  const VecN& q_ddot,
@@ -1112,8 +1116,10 @@ inline ControllerStep step_paper(const VecN& q,
   return out;
 }
 
-/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
-/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9).
+/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an
+/// estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+///   (docs/mathematics.md §7-9).
 inline ControllerStep step_matched(const VecN& q,
                                    const VecN& q_dot,
                                    const VecN& q_ddot,
@@ -1243,7 +1249,8 @@ inline ControllerStep step_matched(const VecN& q,
 }
 
 /// Desired energy and its derivatives.
-/// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (docs/mathematics.md §4).
+/// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
+///   (docs/mathematics.md §4).
 inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = std::tan(q[0]);
   const double t1 = prm.lp*prm.mp;

@@ -135,21 +135,29 @@ const idapbc_named prm_info[] = {
     {"gamma2", "adaptation gain of beta2", ""},
     {"gamma3", "adaptation gain of beta3", ""},
 };
-const double prm_default[] = { 1.0, 0.1, 0.5, 0.03333333333333333, 9.8, 1.0, 1.0, 1.0, 2.0, 0.1, 0.1, 0.01 };
+const double prm_default[] = { 1.0, 0.1, 0.5, 0.03333333333333333, 9.8, 1.0, 1.0, 1.0, 2.0,
+    0.1, 0.1, 0.01 };
 const double domain_lo[] = { -1.2, -5.0 };
 const double domain_hi[] = { 1.2, 5.0 };
 const double q_star[] = { 0.0, 0.0 };
 
-// Scenario "release": Released at rest 0.3 rad from the upright, with friction and a 10 % heavier cart
+// Scenario "release": Released at rest 0.3 rad from the upright, with friction and a 10 % heavier
+//   cart
 const double release_q0[] = { 0.3, 0.0 };
 const double release_q_dot0[] = { 0.0, 0.0 };
 const double release_beta_hat0[] = { 0.0, 0.0, 0.0 };
 const double release_beta_true[] = { 0.001, 0.1, 0.1 };
-const double release_prm[] = { 1.0, 0.1, 0.5, 0.03333333333333333, 9.8, 1.0, 1.0, 1.0, 2.0, 0.1, 0.1, 0.01 };
-const char* const release_claims[] = { "pendulum upright and cart back at the origin within the horizon" };
+const double release_prm[] = { 1.0, 0.1, 0.5, 0.03333333333333333, 9.8, 1.0, 1.0, 1.0, 2.0,
+    0.1, 0.1, 0.01 };
+const char* const release_claims[] = {
+    "pendulum upright and cart back at the origin within the "
+      "horizon" };
 
 const idapbc_scenario scenarios[] = {
-    { "release", "Released at rest 0.3 rad from the upright, with friction and a 10 % heavier cart", 60.0, release_q0, release_q_dot0,
+    { "release",
+      "Released at rest 0.3 rad from the upright, with friction and "
+      "a 10 % heavier cart",
+      60.0, release_q0, release_q_dot0,
       release_beta_hat0, release_beta_true,
       release_prm, 1, release_claims },
 };

@@ -76,7 +76,8 @@ inline VecN momentum([[maybe_unused]] const VecN& q, const VecN& q_dot, const Pa
 }
 
 /// Energy-shaping control of standard IDA-PBC.
-/// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (docs/mathematics.md §7).
+/// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
+///   (docs/mathematics.md §7).
 inline VecM u_es(const VecN& q, [[maybe_unused]] const VecN& p, const Params& prm) {
   const double t0 = q[0] + q[1];
   const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
@@ -169,7 +170,8 @@ inline VecK beta_hat_dot_paper(const VecN& q,
 }
 
 /// Adaptive law "matched".
-/// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8).
+/// Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md
+///   §8).
 inline VecK beta_hat_dot_matched([[maybe_unused]] const VecN& q,
                                  const VecN& q_dot,
                                  [[maybe_unused]] const VecN& q_ddot,
@@ -323,8 +325,10 @@ inline VecM step_standard(const VecN& q, const VecN& q_dot, const Params& prm) {
   return out;
 }
 
-/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
-/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9).
+/// One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an
+/// estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+///   (docs/mathematics.md §7-9).
 inline ControllerStep step_paper(const VecN& q,
                                  const VecN& q_dot,
                                  [[maybe_unused]] const VecN& q_ddot,
@@ -362,8 +366,10 @@ inline ControllerStep step_paper(const VecN& q,
   return out;
 }
 
-/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
-/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9).
+/// One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an
+/// estimate of q_ddot.
+/// Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+///   (docs/mathematics.md §7-9).
 inline ControllerStep step_matched(const VecN& q,
                                    const VecN& q_dot,
                                    [[maybe_unused]] const VecN& q_ddot,
@@ -399,7 +405,8 @@ inline ControllerStep step_matched(const VecN& q,
 }
 
 /// Desired energy and its derivatives.
-/// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (docs/mathematics.md §4).
+/// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
+///   (docs/mathematics.md §4).
 inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = prm.I1 - prm.I2;
   const double t1 = prm.a1 - prm.a2;

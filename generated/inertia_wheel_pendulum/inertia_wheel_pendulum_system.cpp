@@ -133,21 +133,28 @@ const idapbc_named prm_info[] = {
     {"gamma2", "adaptation gain of beta2", ""},
     {"gamma3", "adaptation gain of beta3", ""},
 };
-const double prm_default[] = { 0.04975, 0.00425, 1.79523, 1.0, 2.0, 5.0, 0.0003, 10.0, 0.01, 0.01, 0.01 };
+const double prm_default[] = { 0.04975, 0.00425, 1.79523, 1.0, 2.0, 5.0, 0.0003, 10.0, 0.01,
+    0.01, 0.01 };
 const double domain_lo[] = { -1.5707963267948966, -50.0 };
 const double domain_hi[] = { 1.5707963267948966, 50.0 };
 const double q_star[] = { 0.0, 0.0 };
 
-// Scenario "release": Released at rest 0.5 rad from the upright, with friction and a 5 % gravity error
+// Scenario "release": Released at rest 0.5 rad from the upright, with friction and a 5 % gravity
+//   error
 const double release_q0[] = { 0.5, 0.0 };
 const double release_q_dot0[] = { 0.0, 0.0 };
 const double release_beta_hat0[] = { 0.0, 0.0, 0.0 };
 const double release_beta_true[] = { 0.005, 0.01, 0.0897615 };
-const double release_prm[] = { 0.04975, 0.00425, 1.79523, 1.0, 2.0, 5.0, 0.0003, 10.0, 0.01, 0.01, 0.01 };
-const char* const release_claims[] = { "pendulum and wheel settle at the upright within the horizon" };
+const double release_prm[] = { 0.04975, 0.00425, 1.79523, 1.0, 2.0, 5.0, 0.0003, 10.0, 0.01,
+    0.01, 0.01 };
+const char* const release_claims[] = {
+    "pendulum and wheel settle at the upright within the horizon" };
 
 const idapbc_scenario scenarios[] = {
-    { "release", "Released at rest 0.5 rad from the upright, with friction and a 5 % gravity error", 30.0, release_q0, release_q_dot0,
+    { "release",
+      "Released at rest 0.5 rad from the upright, with friction and "
+      "a 5 % gravity error",
+      30.0, release_q0, release_q_dot0,
       release_beta_hat0, release_beta_true,
       release_prm, 1, release_claims },
 };

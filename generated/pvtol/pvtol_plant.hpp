@@ -18,7 +18,8 @@ struct Dynamics {
 };
 
 /// The true plant in Lagrangian form: mass q_ddot = G u + force.
-/// Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3).
+/// Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V -
+///   b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3).
 inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, const Params& prm) {
   const double t0 = std::sin(q[2]);
   const double t1 = std::cos(q[2]);

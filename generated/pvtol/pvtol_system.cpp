@@ -142,16 +142,21 @@ const double domain_lo[] = { -10.0, -10.0, -1.2 };
 const double domain_hi[] = { 10.0, 10.0, 1.2 };
 const double q_star[] = { 0.0, 0.0, 0.0 };
 
-// Scenario "reposition": From hover at (x, y) = (2, -1) to the origin, with drag and rotational damping
+// Scenario "reposition": From hover at (x, y) = (2, -1) to the origin, with drag and rotational
+//   damping
 const double reposition_q0[] = { 2.0, -1.0, 0.0 };
 const double reposition_q_dot0[] = { 0.0, 0.0, 0.0 };
 const double reposition_beta_hat0[] = { 0.0, 0.0, 0.0 };
 const double reposition_beta_true[] = { 0.1, 0.1, 0.05 };
 const double reposition_prm[] = { 0.1, 1.0, 1.0, 2.0, 1.0, 0.3, 1.0, 1.0, 3.0, 0.5, 0.5, 0.5 };
-const char* const reposition_claims[] = { "aircraft settles level at the origin within the horizon" };
+const char* const reposition_claims[] = {
+    "aircraft settles level at the origin within the horizon" };
 
 const idapbc_scenario scenarios[] = {
-    { "reposition", "From hover at (x, y) = (2, -1) to the origin, with drag and rotational damping", 60.0, reposition_q0, reposition_q_dot0,
+    { "reposition",
+      "From hover at (x, y) = (2, -1) to the origin, with drag and "
+      "rotational damping",
+      60.0, reposition_q0, reposition_q_dot0,
       reposition_beta_hat0, reposition_beta_true,
       reposition_prm, 1, reposition_claims },
 };

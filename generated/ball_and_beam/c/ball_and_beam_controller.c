@@ -32,7 +32,8 @@ void ball_and_beam_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
 }
 
 /* Energy-shaping control of standard IDA-PBC.
- * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (docs/mathematics.md §7). */
+ * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
+ *   (docs/mathematics.md §7). */
 void ball_and_beam_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                         const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                         const ball_and_beam_params* prm,
@@ -158,7 +159,8 @@ void ball_and_beam_beta_hat_dot_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENG
 }
 
 /* Adaptive law "matched".
- * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8). */
+ * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md
+ *   §8). */
 void ball_and_beam_beta_hat_dot_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                         const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
@@ -302,8 +304,10 @@ void ball_and_beam_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)
   u[0] = 0.5*t16/t12;
 }
 
-/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
- * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9). */
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate
+ * of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+ *   (docs/mathematics.md §7-9). */
 void ball_and_beam_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                               const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                               const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
@@ -360,8 +364,10 @@ void ball_and_beam_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
   B1[7] = -t18*prm->gamma[3]*t20;
 }
 
-/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
- * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9). */
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an
+ * estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+ *   (docs/mathematics.md §7-9). */
 void ball_and_beam_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                 const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
@@ -413,7 +419,8 @@ void ball_and_beam_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]
 }
 
 /* Desired energy and its derivatives.
- * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (docs/mathematics.md §4). */
+ * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
+ *   (docs/mathematics.md §4). */
 void ball_and_beam_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                           const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                           const ball_and_beam_params* prm,
@@ -532,7 +539,8 @@ double ball_and_beam_dHd_dt_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGT
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
- * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3). */
+ * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V -
+ *   b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3). */
 void ball_and_beam_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                   const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                   const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],

@@ -56,7 +56,8 @@ void inertia_wheel_pendulum_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGT
                                      double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]);
 
 /* Energy-shaping control of standard IDA-PBC.
- * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (docs/mathematics.md §7). */
+ * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
+ *   (docs/mathematics.md §7). */
 void inertia_wheel_pendulum_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                  const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                  const inertia_wheel_pendulum_params* prm,
@@ -106,7 +107,8 @@ void inertia_wheel_pendulum_beta_hat_dot_paper(
     double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]);
 
 /* Adaptive law "matched".
- * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8). */
+ * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md
+ *   §8). */
 void inertia_wheel_pendulum_beta_hat_dot_matched(
     const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
     const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
@@ -148,8 +150,10 @@ void inertia_wheel_pendulum_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_
                                           const inertia_wheel_pendulum_params* prm,
                                           double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]);
 
-/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
- * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9). */
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate
+ * of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+ *   (docs/mathematics.md §7-9). */
 void inertia_wheel_pendulum_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                        const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                        const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
@@ -160,8 +164,10 @@ void inertia_wheel_pendulum_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LEN
                                        double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                        double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]);
 
-/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
- * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9). */
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an
+ * estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+ *   (docs/mathematics.md §7-9). */
 void inertia_wheel_pendulum_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                          const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                          const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
@@ -173,7 +179,8 @@ void inertia_wheel_pendulum_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_L
                                          double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]);
 
 /* Desired energy and its derivatives.
- * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (docs/mathematics.md §4). */
+ * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
+ *   (docs/mathematics.md §4). */
 void inertia_wheel_pendulum_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                    const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                    const inertia_wheel_pendulum_params* prm,
@@ -213,7 +220,8 @@ double inertia_wheel_pendulum_dHd_dt_standard(
     const inertia_wheel_pendulum_params* prm);
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
- * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3). */
+ * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V -
+ *   b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3). */
 void inertia_wheel_pendulum_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                            const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                            const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],

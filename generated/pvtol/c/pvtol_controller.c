@@ -72,7 +72,8 @@ void pvtol_momentum(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
 }
 
 /* Energy-shaping control of standard IDA-PBC.
- * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p) (docs/mathematics.md §7). */
+ * Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
+ *   (docs/mathematics.md §7). */
 void pvtol_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                 const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                 const pvtol_params* prm,
@@ -581,7 +582,8 @@ void pvtol_beta_hat_dot_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
 }
 
 /* Adaptive law "matched".
- * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8). */
+ * Implements beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md
+ *   §8). */
 void pvtol_beta_hat_dot_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                                 const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                                 const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
@@ -1254,8 +1256,10 @@ void pvtol_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
   u[1] = t113 - (t48*prm->eps + t36 + t27 + t28)*prm->kv2;
 }
 
-/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate of q_ddot.
- * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9). */
+/* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate
+ * of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+ *   (docs/mathematics.md §7-9). */
 void pvtol_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                       const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                       const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
@@ -1423,8 +1427,10 @@ void pvtol_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
   B1[8] = 0.0;
 }
 
-/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an estimate of q_ddot.
- * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot (docs/mathematics.md §7-9). */
+/* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an
+ * estimate of q_ddot.
+ * Implements u* and beta_hat_dot with p = M(q) q_dot, and their derivatives U1 and B1 by q_ddot
+ *   (docs/mathematics.md §7-9). */
 void pvtol_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                         const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                         const double q_ddot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
@@ -1600,7 +1606,8 @@ void pvtol_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
 }
 
 /* Desired energy and its derivatives.
- * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p (docs/mathematics.md §4). */
+ * Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
+ *   (docs/mathematics.md §4). */
 void pvtol_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                   const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                   const pvtol_params* prm,
@@ -1964,7 +1971,8 @@ double pvtol_dHd_dt_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
- * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V - b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3). */
+ * Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V -
+ *   b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3). */
 void pvtol_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                           const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                           const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
