@@ -19,6 +19,9 @@ function(idapbc_stage name)
 endfunction()
 
 idapbc_stage(spec DEPS tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)
+# The hardware settings of a scenario obey the simulation's own rules
+# (runtime/hardware_rules.hpp, header-only, standard C++ only).
+target_include_directories(idapbc_spec PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 idapbc_stage(zero DEPS Eigen3::Eigen fmt::fmt)
 idapbc_stage(emit DEPS fmt::fmt)
 idapbc_stage(model DEPS idapbc_spec idapbc_zero Eigen3::Eigen fmt::fmt)

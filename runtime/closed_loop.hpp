@@ -11,6 +11,7 @@
 #include "loop_solver.hpp"
 #include "run_setup.hpp"
 #include "system_abi.h"
+#include "trajectory.hpp"
 
 namespace idapbc::runtime {
 
@@ -47,6 +48,9 @@ class ClosedLoop {
   const RunSetup& setup() const { return setup_; }
   Controller controller() const { return controller_; }
   int state_size() const { return 2 * system_.n + system_.k; }
+  /// The rows of this run: with the firmware columns when the setup's hardware
+  /// runs the firmware loop.
+  RowLayout layout() const { return RowLayout(system_, setup_.hardware.firmware()); }
   /// (q0, q_dot0, beta_hat0).
   std::vector<double> initial_state() const;
 

@@ -15,6 +15,15 @@ std::string csv_file_name(Controller controller, bool failed) {
   return fmt::format("{}{}.csv", controller_name(controller), failed ? ".failed" : "");
 }
 
+std::string exact_csv_file_name(Controller controller, bool failed) {
+  return fmt::format("{}.exact{}.csv", controller_name(controller), failed ? ".failed" : "");
+}
+
+std::string run_csv_name(const RunResult& run) {
+  return run.reference ? exact_csv_file_name(run.controller, run.integration.failed)
+                       : csv_file_name(run.controller, run.integration.failed);
+}
+
 namespace {
 
 // Rows are written out in pieces of about this size.

@@ -18,6 +18,12 @@ namespace idapbc::runtime {
 /// "adaptive.csv", or "adaptive.failed.csv" for a run that stopped before t_end.
 std::string csv_file_name(Controller controller, bool failed);
 
+/// "adaptive.exact.csv" (".exact.failed.csv"): the exact-loop run beside a firmware run.
+std::string exact_csv_file_name(Controller controller, bool failed);
+
+/// The file of `run`: csv_file_name, or exact_csv_file_name for a reference run.
+std::string run_csv_name(const RunResult& run);
+
 /// A CSV file written as the rows come (RowSink): the header line first, then
 /// the rows through a buffer, so a long run needs no memory for them. Throws
 /// std::runtime_error naming the path and the system's reason when the file

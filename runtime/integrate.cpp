@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "firmware.hpp"
 #include "signals.hpp"
 
 namespace idapbc::runtime {
@@ -39,10 +40,13 @@ class Recorder {
  public:
   Recorder(ClosedLoop& loop, RowSink& sink, const ProgressCallback& progress)
       : loop_(loop), sink_(sink), progress_(progress), writer_(loop),
-        row_(RowLayout(loop.system()).width()) {}
+        row_(loop.layout().width()) {}
+
+  /// Rows from now on carry the firmware's last sample too.
+  void set_firmware(const FirmwareSample* firmware) { firmware_ = firmware; }
 
   void record(double t, const State& x, const LoopEvaluation& e) {
-    writer_.write(t, x.data(), e, row_.data());
+    writer_.write(t, x.data(), e, row_.data(), firmware_);
     sink_.add(row_.data());
     ++rows_;
     t_last_ = t;
@@ -71,6 +75,7 @@ class Recorder {
   RowSink& sink_;
   const ProgressCallback& progress_;
   RowWriter writer_;
+  const FirmwareSample* firmware_ = nullptr;
   std::vector<double> row_;
   std::size_t rows_ = 0;
   double t_last_ = 0;
@@ -92,8 +97,12 @@ void integrate_continuous(ClosedLoop& loop, const IntegrationOptions& options,
                           odeint::max_step_checker(kMaxStepsBetweenSamples));
 }
 
+// The controller's action at a sample instant, from the true state there.
+using Sampler = std::function<const ControlAction&(double t, const State& x)>;
+
 void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
-                       const OutputGrid& grid, Recorder& recorder, State& x) {
+                       const OutputGrid& grid, Recorder& recorder, State& x,
+                       const Sampler& sample) {
   const double period = 1 / options.rate_hz;
   const double eps = kTimeTolerance * std::min(period, options.dt);
   const double t_end = grid.back();
@@ -105,7 +114,7 @@ void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
 
   for (long k = 0;; ++k) {
     const double t = std::min(static_cast<double>(k) * period, t_end);
-    held = loop.evaluate(t, x.data()).action;  // the sample: loop solved at this instant
+    held = sample(t, x);
     recorder.tick(t);
     // Grid points at the sample instant see the new action.
     for (; next < grid.size() && grid[next] <= t + eps; ++next) {
@@ -167,27 +176,47 @@ std::vector<double> output_grid(double t_end, double dt) {
   return {grid.begin(), grid.end()};
 }
 
+IntegrationOptions run_integration(const IntegrationOptions& command, const RunSetup& setup) {
+  IntegrationOptions o = command;
+  if (!(o.rate_hz > 0) && setup.hardware.rate_hz) o.rate_hz = *setup.hardware.rate_hz;
+  return o;
+}
+
 Integration integrate(ClosedLoop& loop, const IntegrationOptions& options) {
-  Integration result{RowLayout(loop.system())};
+  Integration result{loop.layout()};
   Integration streamed = integrate(loop, options, result.trajectory);
   streamed.trajectory = std::move(result.trajectory);
   return streamed;
 }
 
-Integration integrate(ClosedLoop& loop, const IntegrationOptions& options, RowSink& sink,
+Integration integrate(ClosedLoop& loop, const IntegrationOptions& command_options, RowSink& sink,
                       const ProgressCallback& progress) {
+  const IntegrationOptions options = run_integration(command_options, loop.setup());
   validate_integration_options(options);
-  Integration result{RowLayout(loop.system())};
+  validate_hardware(loop.system(), loop.setup().hardware, options.rate_hz);
+  Integration result{loop.layout()};
   const OutputGrid grid(loop.setup().t_end, options.dt);
   Recorder recorder(loop, sink, progress);
   State x = loop.initial_state();
 
   const auto start = std::chrono::steady_clock::now();
   try {
-    if (options.rate_hz > 0)
-      integrate_sampled(loop, options, grid, recorder, x);
-    else
+    if (loop.setup().hardware.firmware()) {
+      Firmware firmware(loop, options.rate_hz);
+      recorder.set_firmware(&firmware.last());
+      integrate_sampled(loop, options, grid, recorder, x,
+                        [&firmware](double t, const State& state) -> const ControlAction& {
+                          return firmware.sample(t, state.data());
+                        });
+    } else if (options.rate_hz > 0) {
+      // The exact loop, sampled: the algebraic loop solved at each instant.
+      integrate_sampled(loop, options, grid, recorder, x,
+                        [&loop](double t, const State& state) -> const ControlAction& {
+                          return loop.evaluate(t, state.data()).action;
+                        });
+    } else {
       integrate_continuous(loop, options, grid, recorder, x);
+    }
   } catch (const SimulationFailure& failure) {
     result.failed = true;
     result.failure = failure.what();

@@ -70,6 +70,11 @@ class OutputGrid {
   std::size_t size_;
 };
 
+/// The options a run of `setup` is integrated with: the command's, with the
+/// setup's sample rate (a scenario's `rate`, --set rate) when the command
+/// gives none (--rate wins).
+IntegrationOptions run_integration(const IntegrationOptions& command, const RunSetup& setup);
+
 /// The instants of OutputGrid(t_end, dt) as a vector.
 std::vector<double> output_grid(double t_end, double dt);
 
@@ -94,6 +99,10 @@ using ProgressCallback = std::function<void(double t)>;
 /// With rate_hz > 0 the controller (u and beta_hat_dot, the loop solved at the
 /// sample instant) is evaluated at t = 0, 1/rate, 2/rate, ... and held while
 /// the plant is integrated between samples, restarting the stepper at each.
+/// With the setup's hardware settings (hardware_options.hpp) the samples are
+/// the firmware's (firmware.hpp): measured and estimated state, no loop solved,
+/// delay, saturation and rate limit; rows then carry the firmware columns.
+/// The rate is run_integration's; invalid settings throw std::invalid_argument.
 /// A non-finite state, q leaving the domain box (checked on the grid), a bad
 /// loop matrix or an integrator error stop the run: the result is marked failed
 /// and keeps the rows recorded before.

@@ -10,6 +10,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "hardware_rules.hpp"
+
 namespace idapbc::runtime {
 
 namespace {
@@ -58,8 +60,7 @@ double parse_number(const std::string& assignment, const std::string& text) {
   return x;
 }
 
-std::vector<double> parse_vector(const std::string& assignment, const std::string& name,
-                                 const std::string& text, int expected) {
+std::vector<double> parse_list(const std::string& assignment, const std::string& text) {
   std::vector<double> values;
   std::size_t start = 0;
   while (true) {
@@ -68,6 +69,12 @@ std::vector<double> parse_vector(const std::string& assignment, const std::strin
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
+  return values;
+}
+
+std::vector<double> parse_vector(const std::string& assignment, const std::string& name,
+                                 const std::string& text, int expected) {
+  const std::vector<double> values = parse_list(assignment, text);
   if (static_cast<int>(values.size()) != expected)
     fail(assignment, fmt::format("{} expects {} comma-separated values, got {}", name, expected,
                                  values.size()));
@@ -134,7 +141,13 @@ void apply_one(const idapbc_system& system, const std::string& assignment, RunSe
       assigned.take(assignment, name);
       return;
     }
-  if (name == "t_end") {
+  if (hardware::find_setting(name)) {
+    try {
+      set_hardware(system, name, parse_list(assignment, value), setup.hardware);
+    } catch (const std::invalid_argument& e) {
+      fail(assignment, e.what());
+    }
+  } else if (name == "t_end") {
     setup.t_end = parse_number(assignment, value);
   } else if (name == "q0") {
     setup.q0 = parse_vector(assignment, name, value, system.n);
@@ -162,6 +175,7 @@ std::vector<std::string> override_names(const idapbc_system& system) {
   for (int i = 0; i < system.n_prm; ++i) names.emplace_back(system.prm_info[i].name);
   names.insert(names.end(), std::begin(kVectorNames), std::end(kVectorNames));
   names.emplace_back("t_end");
+  for (const hardware::Setting& setting : hardware::settings()) names.emplace_back(setting.name);
   return names;
 }
 

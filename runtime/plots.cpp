@@ -42,6 +42,8 @@ std::string run_title(const ScenarioRuns& runs, const RunResult& run) {
   std::string title = run.controller == Controller::Adaptive
                           ? fmt::format("adaptive ({} law)", law_name(runs.setup.law))
                           : std::string("standard");
+  if (run.firmware) title += ", firmware loop";
+  if (run.reference) title += ", exact loop";
   if (run.integration.failed)
     title += fmt::format(" - failed at t = {:.4g} s", run.metrics.t_final);
   return title;
@@ -80,7 +82,7 @@ class ScriptWriter {
   std::string curve(const RunResult& run, const std::string& using_, const std::string& style,
                     const std::string& color, const std::string& title) const {
     return fmt::format("{} skip 1 using {} with lines {} lc rgb \"{}\" title {}",
-                       gnuplot_string(csv_file_name(run.controller, run.integration.failed)),
+                       gnuplot_string(run_csv_name(run)),
                        using_, style, color, gnuplot_string(title));
   }
 
@@ -137,6 +139,10 @@ std::vector<Figure> scenario_figures(const idapbc_system& system, const Scenario
   for (const RunResult& run : runs.runs)
     if (run.integration.rows >= 2) plotted.push_back(&run);
   if (plotted.empty()) return {};
+  // The exact-loop runs beside firmware runs: thin dashed curves of the same colour.
+  std::vector<const RunResult*> references;
+  for (const RunResult& run : runs.exact_runs)
+    if (run.integration.rows >= 2) references.push_back(&run);
   const RowLayout layout(system);
   const ScriptWriter writer(system, runs);
   const std::string time_axis = "time [s]";
@@ -151,6 +157,9 @@ std::vector<Figure> scenario_figures(const idapbc_system& system, const Scenario
     std::vector<std::string> curves;
     for (const RunResult* run : plotted)
       curves.push_back(writer.curve(*run, "1:" + column(layout.q(i), degrees), "lw 2",
+                                    run_color(run->controller), run_title(runs, *run)));
+    for (const RunResult* run : references)
+      curves.push_back(writer.curve(*run, "1:" + column(layout.q(i), degrees), "lw 1 dt 2",
                                     run_color(run->controller), run_title(runs, *run)));
     const double target = degrees ? system.q_star[i] * 180 / 3.14159265358979323846 : system.q_star[i];
     curves.push_back(constant_line(target, "gray40", fmt::format("target {}* = {:.4g}", q.name, target)));
@@ -167,6 +176,13 @@ std::vector<Figure> scenario_figures(const idapbc_system& system, const Scenario
     for (const RunResult* run : plotted)
       curves.push_back(writer.curve(*run, "1:" + column(layout.u(j), false), "lw 1.5",
                                     run_color(run->controller), run_title(runs, *run)));
+    for (const RunResult* run : references)
+      curves.push_back(writer.curve(*run, "1:" + column(layout.u(j), false), "lw 1 dt 2",
+                                    run_color(run->controller), run_title(runs, *run)));
+    if (const auto& u_max = runs.setup.hardware.u_max) {
+      curves.push_back(constant_line((*u_max)[j], "gray40", fmt::format("saturation +-{:g}", (*u_max)[j])));
+      curves.push_back(constant_line(-(*u_max)[j], "gray40", ""));
+    }
     f.script += plot_command(curves);
     figures.push_back(f);
   }
@@ -200,6 +216,29 @@ std::vector<Figure> scenario_figures(const idapbc_system& system, const Scenario
       curves.push_back(writer.curve(
           *run, column(layout.q(i), degrees) + ":" + column(layout.q_dot(i), degrees), "lw 1.5",
           run_color(run->controller), run_title(runs, *run)));
+    f.script += plot_command(curves);
+    figures.push_back(f);
+  }
+
+  // The firmware's acceleration estimate against the plant's acceleration.
+  const RowLayout firmware_layout(system, true);
+  for (int i = 0; i < system.n; ++i) {
+    const idapbc_named& q = system.coordinates[i];
+    const bool degrees = is_angle(q);
+    std::vector<std::string> curves;
+    for (const RunResult* run : plotted) {
+      // Only the adaptive controller uses q_ddot.
+      if (!run->firmware || run->controller != Controller::Adaptive) continue;
+      curves.push_back(writer.curve(*run, "1:" + column(firmware_layout.q_ddot_est(i), degrees),
+                                    "lw 1", "gray50", fmt::format("firmware's estimate of {}_ddot", q.name)));
+      curves.push_back(writer.curve(*run, "1:" + column(firmware_layout.q_ddot(i), degrees),
+                                    "lw 1.5", run_color(run->controller),
+                                    fmt::format("{}_ddot of the plant, {}", q.name, run_title(runs, *run))));
+    }
+    if (curves.empty()) break;
+    Figure f = writer.begin(fmt::format("acceleration_{}", q.name),
+                            fmt::format("acceleration of {}: the plant's and the firmware's estimate", q.name),
+                            time_axis, axis_label(fmt::format("{}_ddot", q.name), plotted_unit(q, "/s^2")));
     f.script += plot_command(curves);
     figures.push_back(f);
   }

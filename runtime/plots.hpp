@@ -24,7 +24,9 @@ struct Figure {
 /// ("estimates", when an adaptive run has rows), each phase portrait
 /// ("phase_<q>", q against q_dot) and H_d on a log scale with H_d* of the
 /// adaptive loop ("energy"). Runs with fewer than 2 rows are left out; with
-/// none left there are no figures. pngcairo, 900 x 540.
+/// none left there are no figures. With the firmware loop, the coordinates
+/// and inputs of the exact-loop runs are drawn beside them, thin and dashed.
+/// pngcairo, 900 x 540.
 std::vector<Figure> scenario_figures(const idapbc_system& system, const ScenarioRuns& runs);
 
 /// Writes the figures' scripts into `dir` and runs `gnuplot script.gp` there

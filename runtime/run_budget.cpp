@@ -11,14 +11,17 @@ namespace idapbc::runtime {
 WorkEstimate estimate_work(const idapbc_system& system, const std::vector<RunSetup>& setups,
                            int runs_per_setup, const IntegrationOptions& options) {
   WorkEstimate w;
-  const double width = RowLayout(system).width();
   for (const RunSetup& setup : setups) {
+    const bool firmware = setup.hardware.firmware();
+    const double width = RowLayout(system, firmware).width();
+    const double rate_hz = run_integration(options, setup).rate_hz;
+    // A firmware run comes with its exact-loop run.
+    const int runs = firmware ? 2 * runs_per_setup : runs_per_setup;
     // Doubles, not OutputGrid: t_end = 1e300 must not overflow the count.
     const double rows = std::floor(setup.t_end / options.dt) + 2;
-    w.output_rows += runs_per_setup * rows;
-    w.csv_bytes += runs_per_setup * rows * width * kBytesPerValue;
-    if (options.rate_hz > 0)
-      w.controller_samples += runs_per_setup * (std::ceil(setup.t_end * options.rate_hz) + 1);
+    w.output_rows += runs * rows;
+    w.csv_bytes += runs * rows * width * kBytesPerValue;
+    if (rate_hz > 0) w.controller_samples += runs * (std::ceil(setup.t_end * rate_hz) + 1);
   }
   return w;
 }

@@ -30,7 +30,9 @@ inline constexpr double kMaxControllerSamples = 1e8;
 /// and a comma; ball and beam's case 1 measures 19.8).
 inline constexpr double kBytesPerValue = 20;
 
-/// The work of running `runs_per_setup` controllers on each setup.
+/// The work of running `runs_per_setup` controllers on each setup (twice on a
+/// setup with the firmware loop: it also runs the exact loop), each at its
+/// run_integration rate.
 WorkEstimate estimate_work(const idapbc_system& system, const std::vector<RunSetup>& setups,
                            int runs_per_setup, const IntegrationOptions& options);
 

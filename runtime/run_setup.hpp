@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hardware_options.hpp"
 #include "system_abi.h"
 
 namespace idapbc::runtime {
@@ -27,6 +28,7 @@ struct RunSetup {
   std::vector<double> prm;     ///< n_prm: [parameters, gains, gamma_1..k]
   std::vector<double> q0, q_dot0;            ///< n
   std::vector<double> beta_hat0, beta_true;  ///< k
+  HardwareOptions hardware;  ///< sample rate, measurement and actuation (none: the exact loop)
 };
 
 /// Scenario `index` of `system`, with the system's default adaptive law.

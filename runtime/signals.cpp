@@ -1,16 +1,19 @@
 #include "signals.hpp"
 
+#include "firmware.hpp"
+
 namespace idapbc::runtime {
 
 RowWriter::RowWriter(const ClosedLoop& loop)
     : loop_(loop),
-      layout_(loop.system()),
+      layout_(loop.layout()),
       y_d_(loop.system().m),
       grad_q_Hd_(loop.system().n),
       Md_inv_p_(loop.system().n),
       p_dot_(loop.system().n) {}
 
-void RowWriter::write(double t, const double* x, const LoopEvaluation& e, double* row) {
+void RowWriter::write(double t, const double* x, const LoopEvaluation& e, double* row,
+                      const FirmwareSample* firmware) {
   const idapbc_system& sys = loop_.system();
   const RunSetup& setup = loop_.setup();
   const int n = sys.n;
@@ -52,6 +55,15 @@ void RowWriter::write(double t, const double* x, const LoopEvaluation& e, double
       loop_.controller() == Controller::Adaptive
           ? sys.dHd_star_dt(setup.law, q, q_dot, e.q_ddot.data(), e.p.data(), beta_hat, beta, prm)
           : sys.dHd_dt(q, q_dot, e.q_ddot.data(), e.p.data(), beta, prm);
+  if (layout_.firmware() && firmware) {
+    for (int i = 0; i < n; ++i) {
+      row[layout_.q_meas(i)] = firmware->q_measured[i];
+      row[layout_.q_dot_est(i)] = firmware->q_dot[i];
+      row[layout_.q_ddot_est(i)] = firmware->q_ddot[i];
+      row[layout_.q_ddot(i)] = e.q_ddot[i];
+    }
+    for (int j = 0; j < sys.m; ++j) row[layout_.u_cmd(j)] = firmware->command[j];
+  }
 }
 
 }  // namespace idapbc::runtime

@@ -9,6 +9,8 @@
 
 namespace idapbc::runtime {
 
+struct FirmwareSample;
+
 /// Fills trajectory rows for one closed loop.
 class RowWriter {
  public:
@@ -21,7 +23,10 @@ class RowWriter {
   ///                        - sum_i (beta_i - beta_hat_i) beta_hat_dot_i / gamma_i
   /// with p_dot = momentum_rate(q, q_dot, q_ddot) from the plant's q_ddot; the
   /// predicted value is the table's dHd_star_dt (adaptive) or dHd_dt (standard).
-  void write(double t, const double* x, const LoopEvaluation& e, double* row);
+  /// With the firmware loop, `firmware` is its last sample, for the firmware
+  /// columns (the layout has them exactly when the loop's setup runs it).
+  void write(double t, const double* x, const LoopEvaluation& e, double* row,
+             const FirmwareSample* firmware = nullptr);
 
  private:
   const ClosedLoop& loop_;

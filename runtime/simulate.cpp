@@ -6,6 +6,12 @@
 
 namespace idapbc::runtime {
 
+RunSetup exact_loop_setup(const RunSetup& setup) {
+  RunSetup exact = setup;
+  exact.hardware = setup.hardware.exact_loop();
+  return exact;
+}
+
 RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controller controller,
                    const IntegrationOptions& options) {
   validate_setup(system, setup);
@@ -14,7 +20,7 @@ RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controlle
   Integration integration = integrate(loop, options);
   const std::vector<double> q_star(system.q_star, system.q_star + system.n);
   RunMetrics metrics = compute_metrics(integration.trajectory, q_star, integration.wall_seconds);
-  return {controller, std::move(integration), std::move(metrics)};
+  return {controller, std::move(integration), std::move(metrics), setup.hardware.firmware()};
 }
 
 namespace {
@@ -40,11 +46,11 @@ RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controlle
   validate_setup(system, setup);
   validate_integration_options(options);
   ClosedLoop loop(system, setup, controller);
-  MetricsRecorder metrics(RowLayout(system), std::vector<double>(system.q_star, system.q_star + system.n));
+  MetricsRecorder metrics(RowLayout(system, setup.hardware.firmware()), std::vector<double>(system.q_star, system.q_star + system.n));
   Tee tee(sink, metrics);
   Integration integration = integrate(loop, options, tee, progress);
   RunMetrics result = metrics.result(integration.wall_seconds);
-  return {controller, std::move(integration), std::move(result)};
+  return {controller, std::move(integration), std::move(result), setup.hardware.firmware()};
 }
 
 }  // namespace idapbc::runtime

@@ -16,6 +16,8 @@ struct RunResult {
   Controller controller;
   Integration integration;
   RunMetrics metrics;
+  bool firmware = false;   ///< run with the firmware loop (the setup's hardware settings)
+  bool reference = false;  ///< the exact-loop run beside a firmware run
 };
 
 /// A scenario as simulated: the setup after overrides and each run.
@@ -24,11 +26,19 @@ struct ScenarioRuns {
   IntegrationOptions integration;
   std::vector<std::string> overrides;  ///< the --set assignments applied
   std::vector<RunResult> runs;         ///< adaptive first when both
+  /// With the firmware loop: the same controllers on the exact loop (same
+  /// rate; exact state, loop solved, no limits), in the order of `runs`.
+  std::vector<RunResult> exact_runs;
 };
+
+/// `setup` with its hardware settings dropped but the sample rate: the exact
+/// loop a firmware run is compared with.
+RunSetup exact_loop_setup(const RunSetup& setup);
 
 /// Integrates `controller` on `setup` and computes the run's metrics against
 /// the table's q_star. Never throws for a run that fails midway (see
 /// integrate()); throws std::invalid_argument for an invalid setup or options.
+/// The rate is run_integration(options, setup)'s.
 RunResult simulate(const idapbc_system& system, const RunSetup& setup, Controller controller,
                    const IntegrationOptions& options);
 

@@ -53,8 +53,12 @@ std::vector<Controller> selected_controllers(ControllerSelection selection) {
 RunSetup prepared_setup(const idapbc_system& system, int index, const SimulateOptions& options) {
   RunSetup setup = scenario_setup(system, index);
   if (options.law) setup.law = *options.law;
+  if (const auto it = options.scenario_hardware.find(setup.scenario);
+      it != options.scenario_hardware.end())
+    apply_overrides(system, it->second, setup);
   apply_overrides(system, options.set, setup);
   validate_setup(system, setup);
+  validate_hardware(system, setup.hardware, run_integration(options.integration, setup).rate_hz);
   return setup;
 }
 
@@ -78,9 +82,16 @@ ControllerSelection parse_controller_selection(const std::string& name) {
 
 ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
                                const SimulateOptions& options) {
-  ScenarioRuns runs{prepared_setup(system, index, options), options.integration, options.set, {}};
-  for (Controller controller : selected_controllers(options.controllers))
+  RunSetup setup = prepared_setup(system, index, options);
+  ScenarioRuns runs{setup, run_integration(options.integration, setup), options.set, {}, {}};
+  for (Controller controller : selected_controllers(options.controllers)) {
     runs.runs.push_back(simulate(system, runs.setup, controller, options.integration));
+    if (runs.setup.hardware.firmware()) {
+      runs.exact_runs.push_back(
+          simulate(system, exact_loop_setup(runs.setup), controller, options.integration));
+      runs.exact_runs.back().reference = true;
+    }
+  }
   return runs;
 }
 
@@ -107,29 +118,40 @@ int run_simulate(const idapbc_system& system, const SimulateOptions& options, st
     check_replaceable(dirs.back());
   }
 
-  const RowLayout layout(system);
   std::vector<ScenarioRuns> all_runs;
   bool all_ok = true;
   for (std::size_t s = 0; s < setups.size(); ++s) {
     ResultDir result(dirs[s]);
-    ScenarioRuns runs{setups[s], options.integration, options.set, {}};
-    for (Controller controller : controllers) {
-      const fs::path part = result.staging() / fmt::format("{}.csv.part", controller_name(controller));
-      CsvWriter csv(part, layout.column_names(system));
+    ScenarioRuns runs{setups[s], run_integration(options.integration, setups[s]), options.set, {},
+                      {}};
+    const bool firmware = runs.setup.hardware.firmware();
+    if (firmware)
+      out << fmt::format("{} hardware: {:g} Hz; {}\n", runs.setup.scenario,
+                         runs.integration.rate_hz, hardware_text(system, runs.setup.hardware));
+    // One run of `controller` on `setup`, streamed into its CSV file.
+    const auto run_one = [&](const RunSetup& setup, Controller controller, bool reference) {
+      const std::string label = fmt::format("{}{}", controller_name(controller),
+                                            reference ? ".exact" : "");
+      const fs::path part = result.staging() / (label + ".csv.part");
+      CsvWriter csv(part, RowLayout(system, setup.hardware.firmware()).column_names(system));
       RunResult run = [&] {
         ProgressLine progress(err, options.progress,
-                              fmt::format("{} {}", runs.setup.scenario, controller_name(controller)),
-                              runs.setup.t_end);
-        return simulate(system, runs.setup, controller, options.integration, csv,
+                              fmt::format("{} {}", setup.scenario, label), setup.t_end);
+        return simulate(system, setup, controller, options.integration, csv,
                         [&progress](double t) { progress.update(t); });
       }();
+      run.reference = reference;
       csv.close();
-      const std::string name = csv_file_name(controller, run.integration.failed);
+      const std::string name = run_csv_name(run);
       fs::rename(part, result.staging() / name);
       out << run_summary_line(system, runs, run) << "\n  -> "
           << (result.destination() / name).string() << "\n";
       all_ok = all_ok && !run.integration.failed;
-      runs.runs.push_back(std::move(run));
+      return run;
+    };
+    for (Controller controller : controllers) {
+      runs.runs.push_back(run_one(runs.setup, controller, false));
+      if (firmware) runs.exact_runs.push_back(run_one(exact_loop_setup(runs.setup), controller, true));
     }
     write_text(result.staging() / "summary.json", summary_json(system, runs).dump(2) + "\n");
     if (options.plot) plot_scenario(system, runs, result.staging(), err);

@@ -2,6 +2,7 @@
 // figures. The command line fills SimulateOptions and calls run_simulate.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -23,6 +24,9 @@ struct SimulateOptions {
   std::optional<int> law;  ///< IDAPBC_LAW_PAPER or _MATCHED; default: the system's default_law
   ControllerSelection controllers = ControllerSelection::Both;
   std::vector<std::string> set;    ///< "NAME=VALUE" overrides (see apply_overrides)
+  /// A scenario's own hardware settings (its keys in the spec) as "NAME=VALUE",
+  /// by scenario name; applied before `set`, which overrides them.
+  std::map<std::string, std::vector<std::string>> scenario_hardware;
   IntegrationOptions integration;  ///< rtol, atol, output step dt, rate_hz (0: continuous)
   /// One scenario: its output folder (default results/<system>/<scenario>).
   /// With `all`: the folder holding one folder per scenario and summary.md
@@ -41,15 +45,18 @@ int parse_law(const std::string& name);
 ControllerSelection parse_controller_selection(const std::string& name);
 
 /// Simulates the selected controllers on scenario `index` with the options'
-/// law, overrides and integration options. Throws std::invalid_argument for
-/// bad overrides or options.
+/// law, overrides and integration options, and with the firmware loop also
+/// each on the exact loop (exact_runs). Throws std::invalid_argument for bad
+/// overrides or options.
 ScenarioRuns simulate_scenario(const idapbc_system& system, int index,
                                const SimulateOptions& options);
 
 /// Runs `idapbc simulate`: for each selected scenario, writes
 /// <dir>/{adaptive,standard}.csv (".failed.csv" for a run that stopped),
 /// <dir>/summary.json and, unless plot is off, the figures with their gnuplot
-/// scripts; with `all`, also summary.md. Rows are streamed to the CSV files
+/// scripts; with `all`, also summary.md. With hardware settings that run the
+/// firmware loop, each controller also runs on the exact loop at the same
+/// rate, into <dir>/{adaptive,standard}.exact.csv, reported beside it. Rows are streamed to the CSV files
 /// (memory does not grow with t_end) inside a fresh folder that replaces
 /// <dir> once complete (result_dir.hpp). Prints one summary per run on `out`
 /// and warnings (and progress) on `err`. Returns 0 when every run reached

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "csv_output.hpp"
+#include "hardware_options.hpp"
 
 namespace idapbc::runtime {
 
@@ -23,6 +24,18 @@ std::string controller_title(const RunSetup& setup, Controller controller) {
   return controller == Controller::Adaptive
              ? fmt::format("adaptive ({} law)", law_name(setup.law))
              : std::string("standard");
+}
+
+// The controller, and which loop when a scenario runs the firmware loop.
+std::string run_title(const RunSetup& setup, const RunResult& run) {
+  const std::string title = controller_title(setup, run.controller);
+  if (run.firmware) return title + ", firmware loop";
+  if (run.reference) return title + ", exact loop";
+  return title;
+}
+
+bool has_hardware(const RunSetup& setup) {
+  return setup.hardware.rate_hz || setup.hardware.firmware();
 }
 
 std::string number(double x) { return std::isnan(x) ? "n/a" : fmt::format("{:.3g}", x); }
@@ -57,7 +70,7 @@ json run_json(const idapbc_system& system, const RunResult& run) {
     inputs[system.inputs[j].name] = {{"peak_abs", m.inputs[j].peak_abs},
                                      {"integral_square", m.inputs[j].integral_square}};
   json result = {{"status", integration.failed ? "failed" : "ok"},
-                 {"csv", csv_file_name(run.controller, integration.failed)},
+                 {"csv", run_csv_name(run)},
                  {"rows", integration.rows},
                  {"t_final", m.t_final},
                  {"wall_seconds", m.wall_seconds},
@@ -110,6 +123,17 @@ std::string join(const std::vector<std::string>& parts, const char* separator) {
   return text;
 }
 
+// Each run, its exact-loop run right after it.
+std::vector<const RunResult*> listed_runs(const ScenarioRuns& s) {
+  std::vector<const RunResult*> listed;
+  for (const RunResult& run : s.runs) {
+    listed.push_back(&run);
+    for (const RunResult& exact : s.exact_runs)
+      if (exact.controller == run.controller) listed.push_back(&exact);
+  }
+  return listed;
+}
+
 std::string integration_text(const IntegrationOptions& o) {
   return fmt::format("dopri5 with dense output, rtol {:g}, atol {:g}, output every {:g} s, {}",
                      o.rtol, o.atol, o.dt,
@@ -125,12 +149,15 @@ json summary_json(const idapbc_system& system, const ScenarioRuns& runs) {
   json controllers = json::object();
   for (const RunResult& run : runs.runs)
     controllers[controller_name(run.controller)] = run_json(system, run);
+  // What the exact loop would have done, beside each firmware run.
+  for (const RunResult& run : runs.exact_runs)
+    controllers[controller_name(run.controller)]["exact_loop"] = run_json(system, run);
   json claims = json::array();
   for (int s = 0; s < system.n_scenarios; ++s)
     if (setup.scenario == system.scenarios[s].name)
       for (int c = 0; c < system.scenarios[s].n_claims; ++c)
         claims.push_back(system.scenarios[s].claims[c]);
-  return {
+  json summary = {
       {"system", system.name},
       {"system_title", system.title},
       {"spec_hash", system.spec_hash},
@@ -156,6 +183,8 @@ json summary_json(const idapbc_system& system, const ScenarioRuns& runs) {
       {"claims", claims},
       {"controllers", controllers},
   };
+  if (has_hardware(setup)) summary["hardware"] = hardware_json(system, setup.hardware);
+  return summary;
 }
 
 std::string summary_markdown(const idapbc_system& system,
@@ -166,7 +195,10 @@ std::string summary_markdown(const idapbc_system& system,
   for (const ScenarioRuns& s : scenarios) {
     md += fmt::format("- **{}**: {}. Law {}; {}", s.setup.scenario, cell(s.setup.title),
                       law_name(s.setup.law), integration_text(s.integration));
-    md += s.overrides.empty() ? ".\n" : fmt::format("; overrides: `{}`.\n", join(s.overrides, " "));
+    md += s.overrides.empty() ? "" : fmt::format("; overrides: `{}`", join(s.overrides, " "));
+    md += s.setup.hardware.firmware()
+              ? fmt::format("; hardware: {}.\n", cell(hardware_text(system, s.setup.hardware)))
+              : ".\n";
   }
 
   std::string header = "\n| scenario | controller | status |";
@@ -187,10 +219,11 @@ std::string summary_markdown(const idapbc_system& system,
 
   std::string failures;
   for (const ScenarioRuns& s : scenarios)
-    for (const RunResult& run : s.runs) {
+    for (const RunResult* run_ptr : listed_runs(s)) {
+      const RunResult& run = *run_ptr;
       const RunMetrics& m = run.metrics;
       const Integration& integration = run.integration;
-      md += fmt::format("| {} | {} | {} |", s.setup.scenario, controller_title(s.setup, run.controller),
+      md += fmt::format("| {} | {} | {} |", s.setup.scenario, run_title(s.setup, run),
                         integration.failed ? failed_text("failed", integration, m)
                                            : std::string("ok"));
       for (const CoordinateMetrics& c : m.coordinates) md += fmt::format(" {} |", seconds(c.settling.time));
@@ -200,7 +233,9 @@ std::string summary_markdown(const idapbc_system& system,
                         cell(join(claims_about(system, s.setup.scenario, run.controller), "; ")));
       if (integration.failed)
         failures += fmt::format("- {} {}: {}\n", s.setup.scenario,
-                                controller_name(run.controller), integration.failure);
+                                run.firmware || run.reference ? run_title(s.setup, run)
+                                                              : controller_name(run.controller),
+                                integration.failure);
     }
   if (!failures.empty()) md += "\nRuns that stopped before t_end:\n\n" + failures;
   return md;
@@ -211,8 +246,7 @@ std::string run_summary_line(const idapbc_system& system, const ScenarioRuns& ru
   const RunMetrics& m = run.metrics;
   const Integration& integration = run.integration;
   std::string line = fmt::format(
-      "{} {}: {}, {} rows in {:.3g} ms", runs.setup.scenario,
-      controller_title(runs.setup, run.controller),
+      "{} {}: {}, {} rows in {:.3g} ms", runs.setup.scenario, run_title(runs.setup, run),
       integration.failed ? failed_text("FAILED", integration, m) : std::string("ok"),
       integration.rows, 1e3 * m.wall_seconds);
   if (integration.rows > 0) {

@@ -21,6 +21,16 @@ std::vector<std::string> RowLayout::column_names(const idapbc_system& system) co
   names[H_d_star()] = "H_d_star";
   names[dHd_star_dt_measured()] = "dHd_star_dt_measured";
   names[dHd_star_dt_predicted()] = "dHd_star_dt_predicted";
+  if (firmware_) {
+    for (int i = 0; i < n_; ++i) {
+      const std::string q = system.coordinates[i].name;
+      names[q_meas(i)] = q + "_meas";
+      names[q_dot_est(i)] = q + "_dot_est";
+      names[q_ddot_est(i)] = q + "_ddot_est";
+      names[q_ddot(i)] = q + "_ddot";
+    }
+    for (int j = 0; j < m_; ++j) names[u_cmd(j)] = std::string(system.inputs[j].name) + "_cmd";
+  }
   return names;
 }
 

@@ -12,12 +12,17 @@ namespace idapbc::runtime {
 
 /// Where each quantity sits in a trajectory row, in CSV order:
 /// t, q (n), q_dot (n), p (n), u (m), beta_hat (k), H_d, H_d_star, y_d (m),
-/// dHd_star_dt_measured, dHd_star_dt_predicted.
+/// dHd_star_dt_measured, dHd_star_dt_predicted; with the firmware loop
+/// (firmware.hpp) then what the firmware saw: q_meas (n), q_dot_est (n),
+/// q_ddot_est (n), the plant's true q_ddot (n) and the command u_cmd (m)
+/// before delay, saturation and rate limit.
 class RowLayout {
  public:
-  RowLayout(int n, int m, int k) : n_(n), m_(m), k_(k) {}
+  RowLayout(int n, int m, int k, bool firmware = false)
+      : n_(n), m_(m), k_(k), firmware_(firmware) {}
   /// The layout for `system`'s sizes.
-  explicit RowLayout(const idapbc_system& system) : RowLayout(system.n, system.m, system.k) {}
+  explicit RowLayout(const idapbc_system& system, bool firmware = false)
+      : RowLayout(system.n, system.m, system.k, firmware) {}
 
   int n() const { return n_; }
   int m() const { return m_; }
@@ -34,16 +39,24 @@ class RowLayout {
   int y_d(int j) const { return H_d() + 2 + j; }
   int dHd_star_dt_measured() const { return H_d() + 2 + m_; }
   int dHd_star_dt_predicted() const { return H_d() + 3 + m_; }
+  bool firmware() const { return firmware_; }
+  int q_meas(int i) const { return H_d() + 4 + m_ + i; }
+  int q_dot_est(int i) const { return q_meas(n_ + i); }
+  int q_ddot_est(int i) const { return q_meas(2 * n_ + i); }
+  int q_ddot(int i) const { return q_meas(3 * n_ + i); }
+  int u_cmd(int j) const { return q_meas(4 * n_ + j); }
   /// Number of columns.
-  int width() const { return H_d() + 4 + m_; }
+  int width() const { return H_d() + 4 + m_ + (firmware_ ? 4 * n_ + m_ : 0); }
 
   /// Column names: coordinates by their table names (q1, q1_dot), momenta and
   /// passive outputs by index (p1, y_d1), inputs by name, estimates as
-  /// <uncertain name>_hat.
+  /// <uncertain name>_hat; the firmware's as <q>_meas, <q>_dot_est,
+  /// <q>_ddot_est, <q>_ddot, <u>_cmd.
   std::vector<std::string> column_names(const idapbc_system& system) const;
 
  private:
   int n_, m_, k_;
+  bool firmware_;
 };
 
 /// Where the rows of a run go as they are computed: kept in memory

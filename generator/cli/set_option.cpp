@@ -35,6 +35,7 @@ std::vector<std::string> checked_set_values(const Spec& spec,
     const Constant* constant = find_constant(spec, name);
 
     std::string normalized;
+    std::vector<double> parsed;
     std::size_t start = 0;
     while (true) {
       const std::size_t comma = values.find(',', start);
@@ -51,9 +52,14 @@ std::vector<std::string> checked_set_values(const Spec& spec,
         if (const std::string problem = set_value_problem(*constant, x, "--set"); !problem.empty())
           fail(problem);
       normalized += fmt::format("{}{}", normalized.empty() ? "" : ",", x);
+      parsed.push_back(x);
       if (comma == std::string::npos) break;
       start = comma + 1;
     }
+    // A hardware setting obeys the rule of the same key in a scenario.
+    if (!constant && is_hardware_setting(name))
+      if (const std::string problem = hardware_values_problem(spec, name, parsed); !problem.empty())
+        fail(problem);
     checked.push_back(name + "=" + normalized);
   }
   return checked;

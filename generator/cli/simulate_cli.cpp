@@ -18,6 +18,7 @@
 #include "object_cache.hpp"
 #include "spec/diagnostics.hpp"
 #include "spec/exact_number.hpp"
+#include "spec/set_values.hpp"
 #include "spec/spec_loader.hpp"
 
 namespace idapbc::cli {
@@ -84,7 +85,9 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
       ->check(CLI::IsMember({"adaptive", "standard", "both"}));
   cmd->add_option("--set", args.set,
                   "NAME=VALUE: override a parameter, gain, gamma, q0, q_dot0, beta_hat0, "
-                  "beta_true or t_end (vectors comma-separated); repeatable")
+                  "beta_true or t_end, or a hardware setting: rate, encoder_counts, "
+                  "encoder_range, noise, noise_seed, filter_cutoff, delay_samples, u_max, du_max "
+                  "(docs/hardware.md) (vectors comma-separated); repeatable")
       // One value per --set, so that `--set kv=5 SPEC` leaves SPEC alone.
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -200,6 +203,17 @@ int simulate(const SimulateArgs& args) {
   runtime::validate_integration_options(options.integration);
   const Spec spec = load_spec(args.spec);
   options.set = checked_set_values(spec, args.set);
+  for (const std::string& assignment : options.set)
+    if (assignment.rfind("rate=", 0) == 0 && !find_constant(spec, "rate") && args.rate_hz > 0)
+      throw std::invalid_argument(fmt::format(
+          "--rate and --set '{}' both give the sample rate; give one of them", assignment));
+  // A scenario's hardware keys, for the runtime to apply before --set.
+  for (const Scenario& s : spec.scenarios)
+    for (const auto& [name, values] : s.hardware) {
+      std::string text;
+      for (double v : values) text += fmt::format("{}{}", text.empty() ? "" : ",", v);
+      options.scenario_hardware[s.name].push_back(name + "=" + text);
+    }
 
   ResolvedSystem resolved;
   try {

@@ -11,9 +11,37 @@
 namespace idapbc {
 namespace {
 
-const std::vector<std::string> kScenarioKeys = {
-    "name", "title", "t_end", "q0", "p0", "q_dot0", "beta_hat0",
-    "gamma", "beta_true", "set", "claims"};
+// The keys of a scenario: its own, then the hardware settings of its
+// simulation (set_values.hpp).
+const std::vector<std::string>& scenario_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = {"name", "title", "t_end", "q0", "p0", "q_dot0", "beta_hat0",
+                                  "gamma", "beta_true", "set", "claims"};
+    for (const std::string& name : hardware_setting_names()) k.push_back(name);
+    return k;
+  }();
+  return keys;
+}
+
+/// `u_max = [20]`, `filter_cutoff = 50`, ...: constants, checked by the rules
+/// --set and the runtime apply.
+std::vector<std::pair<std::string, std::vector<double>>> read_hardware(const Spec& spec,
+                                                                       const ValueReader& values,
+                                                                       const TableReader& t) {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  for (const std::string& name : hardware_setting_names()) {
+    const toml::node* node = t.find(name);
+    if (!node) continue;
+    const char* size_name = "";
+    const std::size_t size = hardware_setting_size(spec, name, &size_name);
+    const std::vector<double> v = *size_name ? values.constants(*node, name, size, size_name)
+                                             : std::vector<double>{values.constant(*node, name)};
+    if (const std::string problem = hardware_values_problem(spec, name, v); !problem.empty())
+      spec.fail(loc_of(spec, *node), problem);
+    out.emplace_back(name, v);
+  }
+  return out;
+}
 
 /// `set = { kv = 20, L = 0.5 }`: values for declared parameters and gains.
 std::map<std::string, double> read_overrides(const LoadContext& ctx, const ValueReader& values,
@@ -80,7 +108,7 @@ std::vector<double> velocities_from_momenta(const Spec& spec, const Scenario& s,
 
 Scenario read_scenario(LoadContext& ctx, const ValueReader& values, const toml::table& table) {
   const Spec& spec = ctx.spec;
-  const TableReader t(spec, table, "[[scenarios]]", kScenarioKeys);
+  const TableReader t(spec, table, "[[scenarios]]", scenario_keys());
   Scenario s;
   s.name = t.string("name");
   s.loc = loc_of(spec, t.get("name"));
@@ -112,6 +140,8 @@ Scenario read_scenario(LoadContext& ctx, const ValueReader& values, const toml::
   s.gamma = optional_k("gamma", spec.gamma);
   if (const toml::node* gamma = t.find("gamma")) check_adaptation_gains(spec, *gamma, s.gamma);
   s.beta_true = optional_k("beta_true", zeros);
+
+  s.hardware = read_hardware(spec, values, t);
 
   if (const toml::node* claims = t.find("claims")) {
     s.claims = expect_strings(spec, *claims, "claims");

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spec/diagnostics.hpp"
@@ -76,6 +77,9 @@ struct Scenario {
   std::vector<double> beta_hat0, gamma, beta_true;  ///< size k
   std::map<std::string, double> overrides;  ///< parameter / gain values for this scenario
   std::vector<std::string> claims;        ///< the paper's claims, for the comparison table
+  /// Hardware settings of the simulation (rate, encoder_counts, ..., u_max),
+  /// in file order: runtime/hardware_rules.hpp.
+  std::vector<std::pair<std::string, std::vector<double>>> hardware;
   SourceLoc loc;
 };
 
