@@ -41,7 +41,7 @@ idapbc_test(test_structured LIBS idapbc_check)
 add_library(idapbc_hand_ball_and_beam STATIC fixtures/hand_ball_and_beam.cpp)
 target_link_libraries(idapbc_hand_ball_and_beam PUBLIC idapbc_runtime PRIVATE idapbc_warnings)
 foreach(unit fixture closed_loop integrate metrics csv overrides summary plots shared_object
-             simulate_command)
+             simulate_command hardware)
   idapbc_test(test_runtime_${unit} LIBS idapbc_runtime idapbc_hand_ball_and_beam)
 endforeach()
 
