@@ -134,7 +134,8 @@ std::string hardware_text(const idapbc_system& system, const HardwareOptions& h)
   }
   parts.push_back(h.filter_cutoff_hz ? fmt::format("derivative filter {:g} Hz", *h.filter_cutoff_hz)
                                      : std::string("raw differences"));
-  if (h.delay_samples) parts.push_back(fmt::format("delay {} samples", *h.delay_samples));
+  if (h.delay_samples)
+    parts.push_back(fmt::format("delay {} sample{}", *h.delay_samples, *h.delay_samples == 1 ? "" : "s"));
   for (int j = 0; j < system.m; ++j) {
     if (h.u_max)
       parts.push_back(fmt::format("|{}| <= {}", system.inputs[j].name,

@@ -80,16 +80,22 @@ inline const char* size_name(const Setting& setting) {
 namespace detail {
 
 inline std::string shortest(double x) {
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  // Prefer the shortest text that reads back the same.
-  for (int digits = 1; digits <= 17; ++digits) {
+  // Whole numbers as such ("-20", not "-2e+01"); others in the fewest digits
+  // that read back the same.
+  if (std::isfinite(x) && std::floor(x) == x && std::abs(x) < 1e15) {
+    std::ostringstream s;
+    s << static_cast<long long>(x);
+    return s.str();
+  }
+  for (int digits = 1; digits < 17; ++digits) {
     std::ostringstream t;
     t.precision(digits);
     t << x;
     if (std::stod(t.str()) == x) return t.str();
   }
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
   return s.str();
 }
 
