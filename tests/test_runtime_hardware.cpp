@@ -18,6 +18,7 @@
 #include "measurement.hpp"
 #include "overrides.hpp"
 #include "simulate.hpp"
+#include "user_error.hpp"
 
 namespace {
 
@@ -140,7 +141,7 @@ TEST_CASE("every setting is held to its rule, with a message naming it") {
   const auto message = [&](const std::string& name, const std::vector<double>& values) {
     try {
       set_hardware(sys(), name, values, h);
-    } catch (const std::invalid_argument& e) {
+    } catch (const UserError& e) {
       return std::string(e.what());
     }
     return std::string();
@@ -164,7 +165,7 @@ TEST_CASE("every setting is held to its rule, with a message naming it") {
   const auto invalid = [&](const HardwareOptions& o, double rate) {
     try {
       validate_hardware(sys(), o, rate);
-    } catch (const std::invalid_argument& e) {
+    } catch (const UserError& e) {
       return std::string(e.what());
     }
     return std::string();
