@@ -713,3 +713,17 @@ TEST_CASE("sin^2 + cos^2 = 1 is used symbolically", "[zero][symbolic][trig]") {
   CHECK_FALSE(wrong.is_zero);
   CHECK_FALSE(t.test(pow(s, 3) + pow(c, 3) - 1).is_zero);
 }
+
+TEST_CASE("an exponential of an exponential is not evaluated where it would need terabytes",
+          "[zero][numeric][regression]") {
+  // exp(10^13 q1) is exactly representable for CLN, and exp of it would be
+  // allocated in full (a 134 TB request under the address sanitizer, issue
+  // 12): such points count as undefined, and the verdict says so.
+  const ex huge = exp(exp(numeric(10000000000000) * q1)) - 1;
+  const ZeroVerdict v = tester().test(huge);
+  CHECK_FALSE(v.is_zero);
+  CHECK_THAT(v.note, Catch::Contains("could be evaluated at only 0 of 24 points"));
+  // A moderate exponential is still evaluated.
+  const ZeroVerdict fine = tester().test(exp(exp(q1)) - exp(exp(q1)) * (sin(q1) * sin(q1) + cos(q1) * cos(q1)));
+  CHECK(fine.is_zero);
+}

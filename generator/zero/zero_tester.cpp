@@ -44,9 +44,35 @@ struct Evaluation {
   double relative;  ///< |r(x)| / magnitude(x)
 };
 
+/// Whether every exponential of `e` (exp, sinh, cosh, and powers with a
+/// non-constant exponent) has an argument of at most kMaxExponent in
+/// magnitude at the point, innermost first. CLN computes exp(1e13) exactly
+/// enough to size exp(exp(1e13)) in memory: an allocation of terabytes, so
+/// such a point is treated as one where the residual is undefined.
+constexpr double kMaxExponent = 1e4;
+
+bool exponents_bounded(const ex& e, const GiNaC::exmap& point) {
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (!exponents_bounded(e.op(i), point)) return false;
+  ex argument;
+  if (GiNaC::is_a<GiNaC::function>(e)) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    if (name != "exp" && name != "sinh" && name != "cosh") return true;
+    argument = e.op(0);
+  } else if (GiNaC::is_exactly_a<GiNaC::power>(e) && !GiNaC::is_a<numeric>(e.op(1))) {
+    argument = e.op(1) * GiNaC::log(GiNaC::abs(e.op(0)) + 1);
+  } else {
+    return true;
+  }
+  const ex value = argument.subs(point, GiNaC::subs_options::no_pattern).evalf();
+  if (!GiNaC::is_a<numeric>(value)) return false;
+  return GiNaC::abs(GiNaC::ex_to<numeric>(value)) <= numeric(kMaxExponent);
+}
+
 /// r at the point, or nothing where r is undefined, complex or not a number.
 std::optional<Evaluation> evaluate(const ex& residual, const GiNaC::exmap& point) {
   try {
+    if (!exponents_bounded(residual, point)) return std::nullopt;
     const ex value = residual.subs(point, GiNaC::subs_options::no_pattern).evalf();
     if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_real()) {
       return std::nullopt;
