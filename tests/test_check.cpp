@@ -163,7 +163,8 @@ TEST_CASE("a pole of the controller inside the domain fails the check with its l
   const auto at = text.find(vd);
   REQUIRE(at != std::string::npos);
   text.replace(at, vd.size(), "V_d = \"kp/2*(q1^2 + q2^2) + 1/cos(q1) - 1\"");
-  const Verification wide = verify(load_spec_text(text, "pole.toml"));
+  const Spec wide_spec = load_spec_text(text, "pole.toml");  // outlives the model's pointer to it
+  const Verification wide = verify(wide_spec);
   const CheckResult& pole = result(wide.report, "design.poles");
   CHECK(pole.status == CheckStatus::Fail);
   CHECK_THAT(pole.figure, Catch::Contains("cos(q1) = 0"));
@@ -174,8 +175,26 @@ TEST_CASE("a pole of the controller inside the domain fails the check with its l
   // The same design on |q1| < 1.5 has no pole.
   const std::string domain = "domain = [\"-pi\", \"pi\"]";
   text.replace(text.find(domain), domain.size(), "domain = [-1.5, 1.5]");
-  const Verification narrow = verify(load_spec_text(text, "no_pole.toml"));
+  const Spec narrow_spec = load_spec_text(text, "no_pole.toml");
+  const Verification narrow = verify(narrow_spec);
   INFO(format_report_text(narrow.report));
   CHECK(result(narrow.report, "design.poles").status == CheckStatus::Pass);
   CHECK(narrow.report.passed());
+}
+
+TEST_CASE("a singular M_d is a FAIL line of the report, not an exception", "[check][regression]") {
+  // Issue 14: M_d = 0 printed GiNaC's "matrix::inverse(): singular matrix" with exit 2.
+  const Spec spec = ball_and_beam_with(
+      "M_d = [[\"sqrt(2)*sqrt(L^2 + q1^2)\", \"L^2 + q1^2\"],\n"
+      "       [\"L^2 + q1^2\",               \"sqrt(2)*(L^2 + q1^2)^(3/2)\"]]",
+      "M_d = [[\"0\", \"0\"], [\"0\", \"0\"]]");
+  for (Derivation d : {Derivation::Symbolic, Derivation::Structured}) {
+    CheckOptions options;
+    options.derivation = d;
+    const Verification v = verify(spec, options);
+    CHECK_FALSE(v.report.passed());
+    const CheckResult& md = result(v.report, "design.M_d");
+    CHECK(md.status == CheckStatus::Fail);
+    if (d == Derivation::Symbolic) CHECK_THAT(md.figure, Catch::Contains("M_d is singular"));
+  }
 }

@@ -76,10 +76,14 @@ class Checker {
     check_inertia();
     check_input_matrix();
     check_desired_inertia();
-    find_J2();
-    check_pde("pde.kinetic", "kinetic matching PDE", kinetic_residual(model_, model_.J2));
-    check_pde("pde.potential", "potential matching PDE", potential_residual(model_));
-    check_equilibrium();
+    // Nothing past this point means anything without M^-1 and M_d^-1.
+    const bool invertible = !model_.M_singular && !model_.M_d_singular;
+    if (invertible) {
+      find_J2();
+      check_pde("pde.kinetic", "kinetic matching PDE", kinetic_residual(model_, model_.J2));
+      check_pde("pde.potential", "potential matching PDE", potential_residual(model_));
+      check_equilibrium();
+    }
     // The laws are only meaningful for a design that matches.
     if (report_.passed()) {
       stage("deriving the control laws");
@@ -138,6 +142,12 @@ class Checker {
 
   void check_inertia() {
     CheckResult& r = add("model.M", "M symmetric, M(q*) > 0");
+    if (model_.M_singular) {
+      r.status = CheckStatus::Fail;
+      r.figure = "M is singular (det M = 0 identically)";
+      r.method = "symbolic inverse";
+      return;
+    }
     const double e = min_eigenvalue(model_.M, equilibrium());
     r.figure = fmt::format("min eigenvalue of M(q*) {:.6g}", e);
     r.method = "symmetry on load; eigenvalues at nominal parameters";
@@ -183,6 +193,7 @@ class Checker {
     if (model_.M_d_singular) {
       r.status = CheckStatus::Fail;
       r.figure = "M_d is singular (det M_d = 0 identically)";
+      r.method = "symbolic inverse";
       return;
     }
     if (!(worst > 0)) {

@@ -110,37 +110,49 @@ SymbolicModel build_model(const Spec& spec, Derivation derivation) {
   s.M_d_is_M = same_matrix(s.M, s.M_d);
   s.structured = derivation == Derivation::Structured ||
                  (derivation == Derivation::Auto && s.n >= 3);
-  if (derivation == Derivation::Auto && !s.structured) {
-    // A small system whose closed-form inverses are already large (long
-    // entries) goes structured too, rather than simplify without bound.
-    for (const matrix* a : {&s.M, &s.M_d}) {
-      if (!depends_on(*a, s.q)) continue;
-      try {
-        const matrix inverse = symbolic_inverse(*a);
-        for (unsigned i = 0; i < inverse.rows(); ++i)
-          for (unsigned j = 0; j < inverse.cols(); ++j)
-            if (!within_budget(inverse(i, j), kSimplifyBudget / 4)) s.structured = true;
-      } catch (const std::exception&) {  // singular: reported by the M_d check
-      }
-    }
-  }
-  // Structured: a matrix that depends on q gets symbols for its inverse; a
-  // constant one (PVTOL's M = I) keeps its exact closed-form inverse.
-  const auto invert = [&](const matrix& a, const char* base, matrix& inverse) {
-    if (s.structured && depends_on(a, s.q)) {
-      s.inverses.emplace_back(a, base, s.q);
-      inverse = s.inverses.back().inverse();
-      return;
-    }
-    inverse = symbolic_inverse(a);
-  };
-  invert(s.M, "Minv", s.M_inv);
-  if (s.M_d_is_M) {
-    s.M_d_inv = s.M_inv;
-  } else {
+  // Symbolic: closed-form inverses. A small system whose closed forms are
+  // already large (long entries) goes structured under Auto rather than
+  // simplify without bound.
+  if (!s.structured) {
+    const auto over_budget = [](const matrix& inverse) {
+      for (unsigned i = 0; i < inverse.rows(); ++i)
+        for (unsigned j = 0; j < inverse.cols(); ++j)
+          if (!within_budget(inverse(i, j), kSimplifyBudget / 4)) return true;
+      return false;
+    };
     try {
-      invert(s.M_d, "Mdinv", s.M_d_inv);
-    } catch (const std::exception&) {  // GiNaC: "singular matrix"
+      s.M_inv = symbolic_inverse(s.M);
+    } catch (const std::exception&) {  // singular: the M check fails
+      s.M_singular = true;
+      s.M_inv = matrix(s.n, s.n);
+    }
+    try {
+      s.M_d_inv = s.M_d_is_M ? s.M_inv : symbolic_inverse(s.M_d);
+    } catch (const std::exception&) {  // GiNaC: "singular matrix"; the M_d check fails
+      s.M_d_singular = true;
+      s.M_d_inv = matrix(s.n, s.n);
+    }
+    s.structured = derivation == Derivation::Auto && !s.M_singular &&
+                   (over_budget(s.M_inv) || (!s.M_d_singular && over_budget(s.M_d_inv)));
+  }
+  if (s.structured) {
+    // Symbols for every inverse that depends on q; a constant matrix (PVTOL's
+    // M = I) keeps its exact closed-form inverse.
+    s.M_d_singular = false;
+    const auto invert = [&](const matrix& a, const char* base) {
+      if (!depends_on(a, s.q)) return symbolic_inverse(a);
+      s.inverses.emplace_back(a, base, s.q);
+      return s.inverses.back().inverse();
+    };
+    try {
+      s.M_inv = invert(s.M, "Minv");
+    } catch (const std::exception&) {  // a constant singular M
+      s.M_singular = true;
+      s.M_inv = matrix(s.n, s.n);
+    }
+    try {
+      s.M_d_inv = s.M_d_is_M ? s.M_inv : invert(s.M_d, "Mdinv");
+    } catch (const std::exception&) {  // a constant singular M_d
       s.M_d_singular = true;
       s.M_d_inv = matrix(s.n, s.n);
     }

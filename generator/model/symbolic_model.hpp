@@ -35,8 +35,8 @@ struct SymbolicModel {
   std::vector<InverseSymbols> inverses;
   /// M_d is the same matrix as M (then M_d^-1 = M^-1 and M_d M^-1 = I exactly).
   bool M_d_is_M = false;
-  /// Symbolic derivation only: M_d has no inverse (the M_d check fails).
-  bool M_d_singular = false;
+  /// M (or M_d) has no inverse: its check fails and nothing is derived.
+  bool M_singular = false, M_d_singular = false;
 
   GiNaC::matrix M, M_inv, G, G_perp;  ///< nominal model; G_perp: (n-m) x n
   GiNaC::ex V;
