@@ -19,43 +19,25 @@
 #include <thread>
 #include <vector>
 
+#include "simulate_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+using simulate_run::quote;
+using simulate_run::read;
+using simulate_run::Run;
 
 const fs::path& scratch() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("idapbc_test_edges_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = simulate_run::make_scratch("idapbc_test_edges");
   return dir;
 }
 
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-// Runs idapbc through the shell with `cache` as its cache; `tag` keeps the
-// captured output of concurrent runs apart.
+// `tag` keeps the captured output of concurrent runs apart.
 Run idapbc(const std::string& args, const fs::path& cache = scratch() / "cache",
            const std::string& tag = "run") {
-  const fs::path out = scratch() / (tag + ".out"), err = scratch() / (tag + ".err");
-  const std::string command = "IDAPBC_CACHE_DIR=" + quote(cache.string()) + " " + quote(IDAPBC_EXE) +
-                              " " + args + " > " + quote(out.string()) + " 2> " + quote(err.string());
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read(out), read(err)};
+  return simulate_run::idapbc_in(scratch(), args, cache, tag);
 }
 
 const std::string kSpec = quote(std::string(IDAPBC_SOURCE_DIR) + "/systems/ball_and_beam.toml");

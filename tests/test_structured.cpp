@@ -168,20 +168,28 @@ TEST_CASE("structured laws equal their definitions evaluated numerically (n = 3)
   }
 }
 
+namespace {
+
+/// bench/specs/nlink3.toml with `from` (which must occur) replaced by `to`.
+Spec nlink3_with(const std::string& from, const std::string& to, const std::string& name) {
+  std::ifstream in(std::string(IDAPBC_SOURCE_DIR) + "/bench/specs/nlink3.toml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  return load_spec_text(text, name);
+}
+
+}  // namespace
+
 TEST_CASE("a wrong M_d fails the structured kinetic check with its residual") {
   // nlink3 with one entry of M_d changed: M_d != M, and J2 cannot absorb it.
-  std::string text;
-  {
-    std::ifstream in(std::string(IDAPBC_SOURCE_DIR) + "/bench/specs/nlink3.toml");
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
-  }
-  const std::string md = "[design]\nM_d = [[\"(m1 + m2 + m3)*l1^2\"";
-  const auto at = text.find(md);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, md.size(), "[design]\nM_d = [[\"(m1 + m2 + m3)*l1^2*(2 + cos(th2))\"");
-  const Verification v = verify(load_spec_text(text, "wrong_md.toml"));
+  const Spec spec = nlink3_with("[design]\nM_d = [[\"(m1 + m2 + m3)*l1^2\"",
+                                "[design]\nM_d = [[\"(m1 + m2 + m3)*l1^2*(2 + cos(th2))\"",
+                                "wrong_md.toml");
+  const Verification v = verify(spec);
   REQUIRE(v.model.structured);
   CHECK_FALSE(v.report.passed());
   const std::string report = format_report_text(v.report);
@@ -189,18 +197,8 @@ TEST_CASE("a wrong M_d fails the structured kinetic check with its residual") {
 }
 
 TEST_CASE("a wrong V_d fails the structured potential check") {
-  std::string text;
-  {
-    std::ifstream in(std::string(IDAPBC_SOURCE_DIR) + "/bench/specs/nlink3.toml");
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
-  }
-  const std::string vd = "kp/2*((th2 - th1)^2";
-  const auto at = text.find(vd);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, vd.size(), "kp/2*((th2 - 2*th1)^2");
-  const Verification v = verify(load_spec_text(text, "wrong_vd.toml"));
+  const Spec spec = nlink3_with("kp/2*((th2 - th1)^2", "kp/2*((th2 - 2*th1)^2", "wrong_vd.toml");
+  const Verification v = verify(spec);
   CHECK_FALSE(v.report.passed());
   const std::string report = format_report_text(v.report);
   CHECK_THAT(report, Catch::Contains("FAIL  potential matching PDE"));
