@@ -22,8 +22,11 @@ if(IDAPBC_SANITIZE)
   # CMAKE_CXX_FLAGS, which the runtime hands to the compiler that builds a
   # user's system at run time (that shared object is loaded uninstrumented).
   # -fno-sanitize-recover: undefined behaviour fails the test, not a log line.
+  # GCC 12 reports -Wmaybe-uninitialized inside <regex> and <functional>
+  # once ASan instruments them (false positives of its own headers); with
+  # -Werror they would stop the build, so that one warning is off here.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 if(IDAPBC_FUZZ)

@@ -50,7 +50,7 @@ TEST_CASE("InputError carries the formatted text, the bare message and the locat
   CHECK(e.where().column == 4);
 }
 
-TEST_CASE("edit_distance is the Levenshtein distance") {
+TEST_CASE("edit_distance is the optimal string alignment distance") {
   CHECK(edit_distance("", "") == 0);
   CHECK(edit_distance("abc", "abc") == 0);
   CHECK(edit_distance("", "abc") == 3);
@@ -61,7 +61,10 @@ TEST_CASE("edit_distance is the Levenshtein distance") {
   CHECK(edit_distance("M_d", "Md") == 1);     // deletion
   CHECK(edit_distance("kv", "kp") == 1);      // substitution
   CHECK(edit_distance("flaw", "lawn") == 2);
-  CHECK(edit_distance("ab", "ba") == 2);      // no transpositions
+  CHECK(edit_distance("ab", "ba") == 1);      // a transposition of neighbours
+  CHECK(edit_distance("sni", "sin") == 1);    // so 'sni' suggests 'sin', not 'sec' (2)
+  CHECK(edit_distance("sni", "sec") == 2);
+  CHECK(edit_distance("ca", "abc") == 3);     // no edit of a transposed pair again
 }
 
 TEST_CASE("a long line is shown as the part around the column, the caret still under it") {

@@ -236,3 +236,24 @@ TEST_CASE("no free text of a spec reaches a shell or gnuplot's command substitut
     CHECK(f.path().filename().string().rfind("owned", 0) != 0);
   CHECK_FALSE(fs::exists("owned-backquote"));
 }
+
+TEST_CASE("parameters may be called m, n, k and t: the generated code compiles and runs") {
+  // The generated code's own m, n, k (the sizes) and t0, t1, ... (temps)
+  // must not collide with a user's names (issue 10).
+  std::string text = read(std::string(IDAPBC_TEST_DATA) + "/cached_ball_and_beam.toml");
+  const std::string name = "name = \"cached_ball_and_beam\"";
+  text.replace(text.find(name), name.size(), "name = \"short_names\"");
+  const std::string inputs = "[[inputs]]";
+  std::string extra;
+  for (const char* n : {"m", "n", "k", "t"})
+    extra += "[[parameters]]\nname = \"" + std::string(n) + "\"\nvalue = 2\n\n";
+  text.insert(text.find(inputs), extra);
+  // They become members of the generated Params struct (beside its gamma,
+  // whose size k they once hid) and entries of the runtime's parameter table.
+  const fs::path spec_file = scratch() / "short_names.toml";
+  std::ofstream(spec_file) << text;
+  const Run r = idapbc("simulate " + quote(spec_file.string()) + " --no-plot --out " +
+                       quote((scratch() / "short_names").string()));
+  INFO(r.out << r.err);
+  CHECK(r.status == 0);
+}

@@ -778,3 +778,15 @@ TEST_CASE("did-you-mean hints") {
   CHECK(did_you_mean("kw", {"kp", "kv"}) == "; did you mean 'kp'?");
   CHECK(did_you_mean("zzzz", {"kp"}).empty());
 }
+
+TEST_CASE("sec, csc and cot are read as 1/cos, 1/sin and 1/tan, whatever surrounds them") {
+  SymbolTable symbols;
+  const GiNaC::realsymbol x("x");
+  symbols.add("x", x, SymbolKind::Coordinate);
+  const ExpressionField field{"F", {SymbolKind::Coordinate}};
+  CHECK(parse_expression("sec(x)", field, symbols) == 1 / GiNaC::cos(x));
+  CHECK(parse_expression("2/csc(x)^2", field, symbols) == 2 * GiNaC::pow(GiNaC::sin(x), 2));
+  CHECK(parse_expression("cot(x + sec(x))", field, symbols) ==
+        1 / GiNaC::tan(x + 1 / GiNaC::cos(x)));
+  CHECK_THROWS_WITH(parse_expression("sec(x, x)", field, symbols), "sec takes 1 argument, got 2");
+}

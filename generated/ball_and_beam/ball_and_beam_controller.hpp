@@ -35,7 +35,8 @@ struct Params {
   double kp = 1.0;  ///< potential shaping gain
   double kv = 20.0;  ///< damping injection gain
   /// Adaptation gains: Gamma = diag(gamma).
-  std::array<double, k> gamma = { 0.001, 0.1, 0.5, 0.01 };
+  // The size is written out: a parameter named k would hide the constant here.
+  std::array<double, 4> gamma = { 0.001, 0.1, 0.5, 0.01 };
 };
 
 /// Result of adaptive_paper().

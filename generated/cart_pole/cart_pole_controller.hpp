@@ -40,7 +40,8 @@ struct Params {
   double kp = 1.0;  ///< gain of the free function Phi(z) = kp/2 z^2
   double kv = 2.0;  ///< damping injection gain
   /// Adaptation gains: Gamma = diag(gamma).
-  std::array<double, k> gamma = { 0.1, 0.1, 0.01 };
+  // The size is written out: a parameter named k would hide the constant here.
+  std::array<double, 3> gamma = { 0.1, 0.1, 0.01 };
 };
 
 /// Result of adaptive_paper().

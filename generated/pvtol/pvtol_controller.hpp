@@ -41,7 +41,8 @@ struct Params {
   double kv1 = 1.0;  ///< damping injection gain, thrust channel
   double kv2 = 3.0;  ///< damping injection gain, moment channel
   /// Adaptation gains: Gamma = diag(gamma).
-  std::array<double, k> gamma = { 0.5, 0.5, 0.5 };
+  // The size is written out: a parameter named k would hide the constant here.
+  std::array<double, 3> gamma = { 0.5, 0.5, 0.5 };
 };
 
 /// Result of adaptive_paper().

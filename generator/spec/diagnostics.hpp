@@ -38,7 +38,8 @@ class InputError : public std::runtime_error {
 std::string format_diagnostic(const SourceLoc& loc, const std::string& message,
                               const std::string& source_line);
 
-/// Levenshtein distance, for "did you mean ...?" hints.
+/// Optimal string alignment distance (Levenshtein plus transpositions of
+/// neighbours), for "did you mean ...?" hints.
 int edit_distance(const std::string& a, const std::string& b);
 
 }  // namespace idapbc

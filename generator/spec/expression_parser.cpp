@@ -12,7 +12,18 @@
 #include "spec/suggestion.hpp"
 
 namespace idapbc {
+
 namespace {
+
+/// sec, csc and cot, which GiNaC does not have, as what GiNaC reads in
+/// their place: sec(x) is written (1/cos(x)), so that derivatives, the zero
+/// test and both printers see functions they know.
+std::string_view reciprocal_function(std::string_view name) {
+  if (name == "sec") return "cos";
+  if (name == "csc") return "sin";
+  if (name == "cot") return "tan";
+  return {};
+}
 
 std::string plural(SymbolKind kind) {
   switch (kind) {
@@ -192,7 +203,8 @@ class Scanner {
         throw ExpressionError(t.offset, fmt::format("unknown function '{}'{}", t.text,
                                                     did_you_mean(t.text, function_names())));
       }
-      emit(t.text);
+      const std::string_view reciprocal = reciprocal_function(t.text);
+      emit(reciprocal.empty() ? std::string(t.text) : "(1/" + std::string(reciprocal));
       open(tokens_[++pos_], true, std::string(t.text));
       return;
     }
@@ -278,7 +290,7 @@ class Scanner {
       throw ExpressionError(t.offset, "expected an operand before ')'");
     }
     frames_.pop_back();
-    emit(")");
+    emit(frame.call && !reciprocal_function(frame.function).empty() ? "))" : ")");
     operand_done();
   }
 
@@ -548,9 +560,12 @@ const std::map<std::string, int, std::less<>>& expression_functions() {
   static const std::map<std::string, int, std::less<>> functions = {
       {"sin", 1},   {"cos", 1},   {"tan", 1},   {"asin", 1},  {"acos", 1},  {"atan", 1},
       {"sinh", 1},  {"cosh", 1},  {"tanh", 1},  {"asinh", 1}, {"acosh", 1}, {"atanh", 1},
-      {"exp", 1},   {"log", 1},   {"sqrt", 1},  {"abs", 1},   {"pow", 2}};
+      {"exp", 1},   {"log", 1},   {"sqrt", 1},  {"abs", 1},   {"pow", 2},
+      {"sec", 1},   {"csc", 1},   {"cot", 1}};
   return functions;
 }
+
+
 
 GiNaC::ex parse_expression(std::string_view text, const ExpressionField& field,
                            const SymbolTable& symbols) {

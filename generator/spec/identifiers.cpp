@@ -32,7 +32,7 @@ constexpr std::string_view kKeywords[] = {
 // Names the emitted code and the runtime use for their own variables.
 constexpr std::string_view kGeneratedCodeNames[] = {
     "q", "p", "q_dot", "q_ddot", "p_dot", "beta", "beta_hat", "prm",
-    "u", "n", "m", "k", "t", "out", "std", "Eigen",
+    "u", "out", "std", "Eigen",
     // Params::gamma holds the adaptation gains: a parameter or gain named
     // gamma would be a second member of that name.
     "gamma"};
@@ -40,6 +40,7 @@ constexpr std::string_view kGeneratedCodeNames[] = {
 // Every function GiNaC's default reader knows (GiNaC 1.8), its parser
 // literals (read as constants before the symbol table is consulted) and pi.
 constexpr std::string_view kGiNaCNames[] = {
+    "sec", "csc", "cot",  // read by our parser as 1/cos, 1/sin, cos/sin
     "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
     "asinh", "acosh", "atanh", "exp", "log", "sqrt", "pow", "power", "abs", "csgn",
     "step", "conjugate", "real_part", "imag_part", "factorial", "binomial",
