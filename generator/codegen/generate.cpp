@@ -10,6 +10,7 @@
 #include "check/report_format.hpp"
 #include "codegen/function_table.hpp"
 #include "codegen/render_function.hpp"
+#include "emit/line_wrap.hpp"
 #include "codegen/templates.hpp"
 #include "emit/escaping.hpp"
 #include "emit/number_literal.hpp"
@@ -41,23 +42,6 @@ std::string join_wrapped(const std::vector<std::string>& parts) {
     line += parts[i].size();
   }
   return out;
-}
-
-/// `text` broken at spaces so that `first` + the first line, and
-/// `continuation` + each further line, plus `tail` on the last, fit in 100
-/// columns; the lines after the first start with a newline and `continuation`.
-std::string comment_lines(const std::string& text, std::size_t first, const std::string& continuation,
-                          std::size_t tail) {
-  std::string out;
-  std::size_t at = 0, room = 100 - first;
-  while (text.size() - at + tail > room) {
-    std::size_t cut = text.rfind(' ', at + room);
-    if (cut == std::string::npos || cut <= at) break;
-    out += text.substr(at, cut - at) + "\n" + continuation;
-    at = cut + 1;
-    room = 100 - continuation.size();
-  }
-  return out + text.substr(at);
 }
 
 std::string join_doubles(const std::vector<double>& xs) {
@@ -149,10 +133,10 @@ mustache::data function_data(const RenderedFunction& r, Target target) {
   d.set("name", r.name);
   d.set("cname", r.cname);
   const std::string lead = target == Target::Cpp ? "/// " : " * ";
-  d.set("brief", comment_lines(r.brief, target == Target::Cpp ? 4 : 3, lead, 0));
+  d.set("brief", wrap_at_spaces(r.brief, target == Target::Cpp ? 4 : 3, lead, 0));
   // "Implements " then the equation, and "." (C++) or ". */" (C) after it.
   d.set("equation",
-        comment_lines(r.equation, lead.size() + 11, lead + "  ", target == Target::Cpp ? 1 : 4));
+        wrap_at_spaces(r.equation, lead.size() + 11, lead + "  ", target == Target::Cpp ? 1 : 4));
   d.set("return_type", r.return_type);
   d.set("signature", r.signature);
   mustache::list statements;
@@ -231,7 +215,7 @@ void add_system_data(mustache::data& d, const Spec& spec, const Verification& v)
     mustache::data s;
     s.set("name", sc.name);
     s.set("title", wrapped_string_literal(sc.title));
-    s.set("title_comment", comment_lines(comment_text(sc.title),
+    s.set("title_comment", wrap_at_spaces(comment_text(sc.title),
                                          sc.name.size() + std::string("// Scenario \"\": ").size(),
                                          "//   ", 0));
     s.set("t_end", format_double(sc.t_end));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "emit/horner.hpp"
+#include "emit/line_wrap.hpp"
 
 #include <algorithm>
 
@@ -20,19 +21,10 @@ constexpr std::size_t kMaxExpressionLength = 100 - 2 - 24 - 1;
 /// A statement that is still longer than 98 columns (an n-ary sum of temps
 /// has nothing left to cut) broken at the spaces around + and - (the printer
 /// puts spaces nowhere else but after commas), continued 4 columns deeper.
+/// The templates indent every statement by 2; comments are left whole.
 std::string wrapped_statement(const std::string& statement) {
-  constexpr std::size_t width = 100 - 2;  // the templates indent by 2
-  if (statement.size() <= width || statement.rfind("//", 0) == 0) return statement;
-  std::string out;
-  std::size_t at = 0, room = width;
-  while (statement.size() - at > room) {
-    std::size_t cut = statement.rfind(' ', at + room);
-    if (cut == std::string::npos || cut <= at) break;  // one long token: leave it
-    out += statement.substr(at, cut - at) + "\n      ";
-    at = cut + 1;
-    room = width - 4;
-  }
-  return out + statement.substr(at);
+  if (statement.rfind("//", 0) == 0) return statement;
+  return wrap_at_spaces(statement, 2, std::string(6, ' '));
 }
 
 struct ArgInfo {
