@@ -205,10 +205,7 @@ J2Solution solve_J2_structured(const SymbolicModel& s, const ZeroTester& tester)
       if (!A[e][u].is_zero()) residual += A[e][u] * solution[unknowns[u].sym];
     const ZeroVerdict v = tester.test(residual);
     if (!v.is_zero) {
-      out.consistent = false;
-      out.failing_equation = where[e];
-      out.failing_residual = v.simplified;
-      out.failing_verdict = v;
+      out.fail(where[e], v);
       return out;
     }
   }

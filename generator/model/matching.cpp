@@ -132,12 +132,9 @@ J2Solution solve_J2(const SymbolicModel& s, const ZeroTester& tester) {
   out.J2 = map_entries(subs(J2, solution), [](const ex& e) { return simplify_radicals(e); });
   for (const Equation& eq : equations) {
     const ex residual = eq.lhs.subs(solution);
-    ZeroVerdict v = tester.test(residual);
+    const ZeroVerdict v = tester.test(residual);
     if (!v.is_zero) {
-      out.consistent = false;
-      out.failing_equation = eq.where;
-      out.failing_residual = v.simplified;
-      out.failing_verdict = v;
+      out.fail(eq.where, v);
       return out;
     }
   }

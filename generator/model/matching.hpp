@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/symbolic_model.hpp"
@@ -27,6 +28,14 @@ struct J2Solution {
   std::string failing_equation;
   GiNaC::ex failing_residual;
   ZeroVerdict failing_verdict{};
+
+  /// Records the equation `where` whose residual's verdict is not zero.
+  void fail(std::string where, const ZeroVerdict& verdict) {
+    consistent = false;
+    failing_equation = std::move(where);
+    failing_residual = verdict.simplified;
+    failing_verdict = verdict;
+  }
 };
 
 /// Solves the linear system for the alpha's: a numeric rank decision picks the
