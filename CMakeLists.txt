@@ -51,6 +51,11 @@ endif()
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# `idapbc sweep`: runs in parallel on every core (oneTBB), and across
+# machines with MPI when it is installed (optional: without it, --shard and
+# `sweep merge` still split a sweep).
+find_package(TBB REQUIRED)
+find_package(MPI COMPONENTS C)
 
 # One place for the project's warning policy; every target links this.
 add_library(idapbc_warnings INTERFACE)

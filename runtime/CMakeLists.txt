@@ -8,6 +8,11 @@ target_include_directories(idapbc_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(idapbc_runtime
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS}
   PRIVATE idapbc_warnings)
+target_link_libraries(idapbc_runtime PRIVATE TBB::tbb)
+if(MPI_C_FOUND)
+  target_link_libraries(idapbc_runtime PRIVATE MPI::MPI_C)
+  set_source_files_properties(sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS "IDAPBC_HAVE_MPI;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
+endif()
 set_target_properties(idapbc_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # How to compile a user's generated system into a shared object at run time:

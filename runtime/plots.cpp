@@ -270,6 +270,12 @@ std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
                         runs.setup.scenario);
     return {};
   }
+  return run_figures(figures, dir, warn, gnuplot);
+}
+
+std::vector<std::filesystem::path> run_figures(const std::vector<Figure>& figures,
+                                               const std::filesystem::path& dir,
+                                               std::ostream& warn, const std::string& gnuplot) {
   if (!find_program(gnuplot)) {
     warn << fmt::format("warning: {} not found on PATH; figures skipped (--no-plot silences this)\n",
                         gnuplot);

@@ -39,6 +39,14 @@ std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
                                                  std::ostream& warn,
                                                  const std::string& gnuplot = "gnuplot");
 
+/// Writes each figure's script into `dir` and runs `gnuplot script.gp` there
+/// (plot_scenario's second half): a missing gnuplot or a failing script is a
+/// warning on `warn`. Returns the PNG files produced.
+std::vector<std::filesystem::path> run_figures(const std::vector<Figure>& figures,
+                                               const std::filesystem::path& dir,
+                                               std::ostream& warn,
+                                               const std::string& gnuplot = "gnuplot");
+
 /// `text` as a gnuplot double-quoted string in which nothing is substituted:
 /// letters, digits, space and . , : + - * / = ( ) [ ] < > _ # and UTF-8 bytes
 /// stay, every other byte (backquote, $, @, quotes, backslash, %, ;, control

@@ -17,6 +17,8 @@ packages=(
   libdtl-dev                       # unified diffs for `idapbc diff`
   nlohmann-json3-dev               # --json reports, run summaries
   gnuplot-nox                      # PNG figures
+  libtbb-dev                       # `idapbc sweep`: runs on every core (oneTBB)
+  libopenmpi-dev openmpi-bin       # `mpirun -n N idapbc sweep`, and its test in CI
   gcc-arm-none-eabi libnewlib-arm-none-eabi  # the Cortex-M4F build check (scripts/cortex-m.sh)
   help2man                         # the idapbc.1 man page, from --help
   dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)

@@ -13,6 +13,7 @@
 #include "cli/init_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/simulate_cli.hpp"
+#include "cli/sweep_cli.hpp"
 #include "emit/atomic_files.hpp"
 #include "spec/diagnostics.hpp"
 #include "user_error.hpp"
@@ -116,6 +117,9 @@ int main(int argc, char** argv) {
   CLI::App* list_cmd = add_list_command(app, list);
   SimulateArgs simulate;
   CLI::App* simulate_cmd = add_simulate_command(app, simulate);
+  SweepArgs sweep;
+  CLI::App* sweep_merge_cmd = nullptr;
+  CLI::App* sweep_cmd = add_sweep_command(app, sweep, sweep_merge_cmd);
 
   try {
     app.parse(argc, argv);
@@ -140,6 +144,8 @@ int main(int argc, char** argv) {
     if (init_cmd->parsed()) return idapbc::cli::init(init);
     if (list_cmd->parsed()) return idapbc::cli::list(list);
     if (simulate_cmd->parsed()) return idapbc::cli::simulate(simulate);
+    if (sweep_merge_cmd->parsed()) return idapbc::cli::sweep_merge(sweep);
+    if (sweep_cmd->parsed()) return idapbc::cli::sweep(sweep);
   } catch (const idapbc::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

@@ -1,0 +1,325 @@
+#include "sweep_plots.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "output_file.hpp"
+
+namespace idapbc::runtime {
+
+namespace {
+
+constexpr const char* kControllerColor[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+constexpr int kBins = 30;
+
+// Outcome colors on the maps (converged points take the palette).
+const char* outcome_color(Outcome o) {
+  switch (o) {
+    case Outcome::Unsettled: return "#bbbbbb";
+    case Outcome::Diverged: return "#333333";
+    case Outcome::LeftDomain: return "#777777";
+    case Outcome::Singular: return "#9467bd";
+    case Outcome::Invalid: return "#ffffff";
+    case Outcome::Error: return "#ff7f0e";
+    case Outcome::Converged: break;
+  }
+  return "#000000";
+}
+
+std::string num(double x) { return std::isfinite(x) ? fmt::format("{}", x) : "NaN"; }
+double number(const nlohmann::json& j) { return std::stod(j.get<std::string>()); }
+
+std::string axis_text(const nlohmann::json& axis) {
+  const std::string unit = axis.at("unit");
+  const std::string label = axis.at("label");
+  return unit.empty() ? label : fmt::format("{} [{}]", label, unit);
+}
+
+std::string header(const SweepMeta& meta, const std::string& name, const std::string& title,
+                   const std::string& xlabel, const std::string& ylabel, int height) {
+  const std::string full =
+      fmt::format("{}: {}\n{}", meta.json.at("system").at("title").get<std::string>(),
+                  meta.json.at("scenario").at("title").get<std::string>(), title);
+  return fmt::format(
+      "# {} of a sweep (plan {}); written by idapbc (runtime/sweep_plots.cpp). Run: gnuplot {}.gp\n"
+      "set terminal pngcairo size 900,{} noenhanced font \"sans,11\"\n"
+      "set output {}\n"
+      "set title {}\n"
+      "set xlabel {}\n"
+      "set ylabel {}\n"
+      "set key below\n",
+      gnuplot_comment(title), meta.hash, name, height, gnuplot_string(name + ".png"),
+      gnuplot_string(full), gnuplot_string(xlabel), gnuplot_string(ylabel));
+}
+
+// The plane of the maps: the first two product axes with two or more values.
+struct Plane {
+  std::size_t x = 0, y = 0;
+  double dx = 0, dy = 0;
+};
+
+bool find_plane(const SweepMeta& meta, Plane& plane) {
+  std::vector<std::size_t> found;
+  const nlohmann::json& axes = meta.json.at("axes");
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    if (axes[a].contains("size") && axes[a].at("size").get<int>() >= 2) found.push_back(a);
+  if (found.size() < 2) return false;
+  plane.x = found[0];
+  plane.y = found[1];
+  const auto step = [&](std::size_t a) {
+    return (number(axes[a].at("last")) - number(axes[a].at("first"))) /
+           (axes[a].at("size").get<int>() - 1);
+  };
+  plane.dx = std::abs(step(plane.x));
+  plane.dy = std::abs(step(plane.y));
+  return true;
+}
+
+// Runs on the plane: every other product axis at its first value, first sample.
+bool on_plane(const SweepMeta& meta, const Plane& plane, const RunRecord& r) {
+  const nlohmann::json& axes = meta.json.at("axes");
+  if (r.sample > 0) return false;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (a == plane.x || a == plane.y || !axes[a].contains("first")) continue;
+    if (r.values[a] != number(axes[a].at("first"))) return false;
+  }
+  return true;
+}
+
+std::string others_note(const SweepMeta& meta, const Plane& plane) {
+  const nlohmann::json& axes = meta.json.at("axes");
+  std::string note;
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    if (a != plane.x && a != plane.y)
+      note += fmt::format("{}{} = {}", note.empty() ? "" : ", ", axes[a].at("name").get<std::string>(),
+                          axes[a].contains("first") ? axes[a].at("first").get<std::string>()
+                                                    : std::string("sample 0"));
+  if (meta.layout.samples && note.find("sample") == std::string::npos)
+    note += std::string(note.empty() ? "" : ", ") + "sample 0";
+  return note.empty() ? "" : " (" + note + ")";
+}
+
+// The certified set's boundary H_d = c as contour lines, computed by gnuplot
+// from certificate_map.dat into <name>_contour.dat.
+std::string contour_commands(const std::string& name, double c) {
+  return fmt::format(
+      "set contour base\nset cntrparam levels discrete {}\nunset surface\nset view map\n"
+      "set table {}\nsplot \"certificate_map.dat\" using 1:2:3 with lines notitle\n"
+      "unset table\nunset contour\nset surface\n",
+      num(c), gnuplot_string(name + "_contour.dat"));
+}
+
+std::string certificate_map_data(const nlohmann::json& map) {
+  const int n = map.at("points").get<int>();
+  const double x0 = number(map.at("x")[0]), x1 = number(map.at("x")[1]);
+  const double y0 = number(map.at("y")[0]), y1 = number(map.at("y")[1]);
+  std::string text = "# x y H_d (p = M(q) q_dot0 of the base setup)\n";
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i)
+      text += fmt::format("{} {} {}\n", num(x0 + (x1 - x0) * i / (n - 1)),
+                          num(y0 + (y1 - y0) * j / (n - 1)),
+                          map.at("H_d")[static_cast<std::size_t>(j * n + i)].get<std::string>());
+    text += "\n";
+  }
+  return text;
+}
+
+void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, SweepFigures& out) {
+  Plane plane;
+  if (!find_plane(meta, plane)) return;
+  const nlohmann::json& axes = meta.json.at("axes");
+  const nlohmann::json& map = meta.json.at("certificate_map");
+  const bool basin = !map.is_null() && map.at("x_axis").get<std::size_t>() == plane.x &&
+                     map.at("y_axis").get<std::size_t>() == plane.y;
+  const nlohmann::json& cert = meta.json.at("certificate");
+  if (basin) out.data.emplace_back("certificate_map.dat", certificate_map_data(map));
+  const std::string xlabel = axis_text(axes[plane.x]), ylabel = axis_text(axes[plane.y]);
+  const std::string note = others_note(meta, plane);
+  const std::vector<std::string> controllers = meta.json.at("controllers");
+  const std::string boxes =
+      fmt::format("using 1:2:({}):({})", num(plane.dx / 2), num(plane.dy / 2));
+  // The boxes of the points whose 4th column is `code`.
+  const auto only = [&](int code) {
+    return fmt::format("using ($4 == {} ? $1 : 1/0):2:({}):({})", code, num(plane.dx / 2),
+                       num(plane.dy / 2));
+  };
+
+  std::map<std::string, std::map<std::pair<double, double>, const RunRecord*>> by_controller;
+  for (const RunRecord& r : records)
+    if (on_plane(meta, plane, r))
+      by_controller[r.controller][{r.values[plane.x], r.values[plane.y]}] = &r;
+
+  for (const std::string& c : controllers) {
+    const std::string name = fmt::format("{}_{}", basin ? "basin" : "map", c);
+    std::string data = "# x y settling_time outcome_code\n";
+    std::map<Outcome, bool> present;
+    for (const auto& [xy, r] : by_controller[c]) {
+      data += fmt::format("{} {} {} {}\n", num(xy.first), num(xy.second),
+                          num(r->outcome == Outcome::Converged ? r->settling_time : NAN),
+                          static_cast<int>(r->outcome));
+      present[r->outcome] = true;
+    }
+    out.data.emplace_back(name + ".dat", data);
+    std::string script = header(meta, name,
+                                fmt::format("{}: outcome from each initial point, colored by the "
+                                            "settling time where it converged{}",
+                                            c, note),
+                                xlabel, ylabel, 700);
+    script += "set cblabel \"settling time [s]\"\nset palette rgb 33,13,10\nunset grid\n";
+    if (basin && cert.at("available").get<bool>())
+      script += contour_commands(name, number(cert.at("c")));
+    std::vector<std::string> layers;
+    const std::string file = gnuplot_string(name + ".dat");
+    layers.push_back(fmt::format("{} {}:($4 == 0 ? $3 : 1/0) with boxxyerror fs solid 1.0 "
+                                 "noborder lc palette title \"converged\"",
+                                 file, boxes));
+    for (const auto& [outcome, yes] : present) {
+      if (outcome == Outcome::Converged) continue;
+      layers.push_back(fmt::format(
+          "{} {} with boxxyerror fs solid 1.0 noborder lc rgb {} title {}", file,
+          only(static_cast<int>(outcome)),
+          gnuplot_string(outcome_color(outcome)), gnuplot_string(outcome_name(outcome))));
+    }
+    if (basin && cert.at("available").get<bool>())
+      layers.push_back(fmt::format(
+          "{} with lines lw 2.5 lc rgb \"#000000\" title {}", gnuplot_string(name + "_contour.dat"),
+          gnuplot_string(fmt::format("certified: H_d < {:.4g} (standard, nominal plant)",
+                                     number(cert.at("c"))))));
+    std::string plot = "plot ";
+    for (std::size_t i = 0; i < layers.size(); ++i)
+      plot += (i ? ", \\\n     " : "") + layers[i];
+    script += plot + "\n";
+    out.figures.push_back({name, script});
+  }
+
+  // Each adaptive law against the standard controller, point by point.
+  if (std::find(controllers.begin(), controllers.end(), "standard") == controllers.end()) return;
+  for (const std::string& c : controllers) {
+    if (c == "standard") continue;
+    const std::string name = "adaptive_minus_standard_" + c;
+    std::string data = "# x y settling_difference class (0 both, 1 adaptive only, 2 standard only, 3 neither)\n";
+    double largest = 0;
+    for (const auto& [xy, r] : by_controller[c]) {
+      const auto s = by_controller["standard"].find(xy);
+      if (s == by_controller["standard"].end()) continue;
+      const bool a = r->outcome == Outcome::Converged, b = s->second->outcome == Outcome::Converged;
+      const double d = a && b ? r->settling_time - s->second->settling_time : NAN;
+      if (std::isfinite(d)) largest = std::max(largest, std::abs(d));
+      data += fmt::format("{} {} {} {}\n", num(xy.first), num(xy.second), num(d),
+                          a && b ? 0 : a ? 1 : b ? 2 : 3);
+    }
+    out.data.emplace_back(name + ".dat", data);
+    std::string script = header(
+        meta, name,
+        fmt::format("settling time, adaptive ({} law) minus standard (blue: adaptive sooner){}",
+                    c, note),
+        xlabel, ylabel, 700);
+    script += fmt::format(
+        "set cblabel \"difference [s]\"\nset palette defined (-1 \"#2166ac\", 0 \"#f7f7f7\", 1 "
+        "\"#b2182b\")\nset cbrange [{}:{}]\nunset grid\n",
+        num(-std::max(largest, 1e-9)), num(std::max(largest, 1e-9)));
+    const std::string file = gnuplot_string(name + ".dat");
+    script += fmt::format(
+        "plot {0} {1}:($4 == 0 ? $3 : 1/0) with boxxyerror fs solid 1.0 noborder lc palette "
+        "title \"both converged\", \\\n"
+        "     {0} {2} with boxxyerror fs solid 1.0 noborder lc rgb "
+        "\"#2ca02c\" title \"only adaptive converged\", \\\n"
+        "     {0} {3} with boxxyerror fs solid 1.0 noborder lc rgb "
+        "\"#ff7f0e\" title \"only standard converged\", \\\n"
+        "     {0} {4} with boxxyerror fs solid 1.0 noborder lc rgb "
+        "\"#777777\" title \"neither converged\"\n",
+        file, boxes, only(1), only(2), only(3));
+    out.figures.push_back({name, script});
+  }
+}
+
+// A histogram per controller of one value, in kBins bins over the range of
+// all of them, as one data file of bin centers and counts.
+void add_histogram(const SweepMeta& meta, const std::vector<RunRecord>& records,
+                   const std::string& name, const std::string& quantity,
+                   const std::string& xlabel, double (*value)(const RunRecord&, std::size_t),
+                   std::size_t which, bool (*include)(const RunRecord&), SweepFigures& out) {
+  const std::vector<std::string> controllers = meta.json.at("controllers");
+  std::map<std::string, std::vector<double>> values;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const RunRecord& r : records) {
+    if (!include(r)) continue;
+    const double x = value(r, which);
+    if (!std::isfinite(x)) continue;
+    values[r.controller].push_back(x);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  if (values.empty()) return;
+  if (!(hi > lo)) hi = lo + 1;
+  const double width = (hi - lo) / kBins;
+  std::string data = "# bin_center";
+  for (const std::string& c : controllers) data += " " + c;
+  data += "\n";
+  std::map<std::string, std::vector<int>> counts;
+  for (const std::string& c : controllers) {
+    counts[c].assign(kBins, 0);
+    for (double x : values[c])
+      ++counts[c][static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>((x - lo) / width)))];
+  }
+  for (int b = 0; b < kBins; ++b) {
+    data += num(lo + (b + 0.5) * width);
+    for (const std::string& c : controllers) data += fmt::format(" {}", counts[c][b]);
+    data += "\n";
+  }
+  out.data.emplace_back(name + ".dat", data);
+  std::string script = header(meta, name, quantity, xlabel, "runs", 540);
+  script += fmt::format("set grid\nset style fill transparent solid 0.45 noborder\n"
+                        "set boxwidth {} absolute\n",
+                        num(width));
+  std::string plot = "plot ";
+  for (std::size_t c = 0; c < controllers.size(); ++c)
+    plot += fmt::format("{}{} using 1:{} with boxes lc rgb \"{}\" title {}",
+                        c ? ", \\\n     " : "", gnuplot_string(name + ".dat"), c + 2,
+                        kControllerColor[c % 4],
+                        gnuplot_string(fmt::format("{} ({} runs)", controllers[c],
+                                                   values[controllers[c]].size())));
+  script += plot + "\n";
+  out.figures.push_back({name, script});
+}
+
+}  // namespace
+
+SweepFigures sweep_figures(const SweepMeta& meta, const std::vector<RunRecord>& records) {
+  SweepFigures out;
+  add_maps(meta, records, out);
+  add_histogram(
+      meta, records, "settling_time_histogram", "settling time of the converged runs",
+      "settling time [s]", [](const RunRecord& r, std::size_t) { return r.settling_time; }, 0,
+      [](const RunRecord& r) { return r.outcome == Outcome::Converged; }, out);
+  const nlohmann::json& inputs = meta.json.at("inputs");
+  for (std::size_t j = 0; j < inputs.size(); ++j) {
+    const std::string u = inputs[j].at("name");
+    const std::string unit = inputs[j].at("unit");
+    add_histogram(
+        meta, records, fmt::format("peak_abs_{}_histogram", u),
+        fmt::format("peak |{}| of the runs that reached t_end", u),
+        unit.empty() ? fmt::format("max |{}|", u) : fmt::format("max |{}| [{}]", u, unit),
+        [](const RunRecord& r, std::size_t k) { return r.peak_abs_u[k]; }, j,
+        [](const RunRecord& r) {
+          return r.outcome == Outcome::Converged || r.outcome == Outcome::Unsettled;
+        },
+        out);
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> plot_sweep(const SweepMeta& meta,
+                                              const std::vector<RunRecord>& records,
+                                              const std::filesystem::path& dir,
+                                              std::ostream& warn, const std::string& gnuplot) {
+  const SweepFigures figures = sweep_figures(meta, records);
+  for (const auto& [name, text] : figures.data) write_output_file(dir / name, text);
+  return run_figures(figures.figures, dir, warn, gnuplot);
+}
+
+}  // namespace idapbc::runtime
