@@ -184,9 +184,9 @@ int run_sweep(const idapbc_system& system, const SweepOptions& options, std::ost
   for (const auto& [index, line] : known) kept += shard.owns(index);
   const std::size_t computed = shard_rows - kept;
   const std::string rate =
-      seconds > 0 && !todo.empty()
-          ? fmt::format(", {:.1f} runs/s on {} thread{}{}",
-                        static_cast<double>(todo.size()) / seconds, threads, threads > 1 ? "s" : "",
+      seconds > 0 && computed > 0
+          ? fmt::format(", {:.1f} runs/s on {} thread{}{}", static_cast<double>(computed) / seconds,
+                        threads, threads > 1 ? "s" : "",
                         ranks.size() > 1 ? fmt::format(" x {} ranks", ranks.size()) : "")
           : "";
   out << fmt::format("sweep {}: {} runs computed in {:.1f} s{}, {} kept from an earlier run\n",

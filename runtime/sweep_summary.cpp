@@ -64,12 +64,14 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
   // The certified estimate against the simulated basin.
   nlohmann::json certificate = meta.json.at("certificate");
   if (certificate.at("available").get<bool>()) {
-    int inside = 0, inside_converged = 0, outside = 0, outside_converged = 0;
+    int inside = 0, inside_converged = 0, inside_completed = 0, outside = 0,
+        outside_converged = 0;
     for (const RunRecord& r : records) {
       if (r.in_certified < 0) continue;
       const bool converged = r.outcome == Outcome::Converged;
       (r.in_certified ? inside : outside) += 1;
       (r.in_certified ? inside_converged : outside_converged) += converged;
+      inside_completed += r.in_certified && completed(r);
     }
     nlohmann::json fraction = nullptr;
     if (inside > 0) fraction = static_cast<double>(inside_converged) / inside;
@@ -77,6 +79,9 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
         {"what", "standard runs on the nominal plant (beta_true = 0, the certificate's "
                  "parameters, continuous control), by initial H_d against c"},
         {"runs_inside", inside},
+        // What the certificate proves: none of these leaves the domain or fails.
+        {"completed_inside", inside_completed},
+        // What it promises only as t -> infinity (LaSalle): converged by t_end.
         {"converged_inside", inside_converged},
         {"fraction_converged_inside", fraction},
         {"runs_outside", outside},
@@ -146,8 +151,10 @@ std::string sweep_summary_line(const nlohmann::json& summary) {
     line += fmt::format("; certified H_d < {:.6g}", std::stod(cert.at("c").get<std::string>()));
     const nlohmann::json& cmp = cert.at("comparison");
     if (cmp.at("runs_inside").get<int>() > 0)
-      line += fmt::format(": {} of {} standard nominal runs inside converged",
-                          cmp.at("converged_inside").get<int>(), cmp.at("runs_inside").get<int>());
+      line += fmt::format(
+          ": of {} standard nominal runs starting inside, {} stayed in the domain, {} converged",
+          cmp.at("runs_inside").get<int>(), cmp.at("completed_inside").get<int>(),
+          cmp.at("converged_inside").get<int>());
   }
   return line;
 }

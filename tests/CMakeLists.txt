@@ -80,7 +80,8 @@ idapbc_test(test_structured TIER unit LIBS idapbc_check)
 # The runtime, developed against a hand-written ball and beam table.
 add_library(idapbc_hand_ball_and_beam STATIC fixtures/hand_ball_and_beam.cpp)
 target_link_libraries(idapbc_hand_ball_and_beam PUBLIC idapbc_runtime PRIVATE idapbc_warnings)
-foreach(unit fixture closed_loop integrate metrics plots shared_object simulate_command hardware)
+foreach(unit fixture closed_loop integrate metrics plots shared_object simulate_command hardware
+             sweep)
   idapbc_test(test_runtime_${unit} TIER unit LIBS idapbc_runtime idapbc_hand_ball_and_beam)
 endforeach()
 
