@@ -227,6 +227,17 @@ foreach(case golden_diff_detects:golden cli_hostile_names:e2e cli_generate_exit_
   idapbc_test_properties(${script} ${tier})
 endforeach()
 
+# `mpirun -n 2 idapbc sweep` against one process (tests/cli_sweep_mpi.cmake),
+# when idapbc is built with MPI and mpiexec is there (CI installs both).
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli_sweep_mpi
+           COMMAND ${CMAKE_COMMAND} -DIDAPBC_EXECUTABLE=$<TARGET_FILE:idapbc>
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch/cli_sweep_mpi
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_mpi.cmake)
+  idapbc_test_properties(cli_sweep_mpi e2e)
+endif()
+
 # The installed package: `cmake --install` into a scratch prefix (a fixture),
 # then a downstream project copied away from the source tree builds against
 # it with find_package(idapbc CONFIG REQUIRED), and a moved copy of the prefix

@@ -1,0 +1,46 @@
+# `mpirun -n 2 idapbc sweep ...` writes the same files as one process, byte
+# for byte, whether that process runs on one thread or two: rank 0 gathers
+# the rows of both ranks and writes them in run-index order.
+#   cmake -DIDAPBC_EXECUTABLE=... -DMPIEXEC=... -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -P cli_sweep_mpi.cmake
+foreach(var IDAPBC_EXECUTABLE MPIEXEC SOURCE_DIR WORK_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "cli_sweep_mpi.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+set(plan ${SOURCE_DIR}/systems/ball_and_beam.toml --scenario case2 --set t_end=5
+    --axis q0[1]=grid:-1:1:3 --axis q0[2]=grid:-1.5:1.5:5 --controllers paper,matched,standard
+    --no-plot)
+function(sweep name)
+  execute_process(COMMAND ${ARGN} ${IDAPBC_EXECUTABLE} sweep ${plan} --out ${WORK_DIR}/${name}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "sweep ${name} exited ${status}:\n${out}\n${err}")
+  endif()
+endfunction()
+
+sweep(threads1)
+sweep(threads2)
+# CI runs as root, which mpirun refuses unless told; two ranks on two cores
+# (or fewer) need --oversubscribe.
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+sweep(mpi2 ${MPIEXEC} -n 2 --oversubscribe)
+
+foreach(run threads2 mpi2)
+  foreach(file runs.csv summary.json sweep.json)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/threads1/${file}
+                            ${WORK_DIR}/${run}/${file} RESULT_VARIABLE differ)
+    if(differ)
+      message(FATAL_ERROR "${run}/${file} differs from the one-thread sweep's")
+    endif()
+  endforeach()
+endforeach()
+file(STRINGS ${WORK_DIR}/mpi2/runs.csv rows)
+list(LENGTH rows count)
+if(NOT count EQUAL 46)
+  message(FATAL_ERROR "mpi2/runs.csv has ${count} lines, expected 1 + 45")
+endif()
+message(STATUS "mpirun -n 2, one thread and two threads: the same files")
