@@ -9,7 +9,8 @@ namespace idapbc::runtime {
 
 namespace {
 
-constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Unsettled, Outcome::Diverged,
+constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled, Outcome::Unsettled,
+                                 Outcome::Diverged,
                                  Outcome::LeftDomain, Outcome::Singular,  Outcome::Invalid,
                                  Outcome::Error};
 
@@ -22,6 +23,7 @@ bool contains(const std::string& text, const char* part) {
 const char* outcome_name(Outcome outcome) {
   switch (outcome) {
     case Outcome::Converged: return "converged";
+    case Outcome::Settled: return "settled";
     case Outcome::Unsettled: return "unsettled";
     case Outcome::Diverged: return "diverged";
     case Outcome::LeftDomain: return "left_domain";
@@ -62,13 +64,15 @@ Classification classify_run(const RunResult& run, double t_end, double tolerance
     const Outcome outcome = failure_outcome(run.integration.failure);
     return {outcome, failure_time(run.integration.failure, run.metrics.t_final)};
   }
-  if (run.metrics.final_error <= tolerance) {
-    // The latest settling of the coordinates: when the whole q has settled.
-    double settled = 0;
-    for (const CoordinateMetrics& c : run.metrics.coordinates)
-      settled = std::isnan(c.settling.time) ? t_end : std::max(settled, c.settling.time);
-    return {Outcome::Converged, settled};
+  // The latest settling of the coordinates: when the whole q has settled.
+  double settled = 0;
+  bool all_settled = true;
+  for (const CoordinateMetrics& c : run.metrics.coordinates) {
+    all_settled = all_settled && !std::isnan(c.settling.time);
+    if (!std::isnan(c.settling.time)) settled = std::max(settled, c.settling.time);
   }
+  if (run.metrics.final_error <= tolerance) return {Outcome::Converged, all_settled ? settled : t_end};
+  if (all_settled) return {Outcome::Settled, settled};
   return {Outcome::Unsettled, t_end};
 }
 

@@ -10,7 +10,10 @@ namespace idapbc::runtime {
 
 enum class Outcome {
   Converged,   ///< reached t_end with |q(T) - q*| <= the plan's tolerance
-  Unsettled,   ///< reached t_end farther from q* (still moving, or stuck elsewhere)
+  /// reached t_end farther from q*, every coordinate settled in its 2% band:
+  /// at rest elsewhere (a true plant whose equilibrium is not q*)
+  Settled,
+  Unsettled,   ///< reached t_end farther from q*, still moving
   Diverged,    ///< a non-finite state or control, or the integrator gave up
   LeftDomain,  ///< q left the domain box of the spec
   Singular,    ///< the algebraic loop or the plant's mass matrix became singular
@@ -18,7 +21,7 @@ enum class Outcome {
   Error        ///< anything else went wrong in the run; the reason says what
 };
 
-/// "converged", "unsettled", "diverged", "left_domain", "singular", "invalid", "error".
+/// "converged", "settled", "unsettled", "diverged", "left_domain", "singular", "invalid", "error".
 const char* outcome_name(Outcome outcome);
 /// The inverse; nothing for another text.
 std::optional<Outcome> parse_outcome(const std::string& name);
@@ -33,7 +36,7 @@ double failure_time(const std::string& failure, double fallback);
 
 struct Classification {
   Outcome outcome;
-  double time;  ///< when it failed; for a completed run its settling time (converged) or t_end
+  double time;  ///< when it failed; its settling time (converged, settled); else t_end
 };
 
 /// The outcome of a run of `t_end` seconds.

@@ -19,6 +19,7 @@ constexpr int kBins = 30;
 // Outcome colors on the maps (converged points take the palette).
 const char* outcome_color(Outcome o) {
   switch (o) {
+    case Outcome::Settled: return "#c6dbef";
     case Outcome::Unsettled: return "#bbbbbb";
     case Outcome::Diverged: return "#333333";
     case Outcome::LeftDomain: return "#777777";
@@ -142,6 +143,14 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
   const std::vector<std::string> controllers = meta.json.at("controllers");
   const std::string boxes =
       fmt::format("using 1:2:({}):({})", num(plane.dx / 2), num(plane.dy / 2));
+  // The plot ends at the outer boxes' edges.
+  const auto ends = [&](std::size_t a, double half) {
+    const double first = number(axes[a].at("first")), last = number(axes[a].at("last"));
+    return fmt::format("[{}:{}]", num(std::min(first, last) - half),
+                       num(std::max(first, last) + half));
+  };
+  const std::string range = fmt::format("set xrange {}\nset yrange {}\n",
+                                        ends(plane.x, plane.dx / 2), ends(plane.y, plane.dy / 2));
   // The boxes of the points whose 4th column is `code`.
   const auto only = [&](int code) {
     return fmt::format("using ($4 == {} ? $1 : 1/0):2:({}):({})", code, num(plane.dx / 2),
@@ -169,7 +178,7 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
                                             "settling time where it converged{}",
                                             c, note),
                                 xlabel, ylabel, 700);
-    script += "set cblabel \"settling time [s]\"\nset palette rgb 33,13,10\nunset grid\n";
+    script += "set cblabel \"settling time [s]\"\nset palette rgb 33,13,10\nunset grid\n" + range;
     if (basin && cert.at("available").get<bool>())
       script += contour_commands(name, number(cert.at("c")));
     std::vector<std::string> layers;
@@ -201,12 +210,17 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
   for (const std::string& c : controllers) {
     if (c == "standard") continue;
     const std::string name = "adaptive_minus_standard_" + c;
-    std::string data = "# x y settling_difference class (0 both, 1 adaptive only, 2 standard only, 3 neither)\n";
+    std::string data =
+        "# x y settling_difference at_rest (0 both, 1 adaptive only, 2 standard only, 3 neither)\n";
     double largest = 0;
     for (const auto& [xy, r] : by_controller[c]) {
       const auto s = by_controller["standard"].find(xy);
       if (s == by_controller["standard"].end()) continue;
-      const bool a = r->outcome == Outcome::Converged, b = s->second->outcome == Outcome::Converged;
+      // At rest: converged to q*, or settled elsewhere.
+      const auto rest = [](const RunRecord* x) {
+        return x->outcome == Outcome::Converged || x->outcome == Outcome::Settled;
+      };
+      const bool a = rest(r), b = rest(s->second);
       const double d = a && b ? r->settling_time - s->second->settling_time : NAN;
       if (std::isfinite(d)) largest = std::max(largest, std::abs(d));
       data += fmt::format("{} {} {} {}\n", num(xy.first), num(xy.second), num(d),
@@ -215,23 +229,24 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
     out.data.emplace_back(name + ".dat", data);
     std::string script = header(
         meta, name,
-        fmt::format("settling time, adaptive ({} law) minus standard (blue: adaptive sooner){}",
+        fmt::format("settling time where both come to rest, adaptive ({} law) minus standard "
+                    "(blue: adaptive sooner){}",
                     c, note),
         xlabel, ylabel, 700);
     script += fmt::format(
         "set cblabel \"difference [s]\"\nset palette defined (-1 \"#2166ac\", 0 \"#f7f7f7\", 1 "
-        "\"#b2182b\")\nset cbrange [{}:{}]\nunset grid\n",
-        num(-std::max(largest, 1e-9)), num(std::max(largest, 1e-9)));
+        "\"#b2182b\")\nset cbrange [{}:{}]\nunset grid\n{}",
+        num(-std::max(largest, 1e-9)), num(std::max(largest, 1e-9)), range);
     const std::string file = gnuplot_string(name + ".dat");
     script += fmt::format(
         "plot {0} {1}:($4 == 0 ? $3 : 1/0) with boxxyerror fs solid 1.0 noborder lc palette "
-        "title \"both converged\", \\\n"
+        "title \"both at rest\", \\\n"
         "     {0} {2} with boxxyerror fs solid 1.0 noborder lc rgb "
-        "\"#2ca02c\" title \"only adaptive converged\", \\\n"
+        "\"#2ca02c\" title \"only adaptive at rest\", \\\n"
         "     {0} {3} with boxxyerror fs solid 1.0 noborder lc rgb "
-        "\"#ff7f0e\" title \"only standard converged\", \\\n"
+        "\"#ff7f0e\" title \"only standard at rest\", \\\n"
         "     {0} {4} with boxxyerror fs solid 1.0 noborder lc rgb "
-        "\"#777777\" title \"neither converged\"\n",
+        "\"#777777\" title \"neither at rest\"\n",
         file, boxes, only(1), only(2), only(3));
     out.figures.push_back({name, script});
   }
@@ -306,7 +321,8 @@ SweepFigures sweep_figures(const SweepMeta& meta, const std::vector<RunRecord>& 
         unit.empty() ? fmt::format("max |{}|", u) : fmt::format("max |{}| [{}]", u, unit),
         [](const RunRecord& r, std::size_t k) { return r.peak_abs_u[k]; }, j,
         [](const RunRecord& r) {
-          return r.outcome == Outcome::Converged || r.outcome == Outcome::Unsettled;
+          return r.outcome == Outcome::Converged || r.outcome == Outcome::Settled ||
+                 r.outcome == Outcome::Unsettled;
         },
         out);
   }

@@ -10,7 +10,8 @@ namespace idapbc::runtime {
 
 namespace {
 
-constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Unsettled, Outcome::Diverged,
+constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled, Outcome::Unsettled,
+                                 Outcome::Diverged,
                                  Outcome::LeftDomain, Outcome::Singular,  Outcome::Invalid,
                                  Outcome::Error};
 
@@ -30,7 +31,13 @@ nlohmann::json statistics(std::vector<double> values) {
 }
 
 bool completed(const RunRecord& r) {
-  return r.outcome == Outcome::Converged || r.outcome == Outcome::Unsettled;
+  return r.outcome == Outcome::Converged || r.outcome == Outcome::Settled ||
+         r.outcome == Outcome::Unsettled;
+}
+
+// Converged to q*, or settled elsewhere: a settling time that means something.
+bool at_rest(const RunRecord& r) {
+  return r.outcome == Outcome::Converged || r.outcome == Outcome::Settled;
 }
 
 }  // namespace
@@ -40,7 +47,7 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
   nlohmann::json per_controller = nlohmann::json::object();
   for (const std::string& name : controllers) {
     std::map<Outcome, int> counts;
-    std::vector<double> settling;
+    std::vector<double> settling, settling_at_rest;
     std::vector<std::vector<double>> peaks(meta.layout.inputs.size());
     int runs = 0;
     for (const RunRecord& r : records) {
@@ -48,6 +55,7 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
       ++runs;
       ++counts[r.outcome];
       if (r.outcome == Outcome::Converged) settling.push_back(r.settling_time);
+      if (at_rest(r)) settling_at_rest.push_back(r.settling_time);
       if (completed(r))
         for (std::size_t j = 0; j < peaks.size(); ++j) peaks[j].push_back(r.peak_abs_u[j]);
     }
@@ -58,6 +66,7 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
     per_controller[name] = {{"runs", runs},
                             {"outcomes", outcomes},
                             {"settling_time_of_converged", statistics(settling)},
+                            {"settling_time_at_rest", statistics(settling_at_rest)},
                             {"peak_abs_u_of_completed", peak}};
   }
 
@@ -105,8 +114,7 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
         if (index % per_point != c) continue;
         const auto other = by_index.find(index - c + s);
         if (other == by_index.end()) continue;
-        const bool a = r->outcome == Outcome::Converged;
-        const bool b = other->second->outcome == Outcome::Converged;
+        const bool a = at_rest(*r), b = at_rest(*other->second);
         if (a && b) {
           ++both;
           difference.push_back(r->settling_time - other->second->settling_time);
@@ -119,10 +127,12 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
           ++neither;
         }
       }
-      versus[controllers[c]] = {{"both_converged", both},
-                                {"only_adaptive_converged", adaptive_only},
-                                {"only_standard_converged", standard_only},
-                                {"neither_converged", neither},
+      versus[controllers[c]] = {{"what", "settling times where both came to rest (converged "
+                                         "or settled), adaptive minus standard"},
+                                {"both_at_rest", both},
+                                {"only_adaptive_at_rest", adaptive_only},
+                                {"only_standard_at_rest", standard_only},
+                                {"neither_at_rest", neither},
                                 {"adaptive_settles_sooner", adaptive_faster},
                                 {"settling_time_difference", statistics(difference)}};
     }

@@ -165,7 +165,7 @@ TEST_CASE("failures are classified by what stopped the run", "[sweep]") {
   CHECK(failure_time("left the domain [-1, 1] at t = 1.25; state: q1 = 0", 9) == 1.25);
   CHECK(failure_time("the integrator gave up after t = 4.5: too many steps", 9) == 4.5);
   CHECK(failure_time("no time here", 9) == 9);
-  for (const char* name : {"converged", "unsettled", "diverged", "left_domain", "singular",
+  for (const char* name : {"converged", "settled", "unsettled", "diverged", "left_domain", "singular",
                            "invalid", "error"})
     CHECK(outcome_name(*parse_outcome(name)) == std::string(name));
   CHECK_FALSE(parse_outcome("fine"));
@@ -212,7 +212,8 @@ TEST_CASE("a run's row does not depend on when or where it is computed", "[sweep
   for (std::size_t i = 0; i < forward.size(); ++i) {
     const RunRecord r = parse_record(context.layout(), forward[i].substr(0, forward[i].size() - 1));
     CHECK(r.index == i);
-    CHECK((r.outcome == Outcome::Converged || r.outcome == Outcome::Unsettled));
+    CHECK((r.outcome == Outcome::Converged || r.outcome == Outcome::Settled ||
+           r.outcome == Outcome::Unsettled));
   }
 }
 
@@ -262,7 +263,8 @@ TEST_CASE("the certified estimate holds for the standard controller on the nomin
     ++inside;
     INFO("run " << i << " from (" << r.values[0] << ", " << r.values[1] << "): " << r.reason);
     // What the certificate proves: the run stays in the domain and ends.
-    CHECK((r.outcome == Outcome::Converged || r.outcome == Outcome::Unsettled));
+    CHECK((r.outcome == Outcome::Converged || r.outcome == Outcome::Settled ||
+           r.outcome == Outcome::Unsettled));
     // Near q* it also converges within t_end.
     if (r.H_d0 < 3) {
       ++near;
