@@ -4,7 +4,7 @@
 // Let D be the connected component around q* of {q in the domain box :
 // M_d(q) > 0}. On D the kinetic part of H_d is >= 0, so V_d(q) <= H_d(q, p),
 // and the standard loop on the nominal plant has dH_d/dt = -y_d^T Kv y_d <= 0
-// (docs/mathematics.md §7). With c = min of V_d over the boundary of D, a
+// (docs/mathematics.md §4). With c = min of V_d over the boundary of D, a
 // trajectory that starts with H_d < c keeps H_d < c, so V_d(q) < c, so q
 // stays in the component of {V_d < c} around q*, which cannot reach D's
 // boundary: it never leaves the domain nor loses M_d > 0, and converges by

@@ -10,8 +10,8 @@ namespace idapbc::runtime {
 
 enum class Outcome {
   Converged,   ///< reached t_end with |q(T) - q*| <= the plan's tolerance
-  /// reached t_end farther from q*, every coordinate settled in its 2% band:
-  /// at rest elsewhere (a true plant whose equilibrium is not q*)
+  /// reached t_end farther from q*, every coordinate in its 2% settling band
+  /// (docs/metrics.md): nearly at rest, near q* or elsewhere
   Settled,
   Unsettled,   ///< reached t_end farther from q*, still moving
   Diverged,    ///< a non-finite state or control, or the integrator gave up

@@ -168,7 +168,10 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
     std::map<Outcome, bool> present;
     for (const auto& [xy, r] : by_controller[c]) {
       data += fmt::format("{} {} {} {}\n", num(xy.first), num(xy.second),
-                          num(r->outcome == Outcome::Converged ? r->settling_time : NAN),
+                          // t_outcome: the settling time, or t_end for a run that
+                          // converged without entering its 2% band (one that
+                          // starts next to q*)
+                          num(r->outcome == Outcome::Converged ? r->t_outcome : NAN),
                           static_cast<int>(r->outcome));
       present[r->outcome] = true;
     }
@@ -178,7 +181,8 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
                                             "settling time where it converged{}",
                                             c, note),
                                 xlabel, ylabel, 700);
-    script += "set cblabel \"settling time [s]\"\nset palette rgb 33,13,10\nunset grid\n" + range;
+    script += "set cblabel \"settling time [s]\"\nset cbrange [0:*]\nset palette rgb 33,13,10\n";
+    script += "unset grid\n" + range;
     if (basin && cert.at("available").get<bool>())
       script += contour_commands(name, number(cert.at("c")));
     std::vector<std::string> layers;

@@ -264,7 +264,7 @@ endforeach()
 
 # Documents whose ```console commands are run, with their documented exit codes
 # and output, so they cannot go stale (tests/docs/run_doc_commands.sh).
-foreach(doc tutorial)
+foreach(doc tutorial sweeps)
   add_test(NAME doc_${doc}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.sh
                    ${PROJECT_SOURCE_DIR}/docs/${doc}.md $<TARGET_FILE:idapbc> ${PROJECT_SOURCE_DIR})
