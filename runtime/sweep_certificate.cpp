@@ -1,8 +1,8 @@
 #include "sweep_certificate.hpp"
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -55,8 +55,8 @@ BasinCertificate certify_basin(const idapbc_system& system, const std::vector<do
   BasinCertificate cert;
   cert.prm = prm;
   const int n = system.n;
-  const int per = std::max(3, static_cast<int>(std::floor(
-                                  std::pow(static_cast<double>(grid_points), 1.0 / n))));
+  const int per = std::max(
+      3, static_cast<int>(std::floor(std::pow(static_cast<double>(grid_points), 1.0 / n))));
   cert.points.assign(n, per);
   std::vector<double> h(n);
   for (int i = 0; i < n; ++i) h[i] = (system.domain_hi[i] - system.domain_lo[i]) / (per - 1);

@@ -20,27 +20,26 @@
 // the boundary by less than twice its sampled first-order variation.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "system_abi.h"
 
 namespace idapbc::runtime {
 
 struct BasinCertificate {
-  bool available = false;    ///< false: `problem` says why (e.g. M_d is not > 0 at q*)
+  bool available = false;  ///< false: `problem` says why (e.g. M_d is not > 0 at q*)
   std::string problem;
-  double c = 0;              ///< the certified level
-  double sampled_min = 0;    ///< min of V_d over the sampled boundary of D
-  double margin = 0;         ///< sampled_min - c
-  double gradient_max = 0;   ///< largest sum_i |dV_d/dq_i| h_i at the boundary points
-  std::vector<double> argmin;      ///< where the sampled minimum is (n)
-  std::vector<int> points;         ///< grid points per coordinate
-  int boundary_points = 0;         ///< sampled boundary points of D
-  bool whole_box = false;          ///< M_d > 0 at every grid point: D's boundary is the box's
-  std::vector<double> prm;         ///< the parameters it was computed with
+  double c = 0;                ///< the certified level
+  double sampled_min = 0;      ///< min of V_d over the sampled boundary of D
+  double margin = 0;           ///< sampled_min - c
+  double gradient_max = 0;     ///< largest sum_i |dV_d/dq_i| h_i at the boundary points
+  std::vector<double> argmin;  ///< where the sampled minimum is (n)
+  std::vector<int> points;     ///< grid points per coordinate
+  int boundary_points = 0;     ///< sampled boundary points of D
+  bool whole_box = false;      ///< M_d > 0 at every grid point: D's boundary is the box's
+  std::vector<double> prm;     ///< the parameters it was computed with
 };
 
 /// V_d(q) = H_d(q, 0) with parameters `prm`.

@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::size_t row_index(const std::string& line) { return std::stoul(line.substr(0, line.find(','))); }
+std::size_t row_index(const std::string& line) {
+  return std::stoul(line.substr(0, line.find(',')));
+}
 
 // The runs of `part` missing from `rows`, as a message; empty when none is.
 std::string missing_runs(std::size_t runs, const Part& part,
@@ -61,12 +63,14 @@ void compute_rows(const SweepContext& context, const std::vector<std::size_t>& t
             tbb::make_filter<std::size_t, std::pair<std::size_t, std::string>>(
                 tbb::filter_mode::parallel,
                 [&](std::size_t index) {
-                  return std::make_pair(
-                      index, format_record(context.layout(), run_one(context, index)));
+                  return std::make_pair(index,
+                                        format_record(context.layout(), run_one(context, index)));
                 }) &
             tbb::make_filter<std::pair<std::size_t, std::string>, void>(
                 tbb::filter_mode::serial_in_order,
-                [&](const std::pair<std::size_t, std::string>& row) { done(row.first, row.second); }));
+                [&](const std::pair<std::size_t, std::string>& row) {
+                  done(row.first, row.second);
+                }));
   });
 }
 
@@ -126,8 +130,10 @@ int run_sweep(const idapbc_system& system, const SweepOptions& options, std::ost
   std::string rows_of_mine;
   for (std::size_t i = 0; i < meta.runs; ++i) {
     if (!mine.owns(i)) continue;
-    if (const auto it = known.find(i); it != known.end()) rows_of_mine += it->second;
-    else todo.push_back(i);
+    if (const auto it = known.find(i); it != known.end())
+      rows_of_mine += it->second;
+    else
+      todo.push_back(i);
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -175,8 +181,10 @@ int run_sweep(const idapbc_system& system, const SweepOptions& options, std::ost
   }
   // The journals go once the files are in place.
   if (ranks.broadcast(written)) {
-    if (shard.count == 1 && leader) remove_journals(options.out_dir);
-    else remove_journal(options.out_dir, mine);
+    if (shard.count == 1 && leader)
+      remove_journals(options.out_dir);
+    else
+      remove_journal(options.out_dir, mine);
   }
   if (!leader) return 0;
   if (!written) throw UserError(fmt::format("{}: {}", options.out_dir.string(), problem));
@@ -224,8 +232,8 @@ int run_merge(const std::vector<fs::path>& dirs, const fs::path& out_dir, bool p
       if (!std::regex_match(name, m, shard_file)) continue;
       const int k = std::stoi(m[1]), n = std::stoi(m[2]);
       if (count && n != count)
-        throw UserError(fmt::format("{}: a shard of {}, the others are of {}", file.string(), n,
-                                    count));
+        throw UserError(
+            fmt::format("{}: a shard of {}, the others are of {}", file.string(), n, count));
       count = n;
       shards.insert(k);
       for (auto& row : read_runs_csv(file, meta.layout)) {

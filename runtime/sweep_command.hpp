@@ -22,8 +22,8 @@ struct SweepOptions {
   bool resume = false;            ///< keep the journaled rows of this plan, run the others
   Part shard;                     ///< --shard K/N: this job's share (count 1: the whole sweep)
   bool plot = true;
-  bool progress = false;          ///< draw the progress bar on `out` (a terminal)
-  RankGroup* ranks = nullptr;     ///< MPI ranks; null: one process
+  bool progress = false;       ///< draw the progress bar on `out` (a terminal)
+  RankGroup* ranks = nullptr;  ///< MPI ranks; null: one process
 };
 
 /// Parses "K/N" (0 <= K < N, N >= 1); throws UserError otherwise.
@@ -42,15 +42,13 @@ int run_sweep(const idapbc_system& system, const SweepOptions& options, std::ost
 /// process would have written, in `out_dir` (default: the first DIR).
 /// Throws UserError when the folders hold different sweeps or a shard or a
 /// run is missing.
-int run_merge(const std::vector<std::filesystem::path>& dirs,
-              const std::filesystem::path& out_dir, bool plot, std::ostream& out,
-              std::ostream& err);
+int run_merge(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out_dir,
+              bool plot, std::ostream& out, std::ostream& err);
 
 /// Writes runs.csv, summary.json and (with `plot`) the figures of a complete
 /// sweep into `dir`; returns summary.json's content.
 nlohmann::json write_sweep_results(const SweepMeta& meta,
                                    const std::map<std::size_t, std::string>& rows,
-                                   const std::filesystem::path& dir, bool plot,
-                                   std::ostream& err);
+                                   const std::filesystem::path& dir, bool plot, std::ostream& err);
 
 }  // namespace idapbc::runtime

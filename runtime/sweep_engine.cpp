@@ -44,9 +44,11 @@ RecordLayout record_layout(const idapbc_system& system, const SweepPlan& plan) {
 }
 
 SweepContext::SweepContext(const idapbc_system& system, SweepPlan plan)
-    : system_(system), plan_(std::move(plan)), base_((validate_plan(system, plan_),
-                                                      plan_base_setup(system, plan_))),
-      runs_(plan_), layout_(record_layout(system, plan_)),
+    : system_(system),
+      plan_(std::move(plan)),
+      base_((validate_plan(system, plan_), plan_base_setup(system, plan_))),
+      runs_(plan_),
+      layout_(record_layout(system, plan_)),
       certificate_(certify_basin(system, base_.prm)) {}
 
 double initial_energy(const idapbc_system& system, const RunSetup& setup) {
@@ -64,7 +66,8 @@ RunRecord run_one(const SweepContext& context, std::size_t index) {
   const RunPoint point = context.runs().point(index);
   RunRecord r;
   r.index = index;
-  r.controller = sweep_controller_name(plan.controllers[static_cast<std::size_t>(point.controller)]);
+  r.controller =
+      sweep_controller_name(plan.controllers[static_cast<std::size_t>(point.controller)]);
   r.values = point.values;
   r.sample = point.sample;
   const auto fail = [&](Outcome outcome, const std::string& reason) {

@@ -52,8 +52,8 @@ class MpiGroup : public RankGroup {
       }
       all.resize(static_cast<std::size_t>(total));
     }
-    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(),
-                MPI_CHAR, 0, MPI_COMM_WORLD);
+    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
+                0, MPI_COMM_WORLD);
     if (rank_ != 0) return {};
     std::vector<std::string> parts;
     for (int r = 0; r < size_; ++r)

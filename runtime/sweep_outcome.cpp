@@ -9,10 +9,9 @@ namespace idapbc::runtime {
 
 namespace {
 
-constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled, Outcome::Unsettled,
-                                 Outcome::Diverged,
-                                 Outcome::LeftDomain, Outcome::Singular,  Outcome::Invalid,
-                                 Outcome::Error};
+constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled,    Outcome::Unsettled,
+                                 Outcome::Diverged,  Outcome::LeftDomain, Outcome::Singular,
+                                 Outcome::Invalid,   Outcome::Error};
 
 bool contains(const std::string& text, const char* part) {
   return text.find(part) != std::string::npos;
@@ -22,14 +21,22 @@ bool contains(const std::string& text, const char* part) {
 
 const char* outcome_name(Outcome outcome) {
   switch (outcome) {
-    case Outcome::Converged: return "converged";
-    case Outcome::Settled: return "settled";
-    case Outcome::Unsettled: return "unsettled";
-    case Outcome::Diverged: return "diverged";
-    case Outcome::LeftDomain: return "left_domain";
-    case Outcome::Singular: return "singular";
-    case Outcome::Invalid: return "invalid";
-    case Outcome::Error: return "error";
+    case Outcome::Converged:
+      return "converged";
+    case Outcome::Settled:
+      return "settled";
+    case Outcome::Unsettled:
+      return "unsettled";
+    case Outcome::Diverged:
+      return "diverged";
+    case Outcome::LeftDomain:
+      return "left_domain";
+    case Outcome::Singular:
+      return "singular";
+    case Outcome::Invalid:
+      return "invalid";
+    case Outcome::Error:
+      return "error";
   }
   return "?";
 }
@@ -71,7 +78,8 @@ Classification classify_run(const RunResult& run, double t_end, double tolerance
     all_settled = all_settled && !std::isnan(c.settling.time);
     if (!std::isnan(c.settling.time)) settled = std::max(settled, c.settling.time);
   }
-  if (run.metrics.final_error <= tolerance) return {Outcome::Converged, all_settled ? settled : t_end};
+  if (run.metrics.final_error <= tolerance)
+    return {Outcome::Converged, all_settled ? settled : t_end};
   if (all_settled) return {Outcome::Settled, settled};
   return {Outcome::Unsettled, t_end};
 }

@@ -9,7 +9,7 @@
 namespace idapbc::runtime {
 
 enum class Outcome {
-  Converged,   ///< reached t_end with |q(T) - q*| <= the plan's tolerance
+  Converged,  ///< reached t_end with |q(T) - q*| <= the plan's tolerance
   /// reached t_end farther from q*, every coordinate in its 2% settling band
   /// (docs/metrics.md): nearly at rest, near q* or elsewhere
   Settled,

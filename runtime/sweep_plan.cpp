@@ -32,9 +32,9 @@ void check_axis_name(const idapbc_system& system, const RunSetup& base, const Ax
   if (const auto entry = vector_entry(axis.name)) {
     const int size = vector_size(system, entry->first);
     if (size < 0)
-      throw UserError(fmt::format(
-          "axis '{}': '{}' is not a vector (q0, q_dot0, beta_hat0, beta_true, gamma)", axis.name,
-          entry->first));
+      throw UserError(
+          fmt::format("axis '{}': '{}' is not a vector (q0, q_dot0, beta_hat0, beta_true, gamma)",
+                      axis.name, entry->first));
     if (entry->second >= size)
       throw UserError(fmt::format("axis '{}': {} has {} entries", axis.name, entry->first, size));
     std::vector<double> v = entry->first == "q0"          ? base.q0
@@ -50,8 +50,8 @@ void check_axis_name(const idapbc_system& system, const RunSetup& base, const Ax
     assignment = entry->first + "=" + text;
   } else {
     if (vector_size(system, axis.name) >= 0)
-      throw UserError(fmt::format("axis '{}': a vector; sweep one entry, e.g. '{}[1]'", axis.name,
-                                  axis.name));
+      throw UserError(
+          fmt::format("axis '{}': a vector; sweep one entry, e.g. '{}[1]'", axis.name, axis.name));
     assignment = axis.name + "=" + number_text(value);
   }
   RunSetup trial = base;
@@ -64,8 +64,8 @@ void check_axis_name(const idapbc_system& system, const RunSetup& base, const Ax
 
 // The same number whatever the vector entry is called: "gamma[2]" is "gamma2".
 std::string axis_target(const idapbc_system& system, const std::string& name) {
-  if (const auto entry = vector_entry(name); entry && entry->first == "gamma" &&
-                                             entry->second < system.k)
+  if (const auto entry = vector_entry(name);
+      entry && entry->first == "gamma" && entry->second < system.k)
     return system.prm_info[gamma_index(system, entry->second)].name;
   return name;
 }
@@ -74,10 +74,14 @@ std::string axis_target(const idapbc_system& system, const std::string& name) {
 
 const char* axis_kind_name(AxisKind kind) {
   switch (kind) {
-    case AxisKind::Grid: return "grid";
-    case AxisKind::List: return "list";
-    case AxisKind::Uniform: return "uniform";
-    case AxisKind::Normal: return "normal";
+    case AxisKind::Grid:
+      return "grid";
+    case AxisKind::List:
+      return "list";
+    case AxisKind::Uniform:
+      return "uniform";
+    case AxisKind::Normal:
+      return "normal";
   }
   return "?";
 }
@@ -108,10 +112,9 @@ std::optional<std::pair<std::string, int>> vector_entry(const std::string& name)
   const std::size_t open = name.find('[');
   if (open == std::string::npos) return std::nullopt;
   const std::string digits = name.substr(open + 1, name.size() - open - 2);
-  const bool well_formed = name.back() == ']' && open > 0 && !digits.empty() &&
-                           digits.size() < 6 &&
-                           std::all_of(digits.begin(), digits.end(),
-                                       [](char c) { return c >= '0' && c <= '9'; });
+  const bool well_formed =
+      name.back() == ']' && open > 0 && !digits.empty() && digits.size() < 6 &&
+      std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (!well_formed || std::stoi(digits) < 1)
     throw UserError(fmt::format(
         "axis '{}': expected NAME or VECTOR[i] with i = 1, 2, ... (e.g. 'q0[2]')", name));
@@ -126,8 +129,8 @@ RunSetup plan_base_setup(const idapbc_system& system, const SweepPlan& plan) {
     std::string names;
     for (int i = 0; i < system.n_scenarios; ++i)
       names += fmt::format("{}{}", i ? ", " : "", system.scenarios[i].name);
-    throw UserError(fmt::format("{} has {} scenarios: choose one with --scenario ({})",
-                                system.name, system.n_scenarios, names));
+    throw UserError(fmt::format("{} has {} scenarios: choose one with --scenario ({})", system.name,
+                                system.n_scenarios, names));
   }
   RunSetup setup = scenario_setup(system, index);
   apply_overrides(system, plan.scenario_hardware, setup);
@@ -172,8 +175,7 @@ void validate_plan(const idapbc_system& system, const SweepPlan& plan) {
         if (!(axis.b > axis.a)) throw UserError(range("an empty range (needs low < high)"));
         break;
       case AxisKind::Normal:
-        if (!(axis.b > 0))
-          throw UserError(range("the standard deviation must be positive"));
+        if (!(axis.b > 0)) throw UserError(range("the standard deviation must be positive"));
         break;
     }
     any_sampled = any_sampled || axis.sampled();
@@ -183,8 +185,8 @@ void validate_plan(const idapbc_system& system, const SweepPlan& plan) {
     check_axis_name(system, base, axis, probe);
   }
   if (any_sampled && plan.samples < 1)
-    throw UserError(fmt::format("uniform and normal axes need --samples N >= 1, got {}",
-                                plan.samples));
+    throw UserError(
+        fmt::format("uniform and normal axes need --samples N >= 1, got {}", plan.samples));
   if (!any_sampled && plan.samples != 0)
     throw UserError("--samples without a uniform or normal axis draws nothing");
   if (plan.samples < 0) throw UserError("--samples must not be negative");

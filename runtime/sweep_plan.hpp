@@ -6,11 +6,10 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "integrate.hpp"
 #include "run_setup.hpp"
@@ -33,9 +32,9 @@ const char* axis_kind_name(AxisKind kind);
 struct Axis {
   std::string name;  ///< as `--set` takes it ("kv", "t_end"), or "VECTOR[i]" (1-based)
   AxisKind kind = AxisKind::Grid;
-  double a = 0, b = 0;          ///< grid: from, to; uniform: low, high; normal: mean, sd
-  int points = 0;               ///< grid
-  std::vector<double> values;   ///< list
+  double a = 0, b = 0;         ///< grid: from, to; uniform: low, high; normal: mean, sd
+  int points = 0;              ///< grid
+  std::vector<double> values;  ///< list
 
   bool sampled() const { return kind == AxisKind::Uniform || kind == AxisKind::Normal; }
   /// Number of values of a product axis (grid or list).
@@ -57,15 +56,15 @@ SweepController parse_sweep_controller(const std::string& name);
 
 /// A whole sweep, independent of how it is run (threads, shards, ranks).
 struct SweepPlan {
-  std::string scenario;                  ///< empty: the system's only scenario
-  std::vector<std::string> set;          ///< "NAME=VALUE" applied to every run first
+  std::string scenario;          ///< empty: the system's only scenario
+  std::vector<std::string> set;  ///< "NAME=VALUE" applied to every run first
   /// A scenario's own hardware keys as "NAME=VALUE", applied before `set`.
   std::vector<std::string> scenario_hardware;
-  std::vector<Axis> axes;                ///< product axes and sampled axes, in order
-  int samples = 0;                       ///< draws of the sampled axes (0: none)
-  std::uint64_t seed = 1;                ///< of the draws
+  std::vector<Axis> axes;                    ///< product axes and sampled axes, in order
+  int samples = 0;                           ///< draws of the sampled axes (0: none)
+  std::uint64_t seed = 1;                    ///< of the draws
   std::vector<SweepController> controllers;  ///< innermost axis
-  double tolerance = 1e-3;               ///< converged: reached t_end with |q(T) - q*| <= this
+  double tolerance = 1e-3;                   ///< converged: reached t_end with |q(T) - q*| <= this
   IntegrationOptions integration;
   /// prm indices of parameters declared positive (a drawn value <= 0 is an
   /// invalid run, not a crash).

@@ -19,14 +19,22 @@ constexpr int kBins = 30;
 // Outcome colors on the maps (converged points take the palette).
 const char* outcome_color(Outcome o) {
   switch (o) {
-    case Outcome::Settled: return "#c6dbef";
-    case Outcome::Unsettled: return "#bbbbbb";
-    case Outcome::Diverged: return "#333333";
-    case Outcome::LeftDomain: return "#777777";
-    case Outcome::Singular: return "#9467bd";
-    case Outcome::Invalid: return "#ffffff";
-    case Outcome::Error: return "#ff7f0e";
-    case Outcome::Converged: break;
+    case Outcome::Settled:
+      return "#c6dbef";
+    case Outcome::Unsettled:
+      return "#bbbbbb";
+    case Outcome::Diverged:
+      return "#333333";
+    case Outcome::LeftDomain:
+      return "#777777";
+    case Outcome::Singular:
+      return "#9467bd";
+    case Outcome::Invalid:
+      return "#ffffff";
+    case Outcome::Error:
+      return "#ff7f0e";
+    case Outcome::Converged:
+      break;
   }
   return "#000000";
 }
@@ -96,9 +104,10 @@ std::string others_note(const SweepMeta& meta, const Plane& plane) {
   std::string note;
   for (std::size_t a = 0; a < axes.size(); ++a)
     if (a != plane.x && a != plane.y)
-      note += fmt::format("{}{} = {}", note.empty() ? "" : ", ", axes[a].at("name").get<std::string>(),
-                          axes[a].contains("first") ? axes[a].at("first").get<std::string>()
-                                                    : std::string("sample 0"));
+      note +=
+          fmt::format("{}{} = {}", note.empty() ? "" : ", ", axes[a].at("name").get<std::string>(),
+                      axes[a].contains("first") ? axes[a].at("first").get<std::string>()
+                                                : std::string("sample 0"));
   if (meta.layout.samples && note.find("sample") == std::string::npos)
     note += std::string(note.empty() ? "" : ", ") + "sample 0";
   return note.empty() ? "" : " (" + note + ")";
@@ -187,15 +196,16 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
       script += contour_commands(name, number(cert.at("c")));
     std::vector<std::string> layers;
     const std::string file = gnuplot_string(name + ".dat");
-    layers.push_back(fmt::format("{} {}:($4 == 0 ? $3 : 1/0) with boxxyerror fs solid 1.0 "
-                                 "noborder lc palette title \"converged\"",
-                                 file, boxes));
+    layers.push_back(
+        fmt::format("{} {}:($4 == 0 ? $3 : 1/0) with boxxyerror fs solid 1.0 "
+                    "noborder lc palette title \"converged\"",
+                    file, boxes));
     for (const auto& [outcome, yes] : present) {
       if (outcome == Outcome::Converged) continue;
-      layers.push_back(fmt::format(
-          "{} {} with boxxyerror fs solid 1.0 noborder lc rgb {} title {}", file,
-          only(static_cast<int>(outcome)),
-          gnuplot_string(outcome_color(outcome)), gnuplot_string(outcome_name(outcome))));
+      layers.push_back(fmt::format("{} {} with boxxyerror fs solid 1.0 noborder lc rgb {} title {}",
+                                   file, only(static_cast<int>(outcome)),
+                                   gnuplot_string(outcome_color(outcome)),
+                                   gnuplot_string(outcome_name(outcome))));
     }
     if (basin && cert.at("available").get<bool>())
       layers.push_back(fmt::format(
@@ -203,8 +213,7 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
           gnuplot_string(fmt::format("certified: H_d < {:.4g} (standard, nominal plant)",
                                      number(cert.at("c"))))));
     std::string plot = "plot ";
-    for (std::size_t i = 0; i < layers.size(); ++i)
-      plot += (i ? ", \\\n     " : "") + layers[i];
+    for (std::size_t i = 0; i < layers.size(); ++i) plot += (i ? ", \\\n     " : "") + layers[i];
     script += plot + "\n";
     out.figures.push_back({name, script});
   }
@@ -228,7 +237,10 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
       const double d = a && b ? r->settling_time - s->second->settling_time : NAN;
       if (std::isfinite(d)) largest = std::max(largest, std::abs(d));
       data += fmt::format("{} {} {} {}\n", num(xy.first), num(xy.second), num(d),
-                          a && b ? 0 : a ? 1 : b ? 2 : 3);
+                          a && b ? 0
+                          : a    ? 1
+                          : b    ? 2
+                                 : 3);
     }
     out.data.emplace_back(name + ".dat", data);
     std::string script = header(
@@ -259,9 +271,9 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
 // A histogram per controller of one value, in kBins bins over the range of
 // all of them, as one data file of bin centers and counts.
 void add_histogram(const SweepMeta& meta, const std::vector<RunRecord>& records,
-                   const std::string& name, const std::string& quantity,
-                   const std::string& xlabel, double (*value)(const RunRecord&, std::size_t),
-                   std::size_t which, bool (*include)(const RunRecord&), SweepFigures& out) {
+                   const std::string& name, const std::string& quantity, const std::string& xlabel,
+                   double (*value)(const RunRecord&, std::size_t), std::size_t which,
+                   bool (*include)(const RunRecord&), SweepFigures& out) {
   const std::vector<std::string> controllers = meta.json.at("controllers");
   std::map<std::string, std::vector<double>> values;
   double lo = INFINITY, hi = -INFINITY;
@@ -283,7 +295,8 @@ void add_histogram(const SweepMeta& meta, const std::vector<RunRecord>& records,
   for (const std::string& c : controllers) {
     counts[c].assign(kBins, 0);
     for (double x : values[c])
-      ++counts[c][static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>((x - lo) / width)))];
+      ++counts[c]
+              [static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>((x - lo) / width)))];
   }
   for (int b = 0; b < kBins; ++b) {
     data += num(lo + (b + 0.5) * width);
@@ -292,16 +305,16 @@ void add_histogram(const SweepMeta& meta, const std::vector<RunRecord>& records,
   }
   out.data.emplace_back(name + ".dat", data);
   std::string script = header(meta, name, quantity, xlabel, "runs", 540);
-  script += fmt::format("set grid\nset style fill transparent solid 0.45 noborder\n"
-                        "set boxwidth {} absolute\n",
-                        num(width));
+  script += fmt::format(
+      "set grid\nset style fill transparent solid 0.45 noborder\n"
+      "set boxwidth {} absolute\n",
+      num(width));
   std::string plot = "plot ";
   for (std::size_t c = 0; c < controllers.size(); ++c)
-    plot += fmt::format("{}{} using 1:{} with boxes lc rgb \"{}\" title {}",
-                        c ? ", \\\n     " : "", gnuplot_string(name + ".dat"), c + 2,
-                        kControllerColor[c % 4],
-                        gnuplot_string(fmt::format("{} ({} runs)", controllers[c],
-                                                   values[controllers[c]].size())));
+    plot += fmt::format(
+        "{}{} using 1:{} with boxes lc rgb \"{}\" title {}", c ? ", \\\n     " : "",
+        gnuplot_string(name + ".dat"), c + 2, kControllerColor[c % 4],
+        gnuplot_string(fmt::format("{} ({} runs)", controllers[c], values[controllers[c]].size())));
   script += plot + "\n";
   out.figures.push_back({name, script});
 }
@@ -335,8 +348,8 @@ SweepFigures sweep_figures(const SweepMeta& meta, const std::vector<RunRecord>& 
 
 std::vector<std::filesystem::path> plot_sweep(const SweepMeta& meta,
                                               const std::vector<RunRecord>& records,
-                                              const std::filesystem::path& dir,
-                                              std::ostream& warn, const std::string& gnuplot) {
+                                              const std::filesystem::path& dir, std::ostream& warn,
+                                              const std::string& gnuplot) {
   const SweepFigures figures = sweep_figures(meta, records);
   for (const auto& [name, text] : figures.data) write_output_file(dir / name, text);
   return run_figures(figures.figures, dir, warn, gnuplot);

@@ -36,8 +36,7 @@ SweepFigures sweep_figures(const SweepMeta& meta, const std::vector<RunRecord>& 
 /// Writes the data files and runs the figures in `dir` (run_figures).
 std::vector<std::filesystem::path> plot_sweep(const SweepMeta& meta,
                                               const std::vector<RunRecord>& records,
-                                              const std::filesystem::path& dir,
-                                              std::ostream& warn,
+                                              const std::filesystem::path& dir, std::ostream& warn,
                                               const std::string& gnuplot = "gnuplot");
 
 }  // namespace idapbc::runtime

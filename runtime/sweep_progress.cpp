@@ -35,7 +35,8 @@ void SweepProgress::tick() {
   const double share = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 1;
   const int filled = static_cast<int>(share * kBarWidth);
   std::string left;
-  if (rate > 0) left = fmt::format(", about {:.0f} s left", static_cast<double>(total_ - done_) / rate);
+  if (rate > 0)
+    left = fmt::format(", about {:.0f} s left", static_cast<double>(total_ - done_) / rate);
   out_ << fmt::format("\r\033[K[{}{}] {}/{} runs, {:.1f} runs/s{}", std::string(filled, '#'),
                       std::string(kBarWidth - filled, '.'), done_, total_, rate, left)
        << std::flush;

@@ -27,9 +27,12 @@ void put(std::string& line, const std::string& text) {
 std::string quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
-    if (c == '"') out += "\"\"";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '"')
+      out += "\"\"";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -120,8 +123,8 @@ std::string format_record(const RecordLayout& layout, const RunRecord& r) {
 RunRecord parse_record(const RecordLayout& layout, const std::string& line) {
   const std::vector<std::string> f = split(line);
   if (f.size() != layout.header().size())
-    throw std::invalid_argument(fmt::format("{} fields, expected {}", f.size(),
-                                            layout.header().size()));
+    throw std::invalid_argument(
+        fmt::format("{} fields, expected {}", f.size(), layout.header().size()));
   RunRecord r;
   std::size_t at = 0;
   const long index = integer(f[at++]);

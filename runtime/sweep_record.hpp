@@ -28,23 +28,23 @@ struct RecordLayout {
 
 struct RunRecord {
   std::size_t index = 0;
-  std::string controller;       ///< standard, paper, matched
-  std::vector<double> values;   ///< per axis
+  std::string controller;      ///< standard, paper, matched
+  std::vector<double> values;  ///< per axis
   int sample = -1;
   Outcome outcome = Outcome::Error;
-  double t_outcome = 0;         ///< classify_run's time
-  double settling_time = 0;     ///< latest 2% settling of the coordinates (NaN: one never settles)
-  std::vector<double> settling;           ///< per coordinate
-  double final_error = 0;                 ///< |q(T) - q*|
+  double t_outcome = 0;          ///< classify_run's time
+  double settling_time = 0;      ///< latest 2% settling of the coordinates (NaN: one never settles)
+  std::vector<double> settling;  ///< per coordinate
+  double final_error = 0;        ///< |q(T) - q*|
   std::vector<double> peak_abs_u;         ///< per input
   std::vector<double> integral_square_u;  ///< per input
   double max_dHd_star_dt = 0;
-  double H_d0 = 0;              ///< H_d at the initial state, with the run's parameters
+  double H_d0 = 0;  ///< H_d at the initial state, with the run's parameters
   /// 1: the certified estimate contains the initial state of this standard
   /// run on the nominal plant; 0: it does not; -1: the certificate says
   /// nothing about this run (adaptive, beta_true != 0, other parameters).
   int in_certified = -1;
-  std::string reason;           ///< why it failed; empty otherwise
+  std::string reason;  ///< why it failed; empty otherwise
 };
 
 /// One CSV line, ending in '\n'. NaN is an empty field; the reason is quoted.

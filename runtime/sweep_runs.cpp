@@ -31,14 +31,14 @@ constexpr std::size_t kMaxRuns = 1000000000;
 }  // namespace
 
 double uniform_draw(std::uint64_t seed, int axis, int sample) {
-  return unit_interval(draw_bits(seed, static_cast<std::uint64_t>(axis),
-                                 static_cast<std::uint64_t>(sample), 0));
+  return unit_interval(
+      draw_bits(seed, static_cast<std::uint64_t>(axis), static_cast<std::uint64_t>(sample), 0));
 }
 
 double normal_draw(std::uint64_t seed, int axis, int sample) {
   const double u1 = 1 - uniform_draw(seed, axis, sample);  // (0, 1]: log is finite
-  const double u2 = unit_interval(draw_bits(seed, static_cast<std::uint64_t>(axis),
-                                            static_cast<std::uint64_t>(sample), 1));
+  const double u2 = unit_interval(
+      draw_bits(seed, static_cast<std::uint64_t>(axis), static_cast<std::uint64_t>(sample), 1));
   return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
 }
 
@@ -105,10 +105,14 @@ RunSetup run_setup(const idapbc_system& system, const SweepPlan& plan, const Run
     auto [it, fresh] = vectors.try_emplace(entry->first);
     if (fresh) {
       const std::string& v = entry->first;
-      if (v == "q0") it->second = setup.q0;
-      else if (v == "q_dot0") it->second = setup.q_dot0;
-      else if (v == "beta_hat0") it->second = setup.beta_hat0;
-      else if (v == "beta_true") it->second = setup.beta_true;
+      if (v == "q0")
+        it->second = setup.q0;
+      else if (v == "q_dot0")
+        it->second = setup.q_dot0;
+      else if (v == "beta_hat0")
+        it->second = setup.beta_hat0;
+      else if (v == "beta_true")
+        it->second = setup.beta_true;
       else
         for (int i = 0; i < system.k; ++i) it->second.push_back(setup.prm[gamma_index(system, i)]);
     }

@@ -51,8 +51,8 @@ nlohmann::json axis_json(const idapbc_system& system, const Axis& axis) {
         unit = system.prm_info[i].unit;
       }
   }
-  nlohmann::json j{{"name", axis.name}, {"kind", axis_kind_name(axis.kind)},
-                   {"label", label},    {"unit", unit}};
+  nlohmann::json j{
+      {"name", axis.name}, {"kind", axis_kind_name(axis.kind)}, {"label", label}, {"unit", unit}};
   if (!axis.sampled()) {
     j["size"] = axis.size();
     j["first"] = num(axis.value(0));
@@ -89,7 +89,7 @@ nlohmann::json certificate_map(const SweepContext& context) {
       setup.q0[coordinate[1]] = y0 + (y1 - y0) * j / (kMapPoints - 1);
       values.push_back(num(initial_energy(system, setup)));
     }
-  return {{"x_axis", plane[0]}, {"y_axis", plane[1]}, {"points", kMapPoints},
+  return {{"x_axis", plane[0]},      {"y_axis", plane[1]},      {"points", kMapPoints},
           {"x", {num(x0), num(x1)}}, {"y", {num(y0), num(y1)}}, {"H_d", values}};
 }
 
@@ -141,8 +141,8 @@ SweepMeta meta_from_json(const nlohmann::json& json) {
 SweepMeta read_meta(const fs::path& dir) {
   const fs::path path = dir / "sweep.json";
   std::ifstream in(path);
-  if (!in) throw UserError(fmt::format("{}: no sweep.json (not a sweep's result folder)",
-                                       dir.string()));
+  if (!in)
+    throw UserError(fmt::format("{}: no sweep.json (not a sweep's result folder)", dir.string()));
   try {
     return meta_from_json(nlohmann::json::parse(in));
   } catch (const nlohmann::json::exception& e) {
@@ -164,9 +164,9 @@ bool check_sweep_dir(const fs::path& dir, const std::string& hash) {
   }
   const SweepMeta meta = read_meta(dir);
   if (meta.hash != hash)
-    throw UserError(fmt::format(
-        "{} holds a different sweep (plan hash {}, this one {}); choose another --out",
-        dir.string(), meta.hash, hash));
+    throw UserError(
+        fmt::format("{} holds a different sweep (plan hash {}, this one {}); choose another --out",
+                    dir.string(), meta.hash, hash));
   return true;
 }
 
@@ -279,8 +279,7 @@ std::string runs_csv_text(const RecordLayout& layout,
   return text;
 }
 
-std::map<std::size_t, std::string> read_runs_csv(const fs::path& path,
-                                                 const RecordLayout& layout) {
+std::map<std::size_t, std::string> read_runs_csv(const fs::path& path, const RecordLayout& layout) {
   std::map<std::size_t, std::string> rows;
   if (!fs::exists(path)) throw UserError(fmt::format("{} does not exist", path.string()));
   read_rows(path, layout, rows, true);

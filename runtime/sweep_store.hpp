@@ -11,10 +11,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sweep_engine.hpp"
 
@@ -24,8 +23,9 @@ namespace idapbc::runtime {
 struct Part {
   int index = 0;
   int count = 1;
-  bool owns(std::size_t run) const { return run % static_cast<std::size_t>(count) ==
-                                            static_cast<std::size_t>(index); }
+  bool owns(std::size_t run) const {
+    return run % static_cast<std::size_t>(count) == static_cast<std::size_t>(index);
+  }
 };
 
 /// sweep.json's content for `context`.

@@ -10,24 +10,26 @@ namespace idapbc::runtime {
 
 namespace {
 
-constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled, Outcome::Unsettled,
-                                 Outcome::Diverged,
-                                 Outcome::LeftDomain, Outcome::Singular,  Outcome::Invalid,
-                                 Outcome::Error};
+constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled,    Outcome::Unsettled,
+                                 Outcome::Diverged,  Outcome::LeftDomain, Outcome::Singular,
+                                 Outcome::Invalid,   Outcome::Error};
 
 // min, median, mean, max of the finite values; null without any.
 nlohmann::json statistics(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(),
-                              [](double x) { return !std::isfinite(x); }),
-               values.end());
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double x) { return !std::isfinite(x); }),
+      values.end());
   if (values.empty()) return nullptr;
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   const double median = n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
   double sum = 0;
   for (double x : values) sum += x;  // sorted: the same order whoever computed the rows
-  return {{"count", n}, {"min", values.front()}, {"median", median},
-          {"mean", sum / static_cast<double>(n)}, {"max", values.back()}};
+  return {{"count", n},
+          {"min", values.front()},
+          {"median", median},
+          {"mean", sum / static_cast<double>(n)},
+          {"max", values.back()}};
 }
 
 bool completed(const RunRecord& r) {
@@ -62,7 +64,8 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
     nlohmann::json outcomes = nlohmann::json::object();
     for (Outcome o : kOutcomes) outcomes[outcome_name(o)] = counts[o];
     nlohmann::json peak = nlohmann::json::object();
-    for (std::size_t j = 0; j < peaks.size(); ++j) peak[meta.layout.inputs[j]] = statistics(peaks[j]);
+    for (std::size_t j = 0; j < peaks.size(); ++j)
+      peak[meta.layout.inputs[j]] = statistics(peaks[j]);
     per_controller[name] = {{"runs", runs},
                             {"outcomes", outcomes},
                             {"settling_time_of_converged", statistics(settling)},
@@ -73,8 +76,7 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
   // The certified estimate against the simulated basin.
   nlohmann::json certificate = meta.json.at("certificate");
   if (certificate.at("available").get<bool>()) {
-    int inside = 0, inside_converged = 0, inside_completed = 0, outside = 0,
-        outside_converged = 0;
+    int inside = 0, inside_converged = 0, inside_completed = 0, outside = 0, outside_converged = 0;
     for (const RunRecord& r : records) {
       if (r.in_certified < 0) continue;
       const bool converged = r.outcome == Outcome::Converged;
@@ -85,8 +87,9 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
     nlohmann::json fraction = nullptr;
     if (inside > 0) fraction = static_cast<double>(inside_converged) / inside;
     certificate["comparison"] = {
-        {"what", "standard runs on the nominal plant (beta_true = 0, the certificate's "
-                 "parameters, continuous control), by initial H_d against c"},
+        {"what",
+         "standard runs on the nominal plant (beta_true = 0, the certificate's "
+         "parameters, continuous control), by initial H_d against c"},
         {"runs_inside", inside},
         // What the certificate proves: none of these leaves the domain or fails.
         {"completed_inside", inside_completed},
@@ -127,8 +130,9 @@ nlohmann::json sweep_summary(const SweepMeta& meta, const std::vector<RunRecord>
           ++neither;
         }
       }
-      versus[controllers[c]] = {{"what", "settling times where both came to rest (converged "
-                                         "or settled), adaptive minus standard"},
+      versus[controllers[c]] = {{"what",
+                                 "settling times where both came to rest (converged "
+                                 "or settled), adaptive minus standard"},
                                 {"both_at_rest", both},
                                 {"only_adaptive_at_rest", adaptive_only},
                                 {"only_standard_at_rest", standard_only},

@@ -4,10 +4,9 @@
 // function of sweep.json and the rows, so a merge of shards reports the same.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sweep_record.hpp"
 #include "sweep_store.hpp"

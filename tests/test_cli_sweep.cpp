@@ -3,15 +3,13 @@
 // thread count, shards merged equal the whole sweep, a sweep killed partway
 // resumes to the same files, a plan file gives the same sweep as the command
 // line, and bad input exits 2 with one line and nothing written.
-#include <catch2/catch.hpp>
-
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
+#include <catch2/catch.hpp>
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <thread>
 
@@ -24,9 +22,10 @@ using namespace cli_test;
 // 24 runs of t_end seconds.
 std::vector<std::string> sweep_args(const fs::path& out, std::vector<std::string> extra = {},
                                     const std::string& t_end = "5") {
-  std::vector<std::string> args{"sweep",  reference_spec_path(), "--scenario", "case1",
-                                "--set",  "t_end=" + t_end,      "--axis",     "q0[1]=grid:-1:1:3",
-                                "--axis", "q0[2]=grid:-1.5:1.5:4", "--no-plot"};
+  std::vector<std::string> args{
+      "sweep",  reference_spec_path(),   "--scenario", "case1",
+      "--set",  "t_end=" + t_end,        "--axis",     "q0[1]=grid:-1:1:3",
+      "--axis", "q0[2]=grid:-1.5:1.5:4", "--no-plot"};
   args.push_back("--out");
   args.push_back(out.string());
   args.insert(args.end(), extra.begin(), extra.end());
@@ -77,9 +76,9 @@ TEST_CASE("shards merged equal the whole sweep", "[sweep]") {
   CHECK(incomplete.exit_code == 2);
   CHECK_THAT(incomplete.err, Catch::Contains("shard 2 of 3 is missing"));
   CHECK_FALSE(fs::exists(dir / "parts" / "runs.csv"));
-  const Run merged = run_idapbc({"sweep", "merge", (dir / "parts").string(),
-                                 (dir / "other").string(), "--out", (dir / "merged").string(),
-                                 "--no-plot"});
+  const Run merged =
+      run_idapbc({"sweep", "merge", (dir / "parts").string(), (dir / "other").string(), "--out",
+                  (dir / "merged").string(), "--no-plot"});
   INFO(merged.err);
   REQUIRE(merged.exit_code == 0);
   check_same_results(dir / "whole", dir / "merged");
@@ -142,9 +141,9 @@ TEST_CASE("a plan file is the same sweep as its command line", "[sweep]") {
              "[[axis]]\nname = \"q0[1]\"\ngrid = [-1, 1, 3]\n"
              "[[axis]]\nname = \"q0[2]\"\ngrid = [\"-1.5\", 1.5, 4]\n");
   REQUIRE(run_idapbc(sweep_args(dir / "cli")).exit_code == 0);
-  const Run file = run_idapbc({"sweep", reference_spec_path(), "--plan",
-                               (dir / "plan.toml").string(), "--out", (dir / "file").string(),
-                               "--no-plot"});
+  const Run file =
+      run_idapbc({"sweep", reference_spec_path(), "--plan", (dir / "plan.toml").string(), "--out",
+                  (dir / "file").string(), "--no-plot"});
   INFO(file.err);
   REQUIRE(file.exit_code == 0);
   check_same_results(dir / "cli", dir / "file");

@@ -6,7 +6,6 @@
 // the nominal plant that starts inside it leaves the domain, and those near
 // q* converge.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <set>
@@ -165,8 +164,8 @@ TEST_CASE("failures are classified by what stopped the run", "[sweep]") {
   CHECK(failure_time("left the domain [-1, 1] at t = 1.25; state: q1 = 0", 9) == 1.25);
   CHECK(failure_time("the integrator gave up after t = 4.5: too many steps", 9) == 4.5);
   CHECK(failure_time("no time here", 9) == 9);
-  for (const char* name : {"converged", "settled", "unsettled", "diverged", "left_domain", "singular",
-                           "invalid", "error"})
+  for (const char* name : {"converged", "settled", "unsettled", "diverged", "left_domain",
+                           "singular", "invalid", "error"})
     CHECK(outcome_name(*parse_outcome(name)) == std::string(name));
   CHECK_FALSE(parse_outcome("fine"));
 }

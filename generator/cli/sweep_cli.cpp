@@ -1,9 +1,8 @@
 #include "cli/sweep_cli.hpp"
 
-#include <unistd.h>
-
 #include <fmt/format.h>
 #include <toml++/toml.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
@@ -13,6 +12,7 @@
 #include "cli/set_option.hpp"
 #include "cli/simulate_cli.hpp"
 #include "object_cache.hpp"
+#include "spec/exact_number.hpp"
 #include "spec/expression_parser.hpp"
 #include "spec/set_values.hpp"
 #include "spec/spec_loader.hpp"
@@ -58,7 +58,7 @@ double value_of(const std::string& text, const std::string& where) {
 
 int count_of(double x, const std::string& where) {
   if (!(x >= 0) || x != static_cast<double>(static_cast<long>(x)) || x > 1e8)
-    throw UserError(fmt::format("{}: the number of points must be a whole number, got {}", where, x));
+    throw UserError(fmt::format("{}: expected a whole number from 0 to 1e8, got {}", where, x));
   return static_cast<int>(x);
 }
 
@@ -80,7 +80,8 @@ runtime::Axis parse_axis(const std::string& text) {
   const auto fields = [&](std::size_t expected) {
     std::vector<std::string> f = split(rest, ':');
     if (f.size() != expected)
-      throw UserError(fmt::format("{}: {} takes {} numbers separated by ':'", where, kind, expected));
+      throw UserError(
+          fmt::format("{}: {} takes {} numbers separated by ':'", where, kind, expected));
     return f;
   };
   if (kind == "grid") {
@@ -98,8 +99,8 @@ runtime::Axis parse_axis(const std::string& text) {
     axis.a = value_of(f[0], where);
     axis.b = value_of(f[1], where);
   } else {
-    throw UserError(fmt::format("{}: unknown kind '{}' (grid, values, uniform or normal)", where,
-                                kind));
+    throw UserError(
+        fmt::format("{}: unknown kind '{}' (grid, values, uniform or normal)", where, kind));
   }
   return axis;
 }
@@ -139,16 +140,18 @@ void read_plan_file(const std::string& file, runtime::SweepPlan& plan,
     const auto& s = e.source().begin;
     throw UserError(fmt::format("{}:{}:{}: {}", file, s.line, s.column, e.description()));
   }
-  static const std::set<std::string> keys{"scenario", "controllers", "set",   "samples",
-                                          "seed",     "tolerance",   "axis",  "rtol",
-                                          "atol",     "dt",          "rate",  "description"};
+  static const std::set<std::string> keys{"scenario", "controllers", "set",  "samples",
+                                          "seed",     "tolerance",   "axis", "rtol",
+                                          "atol",     "dt",          "rate", "description"};
   for (const auto& [key, node] : table)
     if (!keys.count(std::string(key.str())))
-      throw UserError(fmt::format("{}: unknown key '{}' in a sweep plan", at(file, node), key.str()));
+      throw UserError(
+          fmt::format("{}: unknown key '{}' in a sweep plan", at(file, node), key.str()));
   if (const auto* s = table["scenario"].as_string()) plan.scenario = s->get();
   if (const toml::array* c = table["controllers"].as_array())
     for (const toml::node& x : *c) {
-      if (!x.is_string()) throw UserError(fmt::format("{}: expected a controller name", at(file, x)));
+      if (!x.is_string())
+        throw UserError(fmt::format("{}: expected a controller name", at(file, x)));
       controllers.push_back(x.as_string()->get());
     }
   if (const toml::array* s = table["set"].as_array())
@@ -160,10 +163,10 @@ void read_plan_file(const std::string& file, runtime::SweepPlan& plan,
     if (const toml::node* n = table.get(key))
       target = static_cast<std::decay_t<decltype(target)>>(toml_number(*n, at(file, *n)));
   };
-  number("samples", plan.samples);
-  double seed = static_cast<double>(plan.seed);
-  number("seed", seed);
-  plan.seed = static_cast<std::uint64_t>(seed);
+  if (const toml::node* n = table.get("samples"))
+    plan.samples = count_of(toml_number(*n, at(file, *n)), at(file, *n));
+  if (const toml::node* n = table.get("seed"))
+    plan.seed = static_cast<std::uint64_t>(count_of(toml_number(*n, at(file, *n)), at(file, *n)));
   number("tolerance", plan.tolerance);
   number("rtol", plan.integration.rtol);
   number("atol", plan.integration.atol);
@@ -201,12 +204,14 @@ void read_plan_file(const std::string& file, runtime::SweepPlan& plan,
           axis.b = v[1];
         } else {
           throw UserError(fmt::format(
-              "{}: unknown axis key '{}' (name and one of grid, values, uniform, normal)", where, k));
+              "{}: unknown axis key '{}' (name and one of grid, values, uniform, normal)", where,
+              k));
         }
       }
       if (kinds != 1)
-        throw UserError(fmt::format("{}: axis '{}' needs exactly one of grid, values, uniform, normal",
-                                    at(file, node), axis.name));
+        throw UserError(
+            fmt::format("{}: axis '{}' needs exactly one of grid, values, uniform, normal",
+                        at(file, node), axis.name));
       plan.axes.push_back(axis);
     }
   }
@@ -226,12 +231,26 @@ void check_axis_values(const Spec& spec, const runtime::Axis& axis) {
       throw UserError(fmt::format("axis '{}': {}", axis.name, problem));
 }
 
+// --tolerance, --rtol, ...: a plain decimal, the number syntax of a spec
+// (CLI11 alone would take "inf", "nan" and "0x10"), as simulate's options.
+const CLI::Validator kDecimal(
+    [](std::string& text) -> std::string {
+      try {
+        exact_decimal(text);
+        return {};
+      } catch (const std::invalid_argument&) {
+        return "'" + text + "' is not a decimal number";
+      }
+    },
+    "DECIMAL");
+
 }  // namespace
 
 CLI::App* add_sweep_command(CLI::App& app, SweepArgs& args, CLI::App*& merge) {
   CLI::App* cmd = app.add_subcommand(
-      "sweep", "Run a plan of many simulations (initial states, true parameters, gains, "
-               "controllers) on every core: runs.csv, summary.json, basin maps (docs/sweeps.md)");
+      "sweep",
+      "Run a plan of many simulations (initial states, true parameters, gains, "
+      "controllers) on every core: runs.csv, summary.json, basin maps (docs/sweeps.md)");
   cmd->require_subcommand(0, 1);
   cmd->add_option("SPEC", args.spec, "System spec (TOML)");
   cmd->add_option("--plan", args.plan, "Sweep plan file (TOML; see docs/sweeps.md)");
@@ -251,11 +270,16 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& args, CLI::App*& merge) {
   cmd->add_option("--samples", args.samples, "Draws of the uniform and normal axes");
   cmd->add_option("--seed", args.seed, "Seed of the draws (default 1)");
   cmd->add_option("--tolerance", args.tolerance,
-                  "Converged: |q(t_end) - q*| at most this (default 1e-3)");
-  cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)");
-  cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)");
-  cmd->add_option("--dt", args.dt, "Output step the metrics are computed on (default 0.01 s)");
-  cmd->add_option("--rate", args.rate_hz, "Sampled-data controller at HZ (default: continuous)");
+                  "Converged: |q(t_end) - q*| at most this (default 1e-3)")
+      ->check(kDecimal);
+  cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)")
+      ->check(kDecimal);
+  cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)")
+      ->check(kDecimal);
+  cmd->add_option("--dt", args.dt, "Output step the metrics are computed on (default 0.01 s)")
+      ->check(kDecimal);
+  cmd->add_option("--rate", args.rate_hz, "Sampled-data controller at HZ (default: continuous)")
+      ->check(kDecimal);
   cmd->add_option("--out", args.out_dir,
                   "Result folder (default results/<system>/sweep-<plan hash>)");
   cmd->add_option("--threads", args.threads, "Threads (default: every core)");
@@ -282,8 +306,12 @@ int sweep(const SweepArgs& args) {
   // The command line wins over the plan file.
   if (!given.controllers.empty()) controllers = split(given.controllers, ',');
   if (!args.scenario.empty()) plan.scenario = args.scenario;
-  if (given.samples >= 0) plan.samples = given.samples;
-  if (given.seed >= 0) plan.seed = static_cast<std::uint64_t>(given.seed);
+  if (given.samples) plan.samples = *given.samples;
+  if (given.seed) {
+    if (*given.seed < 0)
+      throw UserError(fmt::format("--seed must not be negative, got {}", *given.seed));
+    plan.seed = static_cast<std::uint64_t>(*given.seed);
+  }
   if (given.tolerance) plan.tolerance = *given.tolerance;
   plan.set.insert(plan.set.end(), args.set.begin(), args.set.end());
   for (const std::string& axis : args.axes) plan.axes.push_back(parse_axis(axis));
@@ -295,7 +323,8 @@ int sweep(const SweepArgs& args) {
   runtime::Part shard;
   if (!args.shard.empty()) shard = runtime::parse_shard(args.shard);
   if (args.threads < 0) throw UserError("--threads must be at least 1");
-  for (const std::string& c : controllers) plan.controllers.push_back(runtime::parse_sweep_controller(c));
+  for (const std::string& c : controllers)
+    plan.controllers.push_back(runtime::parse_sweep_controller(c));
 
   const Spec spec = load_spec(args.spec);
   plan.set = checked_set_values(spec, plan.set);

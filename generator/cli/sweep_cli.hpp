@@ -10,7 +10,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,19 +18,20 @@ namespace idapbc::cli {
 
 struct SweepArgs {
   std::string spec;
-  std::string plan;                 ///< a plan file (TOML); empty: none
+  std::string plan;  ///< a plan file (TOML); empty: none
   std::string scenario;
-  std::string controllers;          ///< "paper,standard"; empty: the plan's, else default law + standard
-  std::vector<std::string> set;     ///< NAME=VALUE for every run
-  std::vector<std::string> axes;    ///< NAME=grid:FROM:TO:POINTS, NAME=values:A,B,..., NAME=uniform:LO:HI, NAME=normal:MEAN:SD
-  int samples = -1;                 ///< -1: the plan's (else 0)
-  long long seed = -1;              ///< -1: the plan's (else 1)
+  std::string controllers;  ///< "paper,standard"; empty: the plan's, else default law + standard
+  std::vector<std::string> set;   ///< NAME=VALUE for every run
+  std::vector<std::string> axes;  ///< NAME=grid:FROM:TO:POINTS, NAME=values:A,B,...,
+                                  ///< NAME=uniform:LO:HI, NAME=normal:MEAN:SD
+  std::optional<int> samples;     ///< not given: the plan's (else 0)
+  std::optional<long long> seed;  ///< not given: the plan's (else 1)
   // Not given: the plan file's, else the defaults (1e-3, 1e-9, 1e-12, 0.01 s, continuous).
   std::optional<double> tolerance, rtol, atol, dt, rate_hz;
   std::string out_dir;
   int threads = 0;
   bool resume = false;
-  std::string shard;                ///< "K/N"
+  std::string shard;  ///< "K/N"
   bool no_plot = false;
   // sweep merge
   std::vector<std::string> merge_dirs;
