@@ -16,7 +16,7 @@ namespace {
 
 // The vectors whose entries an axis may name, with their sizes.
 int vector_size(const idapbc_system& system, const std::string& name) {
-  if (name == "q0" || name == "q_dot0") return system.n;
+  if (name == "q0" || name == "q_dot0" || name == "p0") return system.n;
   if (name == "beta_hat0" || name == "beta_true" || name == "gamma") return system.k;
   return -1;
 }
@@ -33,10 +33,12 @@ void check_axis_name(const idapbc_system& system, const RunSetup& base, const Ax
     const int size = vector_size(system, entry->first);
     if (size < 0)
       throw UserError(
-          fmt::format("axis '{}': '{}' is not a vector (q0, q_dot0, beta_hat0, beta_true, gamma)",
+          fmt::format("axis '{}': '{}' is not a vector (q0, q_dot0, p0, beta_hat0, beta_true, gamma)",
                       axis.name, entry->first));
     if (entry->second >= size)
       throw UserError(fmt::format("axis '{}': {} has {} entries", axis.name, entry->first, size));
+    // The initial momentum is not a --set name: run_setup turns it into q_dot0.
+    if (entry->first == "p0") return;
     std::vector<double> v = entry->first == "q0"          ? base.q0
                             : entry->first == "q_dot0"    ? base.q_dot0
                             : entry->first == "beta_hat0" ? base.beta_hat0

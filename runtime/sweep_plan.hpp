@@ -30,7 +30,9 @@ const char* axis_kind_name(AxisKind kind);
 
 /// One swept name.
 struct Axis {
-  std::string name;  ///< as `--set` takes it ("kv", "t_end"), or "VECTOR[i]" (1-based)
+  /// as `--set` takes it ("kv", "t_end"), or "VECTOR[i]" (1-based) of q0,
+  /// q_dot0, beta_hat0, beta_true, gamma, or of the initial momentum p0
+  std::string name;
   AxisKind kind = AxisKind::Grid;
   double a = 0, b = 0;         ///< grid: from, to; uniform: low, high; normal: mean, sd
   int points = 0;              ///< grid

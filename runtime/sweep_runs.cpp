@@ -1,5 +1,6 @@
 #include "sweep_runs.hpp"
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -27,6 +28,26 @@ std::uint64_t draw_bits(std::uint64_t seed, std::uint64_t axis, std::uint64_t sa
 double unit_interval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 constexpr std::size_t kMaxRuns = 1000000000;
+
+// p0 entries given, the others those of M(q0) q_dot0: q_dot0 = M(q0)^-1 p0,
+// M's columns from the table's momentum of the unit velocities.
+void set_initial_momentum(const idapbc_system& system,
+                          const std::vector<std::pair<int, double>>& entries, RunSetup& setup) {
+  const int n = system.n;
+  Eigen::MatrixXd mass(n, n);
+  Eigen::VectorXd p(n), column(n), unit = Eigen::VectorXd::Zero(n);
+  system.momentum(setup.q0.data(), setup.q_dot0.data(), setup.prm.data(), p.data());
+  for (int i = 0; i < n; ++i) {
+    unit.setZero();
+    unit[i] = 1;
+    system.momentum(setup.q0.data(), unit.data(), setup.prm.data(), column.data());
+    mass.col(i) = column;
+  }
+  for (const auto& [i, value] : entries) p[i] = value;
+  const Eigen::VectorXd q_dot = mass.partialPivLu().solve(p);
+  if (!q_dot.allFinite()) throw UserError("p0: M(q0) is singular at this q0");
+  setup.q_dot0.assign(q_dot.data(), q_dot.data() + n);
+}
 
 }  // namespace
 
@@ -95,9 +116,14 @@ RunSetup run_setup(const idapbc_system& system, const SweepPlan& plan, const Run
   // Entries of one vector go into one assignment of the whole vector.
   std::map<std::string, std::vector<double>> vectors;
   std::vector<std::string> assignments;
+  std::vector<std::pair<int, double>> momenta;  // p0 entries, applied last
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     const std::string& name = plan.axes[a].name;
     const auto entry = vector_entry(name);
+    if (entry && entry->first == "p0") {
+      momenta.emplace_back(entry->second, point.values[a]);
+      continue;
+    }
     if (!entry) {
       assignments.push_back(fmt::format("{}={}", name, point.values[a]));
       continue;
@@ -124,6 +150,7 @@ RunSetup run_setup(const idapbc_system& system, const SweepPlan& plan, const Run
     assignments.push_back(name + "=" + text);
   }
   apply_overrides(system, assignments, setup);
+  if (!momenta.empty()) set_initial_momentum(system, momenta, setup);
   for (int i : plan.positive_prm)
     if (!(setup.prm[static_cast<std::size_t>(i)] > 0))
       throw UserError(fmt::format("{} must be positive, got {}", system.prm_info[i].name,

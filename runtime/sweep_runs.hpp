@@ -45,7 +45,8 @@ class RunEnumeration {
 
 /// The setup of a run: `base` (plan_base_setup) with the run's values given
 /// as `--set` assignments (a vector's entries in one assignment per vector)
-/// and its controller's law. Throws UserError when apply_overrides or
+/// and its controller's law; entries of the initial momentum "p0[i]" last,
+/// as q_dot0 = M(q0)^-1 p0 (the other entries of p0 those of M(q0) q_dot0). Throws UserError when apply_overrides or
 /// validate_setup refuses it, or a parameter declared positive is not.
 RunSetup run_setup(const idapbc_system& system, const SweepPlan& plan, const RunSetup& base,
                    const RunPoint& point);

@@ -37,6 +37,8 @@ nlohmann::json axis_json(const idapbc_system& system, const Axis& axis) {
     } else if (entry->first == "q_dot0") {
       label = fmt::format("{}_dot(0)", system.coordinates[i].name);
       unit = std::string(system.coordinates[i].unit) + "/s";
+    } else if (entry->first == "p0") {
+      label = fmt::format("p{}(0), momentum of {}", i + 1, system.coordinates[i].name);
     } else if (entry->first == "beta_true" || entry->first == "beta_hat0") {
       label = fmt::format("{}{}, {}", system.uncertain[i].name,
                           entry->first == "beta_true" ? " (true)" : "_hat(0)",

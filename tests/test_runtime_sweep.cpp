@@ -236,6 +236,21 @@ TEST_CASE("a run that cannot be set up is a row with its reason", "[sweep]") {
   CHECK(invalid > 0);
 }
 
+TEST_CASE("an axis over the initial momentum sets q_dot0 = M(q0)^-1 p0", "[sweep]") {
+  SweepPlan plan = basin_plan();
+  plan.axes = {grid("q0[1]", 0, 2, 2), grid("p0[2]", 0, 0.5, 2)};
+  const SweepContext context(sys(), plan);
+  const RunPoint point = context.runs().point(6);  // q1 = 2, p2 = 0.5, paper law
+  REQUIRE(point.values == std::vector<double>{2, 0.5});
+  const RunSetup setup = run_setup(sys(), plan, context.base(), point);
+  // M = diag(1, L^2 + q1^2) with L = 0.5: p2 = (0.25 + 4) q2_dot, p1 = q1_dot = 0.
+  CHECK(setup.q_dot0[0] == Approx(0).margin(1e-15));
+  CHECK(setup.q_dot0[1] == Approx(0.5 / 4.25));
+  CHECK(initial_energy(sys(), setup) > initial_energy(sys(), run_setup(sys(), plan,
+                                                                        context.base(),
+                                                                        context.runs().point(4))));
+}
+
 TEST_CASE("the certified estimate holds for the standard controller on the nominal plant",
           "[sweep][certificate]") {
   SweepPlan plan;
