@@ -51,6 +51,8 @@ endif()
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# SUNDIALS CVODE: the BDF integrator of `--integrator cvode` (runtime/cvode_stepper.cpp).
+find_package(SUNDIALS 6 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 
 # One place for the project's warning policy; every target links this.
 add_library(idapbc_warnings INTERFACE)

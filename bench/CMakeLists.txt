@@ -24,7 +24,8 @@ set(no_cse_dir ${CMAKE_CURRENT_BINARY_DIR}/no_cse)
 set(spec ${PROJECT_SOURCE_DIR}/systems/ball_and_beam.toml)
 add_custom_command(
   OUTPUT ${no_cse_dir}/ball_and_beam_controller.hpp ${no_cse_dir}/ball_and_beam_plant.hpp
-         ${no_cse_dir}/ball_and_beam_system.cpp ${no_cse_dir}/check_report.txt
+         ${no_cse_dir}/ball_and_beam_jacobian.hpp ${no_cse_dir}/ball_and_beam_system.cpp
+         ${no_cse_dir}/check_report.txt
   COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${no_cse_dir} --no-cse
   DEPENDS ${spec} idapbc
   COMMENT "idapbc: generating ball_and_beam with --no-cse for bench_controller"

@@ -1,9 +1,13 @@
 // Speed of `idapbc simulate` on the shipped ball and beam (issue 4, "Speed"):
 // the paper's case 1 (100 s, both controllers, continuous control, the
-// default tolerances and 0.01 s output grid; target under 20 ms), and the
-// sampled-data mode in controller samples per second.
+// default tolerances and 0.01 s output grid; target under 20 ms, issue 9: under
+// 5 ms) with each integration method, and the sampled-data mode in controller
+// samples per second.
 #include <benchmark/benchmark.h>
 
+#include <fmt/format.h>
+
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -30,41 +34,65 @@ void require_ok(benchmark::State& state, const RunResult& run) {
   if (run.integration.failed) state.SkipWithError(run.integration.failure.c_str());
 }
 
+constexpr Integrator kMethods[] = {Integrator::Dopri5, Integrator::Rosenbrock4, Integrator::Cvode};
+
+IntegrationOptions with_method(std::int64_t method) {
+  IntegrationOptions options;
+  options.method = kMethods[method];
+  return options;
+}
+
+// Steps, right-hand sides and Jacobians per run, as counters.
+void count(benchmark::State& state, const RunResult& run) {
+  state.counters["steps"] = static_cast<double>(run.integration.steps);
+  state.counters["rhs"] = static_cast<double>(run.integration.rhs_evaluations);
+  state.counters["jac"] = static_cast<double>(run.integration.jacobian_evaluations);
+}
+
 // Case 1, 100 s, adaptive then standard: what `idapbc simulate ... --scenario
-// case1 --no-plot` integrates (without the CSV and JSON writing).
+// case1 --no-plot` integrates (without the CSV and JSON writing), with each
+// integration method (the argument: dopri5, rosenbrock4, cvode).
 void BM_Case1BothControllers(benchmark::State& state) {
   const idapbc_system& sys = ball_and_beam();
   const RunSetup setup = case1();
+  const IntegrationOptions options = with_method(state.range(0));
+  state.SetLabel(integrator_name(options.method));
   for (auto _ : state) {
     for (Controller c : {Controller::Adaptive, Controller::Standard}) {
-      const RunResult run = simulate(sys, setup, c, IntegrationOptions{});
+      const RunResult run = simulate(sys, setup, c, options);
       require_ok(state, run);
       benchmark::DoNotOptimize(run.metrics.final_error);
     }
   }
 }
-BENCHMARK(BM_Case1BothControllers)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Case1BothControllers)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
-// One controller of case 1 at a time, to see which one costs.
+// One controller of case 1 at a time, to see which one costs (arguments:
+// controller, method), with the counts of one run.
 void BM_Case1OneController(benchmark::State& state) {
   const idapbc_system& sys = ball_and_beam();
   const RunSetup setup = case1();
   const Controller c = state.range(0) == 0 ? Controller::Adaptive : Controller::Standard;
-  state.SetLabel(controller_name(c));
+  const IntegrationOptions options = with_method(state.range(1));
+  state.SetLabel(fmt::format("{} {}", controller_name(c), integrator_name(options.method)));
   for (auto _ : state) {
-    const RunResult run = simulate(sys, setup, c, IntegrationOptions{});
+    const RunResult run = simulate(sys, setup, c, options);
     require_ok(state, run);
+    count(state, run);
     benchmark::DoNotOptimize(run.metrics.final_error);
   }
 }
-BENCHMARK(BM_Case1OneController)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Case1OneController)
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
 
 // Sampled-data adaptive control of case 1 at 1 kHz: items are controller
 // samples (100 000 per run), so items_per_second is samples per second.
 void BM_SampledData1kHz(benchmark::State& state) {
   const idapbc_system& sys = ball_and_beam();
   const RunSetup setup = case1();
-  IntegrationOptions options;
+  IntegrationOptions options = with_method(state.range(0));
+  state.SetLabel(integrator_name(options.method));
   options.rate_hz = 1000;
   for (auto _ : state) {
     const RunResult run = simulate(sys, setup, Controller::Adaptive, options);
@@ -73,7 +101,7 @@ void BM_SampledData1kHz(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(setup.t_end * 1000));
 }
-BENCHMARK(BM_SampledData1kHz)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SampledData1kHz)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

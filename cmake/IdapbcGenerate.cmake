@@ -46,7 +46,7 @@ function(idapbc_generate)
 
   if(G_LANGUAGE STREQUAL "cpp")
     set(outputs ${G_OUTPUT_DIR}/${system}_controller.hpp ${G_OUTPUT_DIR}/${system}_plant.hpp
-                ${G_OUTPUT_DIR}/${system}_system.cpp)
+                ${G_OUTPUT_DIR}/${system}_jacobian.hpp ${G_OUTPUT_DIR}/${system}_system.cpp)
   elseif(G_LANGUAGE STREQUAL "c")
     set(outputs ${G_OUTPUT_DIR}/${system}_controller.h ${G_OUTPUT_DIR}/${system}_controller.c)
   else()

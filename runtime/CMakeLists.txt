@@ -7,7 +7,8 @@ target_include_directories(idapbc_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(idapbc_runtime
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS}
-  PRIVATE idapbc_warnings)
+  PRIVATE idapbc_warnings SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 set_target_properties(idapbc_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # How to compile a user's generated system into a shared object at run time:

@@ -72,6 +72,7 @@ class ClosedLoop {
   std::string describe_state(const double* x) const;
 
  private:
+  friend class LoopJacobian;  // reads the last evaluation's G, B1 and loop factorization
   void load_plant(const double* x);
   void solve_acceleration(double t, const double* x, const char* matrix_name);
   void check_finite(double t, const double* x) const;

@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <boost/numeric/odeint.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,12 +10,11 @@
 #include <utility>
 
 #include "firmware.hpp"
+#include "loop_jacobian.hpp"
 #include "signals.hpp"
 #include "user_error.hpp"
 
 namespace idapbc::runtime {
-
-namespace odeint = boost::numeric::odeint;
 
 namespace {
 
@@ -29,11 +26,19 @@ constexpr int kMaxStepsBetweenSamples = 200000;
 // Grid and sample instants closer than this fraction of dt are the same instant.
 constexpr double kTimeTolerance = 1e-9;
 
-auto make_stepper(const IntegrationOptions& options) {
-  return odeint::make_dense_output(options.atol, options.rtol,
-                                   odeint::runge_kutta_dopri5<State>());
-}
-using Stepper = decltype(make_stepper(IntegrationOptions{}));
+// The method of a run, with the right-hand sides and Jacobians it asks for
+// counted.
+struct Method {
+  Method(ClosedLoop& loop, const IntegrationOptions& options)
+      : stepper(make_stepper(options.method,
+                             StepperSettings{options.rtol, options.atol, kMaxStepsBetweenSamples},
+                             loop.state_size())),
+        jacobian(loop) {}
+
+  std::unique_ptr<Stepper> stepper;
+  LoopJacobian jacobian;
+  std::size_t rhs_evaluations = 0, steps = 0;
+};
 
 // Records rows and enforces the domain box. A row is built in a buffer and
 // handed to the sink only once complete.
@@ -82,36 +87,50 @@ class Recorder {
   double t_last_ = 0;
 };
 
-void integrate_continuous(ClosedLoop& loop, const IntegrationOptions& options,
+void integrate_continuous(ClosedLoop& loop, Method& method, const IntegrationOptions& options,
                           const OutputGrid& grid, Recorder& recorder, State& x) {
-  auto rhs = [&loop](const State& state, State& dxdt, double t) {
-    loop.evaluate(t, state.data());
-    loop.state_derivative(state.data(), dxdt.data());
+  const RightHandSide rhs = [&](const double* state, double* dxdt, double t) {
+    ++method.rhs_evaluations;
+    loop.evaluate(t, state);
+    loop.state_derivative(state, dxdt);
   };
-  auto observe = [&](const State& state, double t) {
+  const JacobianFunction jacobian = [&](const double* state, double t) -> const Eigen::MatrixXd& {
+    return method.jacobian.continuous(t, state);
+  };
+  const SegmentObserver observe = [&](const State& state, double t) {
     recorder.check_domain(t, state);
     recorder.record(t, state, loop.evaluate(t, state.data()));
   };
-  Stepper stepper = make_stepper(options);
-  odeint::integrate_times(std::ref(stepper), rhs, x, grid.begin(), grid.end(),
-                          std::min(options.dt, 1e-3), observe,
-                          odeint::max_step_checker(kMaxStepsBetweenSamples));
+  const Instants instants{grid.size(), [&grid](std::size_t i) { return grid[i]; }};
+  method.steps +=
+      method.stepper->integrate(rhs, jacobian, x, instants, std::min(options.dt, 1e-3), observe);
 }
 
 // The controller's action at a sample instant, from the true state there.
 using Sampler = std::function<const ControlAction&(double t, const State& x)>;
 
-void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
+void integrate_sampled(ClosedLoop& loop, Method& method, const IntegrationOptions& options,
                        const OutputGrid& grid, Recorder& recorder, State& x,
                        const Sampler& sample) {
   const double period = 1 / options.rate_hz;
   const double eps = kTimeTolerance * std::min(period, options.dt);
   const double t_end = grid.back();
-  Stepper stepper = make_stepper(options);
   double step = std::min(period, 1e-3);
   ControlAction held;
   std::vector<double> times;
   std::size_t next = 0;  // next grid point to record
+
+  // With the action held the controller is constant: the plant alone moves.
+  const RightHandSide rhs = [&](const double* state, double* dxdt, double time) {
+    ++method.rhs_evaluations;
+    loop.evaluate_held(time, state, held);
+    loop.state_derivative(state, dxdt);
+  };
+  const JacobianFunction jacobian = [&](const double* state,
+                                        double time) -> const Eigen::MatrixXd& {
+    return method.jacobian.held(time, state, held);
+  };
+  const Instants instants{0, [&times](std::size_t i) { return times[i]; }};
 
   for (long k = 0;; ++k) {
     const double t = std::min(static_cast<double>(k) * period, t_end);
@@ -131,11 +150,7 @@ void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
     times.push_back(t_next);
 
     std::size_t observed = 0;
-    auto rhs = [&](const State& state, State& dxdt, double time) {
-      loop.evaluate_held(time, state.data(), held);
-      loop.state_derivative(state.data(), dxdt.data());
-    };
-    auto observe = [&](const State& state, double time) {
+    const SegmentObserver observe = [&](const State& state, double time) {
       // Only the interior grid points: the interval's ends are sample instants.
       const bool interior = observed > 0 && observed + 1 < times.size();
       ++observed;
@@ -143,10 +158,11 @@ void integrate_sampled(ClosedLoop& loop, const IntegrationOptions& options,
       recorder.check_domain(time, state);
       recorder.record(time, state, loop.evaluate_held(time, state.data(), held));
     };
-    odeint::integrate_times(std::ref(stepper), rhs, x, times.begin(), times.end(),
-                            std::min(step, t_next - t), observe,
-                            odeint::max_step_checker(kMaxStepsBetweenSamples));
-    step = stepper.current_time_step();
+    Instants segment = instants;
+    segment.size = times.size();
+    method.steps += method.stepper->integrate(rhs, jacobian, x, segment,
+                                              std::min(step, t_next - t), observe);
+    step = method.stepper->current_time_step();
     next = last;
   }
 }
@@ -200,33 +216,40 @@ Integration integrate(ClosedLoop& loop, const IntegrationOptions& command_option
   Recorder recorder(loop, sink, progress);
   State x = loop.initial_state();
 
+  Method method(loop, options);
+  result.method = options.method;
+  result.analytic_jacobian = method.stepper->uses_jacobian() && method.jacobian.analytic();
+
   const auto start = std::chrono::steady_clock::now();
   try {
     if (loop.setup().hardware.firmware()) {
       Firmware firmware(loop, options.rate_hz);
       recorder.set_firmware(&firmware.last());
-      integrate_sampled(loop, options, grid, recorder, x,
+      integrate_sampled(loop, method, options, grid, recorder, x,
                         [&firmware](double t, const State& state) -> const ControlAction& {
                           return firmware.sample(t, state.data());
                         });
     } else if (options.rate_hz > 0) {
       // The exact loop, sampled: the algebraic loop solved at each instant.
-      integrate_sampled(loop, options, grid, recorder, x,
+      integrate_sampled(loop, method, options, grid, recorder, x,
                         [&loop](double t, const State& state) -> const ControlAction& {
                           return loop.evaluate(t, state.data()).action;
                         });
     } else {
-      integrate_continuous(loop, options, grid, recorder, x);
+      integrate_continuous(loop, method, options, grid, recorder, x);
     }
   } catch (const SimulationFailure& failure) {
     result.failed = true;
     result.failure = failure.what();
-  } catch (const odeint::odeint_error& error) {
+  } catch (const IntegratorFailure& error) {
     result.failed = true;
     result.failure = fmt::format("the integrator gave up after t = {:.6g}: {}",
                                  recorder.rows() == 0 ? 0.0 : recorder.t_last(), error.what());
   }
   result.rows = recorder.rows();
+  result.steps = method.steps;
+  result.rhs_evaluations = method.rhs_evaluations;
+  result.jacobian_evaluations = method.jacobian.evaluations();
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -1,6 +1,6 @@
-// Integrating a closed loop with Boost.Odeint (dopri5 with dense output) and
-// sampling it on a uniform grid, continuously controlled or with a
-// sampled-data controller.
+// Integrating a closed loop (dopri5, rosenbrock4 or CVODE BDF, each with dense
+// output, steppers.hpp) and sampling it on a uniform grid, continuously
+// controlled or with a sampled-data controller.
 #pragma once
 
 #include <cstddef>
@@ -10,16 +10,23 @@
 #include <vector>
 
 #include "closed_loop.hpp"
+#include "steppers.hpp"
 #include "trajectory.hpp"
 
 namespace idapbc::runtime {
 
+/// The method used unless one is chosen (docs/codegen.md, "Integrators").
+inline constexpr Integrator kDefaultIntegrator = Integrator::Dopri5;
+
 /// How a run is integrated and sampled.
 struct IntegrationOptions {
-  double rtol = 1e-9;   ///< relative error tolerance of the dopri5 stepper
+  double rtol = 1e-9;   ///< relative error tolerance of the stepper
   double atol = 1e-12;  ///< absolute error tolerance
   double dt = 0.01;     ///< step of the output grid [s]
   double rate_hz = 0;   ///< > 0: controller sampled at this rate and held in between
+  /// The method (--integrator); the default is the measured fastest on the
+  /// stiff adaptive loops (docs/codegen.md, "Integrators").
+  Integrator method = kDefaultIntegrator;
 };
 
 /// Throws UserError unless rtol, atol and dt are positive and
@@ -87,15 +94,21 @@ struct Integration {
   bool failed = false;      ///< the run stopped before t_end
   std::string failure;      ///< why, with the time and the state
   double wall_seconds = 0;  ///< wall time of the integration (rows included)
+  Integrator method = kDefaultIntegrator;  ///< the method used
+  std::size_t steps = 0;                   ///< steps the method took
+  std::size_t rhs_evaluations = 0;         ///< right-hand sides for the method (not the rows)
+  std::size_t jacobian_evaluations = 0;    ///< Jacobians (0 for dopri5)
+  bool analytic_jacobian = false;  ///< the generated Jacobian (else finite differences)
 };
 
 /// Told the simulated time now and then (at least once per output row and
 /// per controller sample), e.g. to show progress.
 using ProgressCallback = std::function<void(double t)>;
 
-/// Integrates `loop` with make_dense_output(atol, rtol, runge_kutta_dopri5)
-/// and records a row at every grid time (dense-output interpolation).
-/// Continuous control evaluates the controller at every right-hand-side call.
+/// Integrates `loop` with options.method (dense output, tolerances atol and
+/// rtol) and records a row at every grid time (dense-output interpolation).
+/// Continuous control evaluates the controller at every right-hand-side call;
+/// the stiff methods use the loop's Jacobian (loop_jacobian.hpp).
 /// With rate_hz > 0 the controller (u and beta_hat_dot, the loop solved at the
 /// sample instant) is evaluated at t = 0, 1/rate, 2/rate, ... and held while
 /// the plant is integrated between samples, restarting the stepper at each.

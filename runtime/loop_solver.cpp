@@ -62,4 +62,17 @@ void LoopSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
       factorization_);
 }
 
+void LoopSolver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const {
+  std::visit(
+      [&](const auto& f) {
+        using F = std::decay_t<decltype(f)>;
+        if constexpr (std::is_same_v<F, DynamicLU>) {
+          X = f.solve(B);
+        } else {
+          X.noalias() = f.lazyProduct(B);
+        }
+      },
+      factorization_);
+}
+
 }  // namespace idapbc::runtime

@@ -23,6 +23,9 @@ class LoopSolver {
 
   /// x = A^-1 b for the last factorized A.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  /// X = A^-1 B for the last factorized A and B with n rows (the Jacobian's
+  /// implicit differentiation of the loop, loop_jacobian.hpp).
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;
 
  private:
   template <int N>

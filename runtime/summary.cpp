@@ -74,6 +74,13 @@ json run_json(const idapbc_system& system, const RunResult& run) {
                  {"rows", integration.rows},
                  {"t_final", m.t_final},
                  {"wall_seconds", m.wall_seconds},
+                 {"integrator",
+                  {{"steps", integration.steps},
+                   {"rhs_evaluations", integration.rhs_evaluations},
+                   {"jacobian_evaluations", integration.jacobian_evaluations},
+                   {"jacobian", integration.jacobian_evaluations == 0 ? "none"
+                                : integration.analytic_jacobian ? "generated"
+                                                                : "finite differences"}}},
                  {"coordinates", coordinates},
                  {"inputs", inputs},
                  {"final_error", m.final_error},
@@ -135,8 +142,8 @@ std::vector<const RunResult*> listed_runs(const ScenarioRuns& s) {
 }
 
 std::string integration_text(const IntegrationOptions& o) {
-  return fmt::format("dopri5 with dense output, rtol {:g}, atol {:g}, output every {:g} s, {}",
-                     o.rtol, o.atol, o.dt,
+  return fmt::format("{} with dense output, rtol {:g}, atol {:g}, output every {:g} s, {}",
+                     integrator_name(o.method), o.rtol, o.atol, o.dt,
                      o.rate_hz > 0 ? fmt::format("controller sampled at {:g} Hz (zero-order hold)",
                                                  o.rate_hz)
                                    : std::string("continuous control"));
@@ -167,7 +174,7 @@ json summary_json(const idapbc_system& system, const ScenarioRuns& runs) {
       {"law", law_name(setup.law)},
       {"overrides", runs.overrides},
       {"integration",
-       {{"method", "runge_kutta_dopri5, dense output"},
+       {{"method", integrator_name(runs.integration.method)},
         {"rtol", runs.integration.rtol},
         {"atol", runs.integration.atol},
         {"dt", runs.integration.dt},

@@ -13,7 +13,7 @@
 #ifndef IDAPBC_SYSTEM_ABI_H
 #define IDAPBC_SYSTEM_ABI_H
 
-#define IDAPBC_ABI_VERSION 1
+#define IDAPBC_ABI_VERSION 2
 #define IDAPBC_ENTRY_SYMBOL "idapbc_system_entry"
 
 #ifdef __cplusplus
@@ -89,6 +89,25 @@ typedef struct idapbc_system {
   /* p_dot = d/dt (M(q) q_dot) = M q_ddot + M_dot q_dot */
   void (*momentum_rate)(const double* q, const double* q_dot, const double* q_ddot,
                         const double* prm, double* p_dot);
+
+  /* Partial derivatives for stiff integrators (docs/mathematics.md §13), all
+   * at a fixed q_ddot, with p = M(q) q_dot where a controller uses p. A null
+   * pointer: the runtime differentiates the right-hand side numerically.
+   * Plant, residual r = G u + f - (M + A) q_ddot: r_q = dr/dq and
+   * r_q_dot = dr/dq_dot without the G u term (n x n each), and
+   * G_q = [dG/dq_1 ... dG/dq_n] (n x m n). */
+  void (*plant_jacobian)(const double* q, const double* q_dot, const double* q_ddot,
+                         const double* beta, const double* prm, double* r_q, double* r_q_dot,
+                         double* G_q);
+  /* standard: du/dq and du/dq_dot (m x n each) */
+  void (*standard_jacobian)(const double* q, const double* q_dot, const double* prm,
+                            double* u_q, double* u_q_dot);
+  /* adaptive: u* by q, q_dot (m x n), beta_hat (m x k); beta_hat_dot by q,
+   * q_dot (k x n), beta_hat (k x k) */
+  void (*adaptive_jacobian)(int law, const double* q, const double* q_dot, const double* q_ddot,
+                            const double* beta_hat, const double* prm, double* u_q,
+                            double* u_q_dot, double* u_beta_hat, double* b_q, double* b_q_dot,
+                            double* b_beta_hat);
 } idapbc_system;
 
 typedef const idapbc_system* (*idapbc_system_fn)(void);

@@ -16,6 +16,7 @@ packages=(
   libbenchmark-dev                 # bench/
   libdtl-dev                       # unified diffs for `idapbc diff`
   nlohmann-json3-dev               # --json reports, run summaries
+  libsundials-dev                  # CVODE BDF, `simulate --integrator cvode` (runtime/cvode_stepper.cpp)
   gnuplot-nox                      # PNG figures
   gcc-arm-none-eabi libnewlib-arm-none-eabi  # the Cortex-M4F build check (scripts/cortex-m.sh)
   help2man                         # the idapbc.1 man page, from --help

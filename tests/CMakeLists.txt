@@ -119,7 +119,7 @@ foreach(case ball_and_beam:${PROJECT_SOURCE_DIR}/systems/ball_and_beam.toml
   list(GET parts 1 spec)
   set(out ${structured_dir}/${system})
   add_custom_command(
-    OUTPUT ${out}/${system}_controller.hpp ${out}/${system}_plant.hpp
+    OUTPUT ${out}/${system}_controller.hpp ${out}/${system}_plant.hpp ${out}/${system}_jacobian.hpp
            ${out}/c/${system}_controller.c ${out}/c/${system}_controller.h
     COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${out} --derivation structured
     COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${out}/c --target c --derivation structured

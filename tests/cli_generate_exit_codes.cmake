@@ -25,10 +25,10 @@ function(require_absent dir why)
   endif()
 endfunction()
 
-# A good spec: exit 0, the four C++ files, their paths on stdout.
+# A good spec: exit 0, the five C++ files, their paths on stdout.
 run(0 generate ${reference} -o ${WORK_DIR}/good)
-foreach(file ball_and_beam_controller.hpp ball_and_beam_plant.hpp ball_and_beam_system.cpp
-             check_report.txt)
+foreach(file ball_and_beam_controller.hpp ball_and_beam_plant.hpp ball_and_beam_jacobian.hpp
+             ball_and_beam_system.cpp check_report.txt)
   if(NOT EXISTS ${WORK_DIR}/good/${file} OR NOT out MATCHES "${WORK_DIR}/good/${file}\n")
     message(FATAL_ERROR "generate did not write or list ${file}:\n${out}")
   endif()

@@ -60,7 +60,7 @@ TEST_CASE("titles ending in ?\?/ are not trigraphs in the generated comments", "
   CHECK_THAT(system, Catch::Contains("// Scenario \"case1\": case 1 ? ?/\n"));
   CHECK_THAT(system, Catch::Contains("// Ball and beam ? ?/: self-description"));
   for (const std::string file : {"ball_and_beam_system.cpp", "ball_and_beam_controller.hpp",
-                                  "ball_and_beam_plant.hpp"}) {
+                                  "ball_and_beam_plant.hpp", "ball_and_beam_jacobian.hpp"}) {
     INFO(file);
     // String literals keep the title, escaped as ?\?/; comments have "? ?/".
     for (const std::string& line : lines_of(read_file(out / file)))

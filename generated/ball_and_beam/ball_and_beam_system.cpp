@@ -6,6 +6,7 @@
 // runtime/system_abi.h over the generated controller and plant, so that the
 // idapbc runtime can simulate this system without parsing the spec again.
 #include "ball_and_beam_controller.hpp"
+#include "ball_and_beam_jacobian.hpp"
 #include "ball_and_beam_plant.hpp"
 #include "system_abi.h"
 
@@ -103,6 +104,42 @@ void momentum_rate(const double* q, const double* q_dot, const double* q_ddot, c
                    double* p_dot) {
   put(sys::plant::momentum_rate(in<VecN>(q), in<VecN>(q_dot), in<VecN>(q_ddot), params_from(prm)),
       p_dot);
+}
+
+void plant_jacobian(const double* q, const double* q_dot, const double* q_ddot,
+                    const double* beta, const double* prm, double* r_q, double* r_q_dot,
+                    double* G_q) {
+  const sys::jacobian::PlantJacobian j = sys::jacobian::plant(
+      in<VecN>(q), in<VecN>(q_dot), in<VecN>(q_ddot), in<VecK>(beta), params_from(prm));
+  put(j.r_q, r_q);
+  put(j.r_q_dot, r_q_dot);
+  put(j.G_q, G_q);
+}
+
+void standard_jacobian(const double* q, const double* q_dot, const double* prm, double* u_q,
+                       double* u_q_dot) {
+  const sys::jacobian::StandardJacobian j =
+      sys::jacobian::standard(in<VecN>(q), in<VecN>(q_dot), params_from(prm));
+  put(j.u_q, u_q);
+  put(j.u_q_dot, u_q_dot);
+}
+
+void adaptive_jacobian(int law, const double* q, const double* q_dot, const double* q_ddot,
+                       const double* beta_hat, const double* prm, double* u_q, double* u_q_dot,
+                       double* u_beta_hat, double* b_q, double* b_q_dot, double* b_beta_hat) {
+  const sys::Params P = params_from(prm);
+  const sys::jacobian::AdaptiveJacobian j =
+      law == IDAPBC_LAW_MATCHED
+          ? sys::jacobian::adaptive_matched(in<VecN>(q), in<VecN>(q_dot), in<VecN>(q_ddot),
+                                            in<VecK>(beta_hat), P)
+          : sys::jacobian::adaptive_paper(in<VecN>(q), in<VecN>(q_dot), in<VecN>(q_ddot),
+                                          in<VecK>(beta_hat), P);
+  put(j.u_q, u_q);
+  put(j.u_q_dot, u_q_dot);
+  put(j.u_beta_hat, u_beta_hat);
+  put(j.b_q, b_q);
+  put(j.b_q_dot, b_q_dot);
+  put(j.b_beta_hat, b_beta_hat);
 }
 
 const idapbc_named coordinates[] = {
@@ -210,6 +247,9 @@ const idapbc_system table = {
     dHd_dt,
     plant,
     momentum_rate,
+    plant_jacobian,
+    standard_jacobian,
+    adaptive_jacobian,
 };
 
 }  // namespace

@@ -65,6 +65,7 @@ runtime::IntegrationOptions integration_options(const SimulateArgs& args) {
   o.rtol = args.rtol;
   o.atol = args.atol;
   o.rate_hz = args.rate_hz;
+  if (!args.integrator.empty()) o.method = runtime::parse_integrator(args.integrator);
   return o;
 }
 
@@ -99,6 +100,12 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
       ->check(kDecimal);
   cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)")
       ->check(kDecimal);
+  cmd->add_option("--integrator", args.integrator,
+                  fmt::format("Integration method: {} (default {}; docs/codegen.md, "
+                              "\"Integrators\")",
+                              runtime::integrator_names(),
+                              runtime::integrator_name(runtime::kDefaultIntegrator)))
+      ->check(CLI::IsMember({"dopri5", "rosenbrock4", "cvode"}));
   cmd->add_option("--out", args.out_dir,
                   "Output directory (default results/<system>/<scenario>; with --all "
                   "results/<system>)");

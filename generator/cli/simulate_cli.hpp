@@ -1,6 +1,6 @@
 // `idapbc simulate SPEC [--scenario NAME|--all] [--law paper|matched]
 // [--controller adaptive|standard|both] [--set NAME=VALUE ...] [--rate HZ]
-// [--rtol X --atol X] [--out DIR] [--no-plot]` (issue 4).
+// [--rtol X --atol X] [--integrator METHOD] [--out DIR] [--no-plot]` (issue 4).
 //
 // The spec decides which code runs: a shipped system (its name is in the
 // builtin registry and its spec hash equals the compiled table's) runs on the
@@ -32,6 +32,7 @@ struct SimulateArgs {
   std::vector<std::string> set;  ///< NAME=VALUE
   double rate_hz = 0;            ///< 0: continuous control
   double rtol = 1e-9, atol = 1e-12;
+  std::string integrator;        ///< empty: runtime::kDefaultIntegrator
   std::string out_dir;
   bool no_plot = false;
   bool force = false;  ///< run past the limits of runtime/run_budget.hpp

@@ -9,6 +9,7 @@
 
 #include "check/report_format.hpp"
 #include "codegen/function_table.hpp"
+#include "codegen/jacobian_table.hpp"
 #include "codegen/render_function.hpp"
 #include "emit/line_wrap.hpp"
 #include "codegen/templates.hpp"
@@ -292,6 +293,18 @@ std::vector<GeneratedFile> generate_files(const Spec& spec, const Verification& 
   d.set("functions", plant_functions);
   d.set("structs", plant_structs);
   files.push_back({spec.name + "_plant.hpp", render("plant.hpp.mustache", d)});
+  // The derivatives for stiff integrators (docs/mathematics.md §13), in their own header.
+  mustache::list jacobian_functions, jacobian_structs;
+  for (const FunctionSpec& f : jacobian_table(v)) {
+    jacobian_functions.push_back(
+        function_data(render_function(f, v.model, spec.name, target, options.cse), target));
+    RenderedStruct st{f.result_type, f.name, {}};
+    for (const FunctionOutput& o : f.outputs) st.fields.push_back({jacobian_type(o.shape), o.name});
+    if (struct_types.insert(f.result_type).second) jacobian_structs.push_back(struct_data(st));
+  }
+  d.set("jacobian_functions", jacobian_functions);
+  d.set("jacobian_structs", jacobian_structs);
+  files.push_back({spec.name + "_jacobian.hpp", render("jacobian.hpp.mustache", d)});
   add_system_data(d, spec, v);
   files.push_back({spec.name + "_system.cpp", render("system.cpp.mustache", d)});
   CheckReport report = v.report;

@@ -27,7 +27,7 @@ struct GeneratedFile {
 };
 
 /// The files of `target`: for C++ <name>_controller.hpp, <name>_plant.hpp,
-/// <name>_system.cpp and check_report.txt; for C <name>_controller.h/.c.
+/// <name>_jacobian.hpp, <name>_system.cpp and check_report.txt; for C <name>_controller.h/.c.
 /// Throws InputError if the design did not verify.
 std::vector<GeneratedFile> generate_files(const Spec& spec, const Verification& verification,
                                           const GenerateOptions& options = {});
