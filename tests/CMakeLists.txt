@@ -84,6 +84,13 @@ foreach(unit fixture closed_loop integrate metrics plots shared_object simulate_
   idapbc_test(test_runtime_${unit} TIER unit LIBS idapbc_runtime idapbc_hand_ball_and_beam)
 endforeach()
 
+# The closed loop's Jacobian and the stiff integrators on the shipped systems
+# (runtime/loop_jacobian.*, runtime/steppers.*).
+idapbc_test(test_runtime_jacobian TIER golden LIBS idapbc_runtime idapbc_hand_ball_and_beam
+            idapbc_builtin_systems)
+idapbc_test(test_runtime_steppers TIER golden LIBS idapbc_runtime idapbc_hand_ball_and_beam
+            idapbc_builtin_systems)
+
 # Generated code of every shipped system, compiled with -Werror in C++ and C99,
 # against GiNaC and against the physics (tests/test_generated_<system>.cpp).
 file(GLOB generated_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_generated_*.cpp)

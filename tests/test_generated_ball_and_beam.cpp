@@ -5,10 +5,12 @@
 
 #include "ball_and_beam_controller.h"
 #include "ball_and_beam_controller.hpp"
+#include "ball_and_beam_jacobian.hpp"
 #include "ball_and_beam_plant.hpp"
 #include "check/verification.hpp"
 #include "codegen/function_table.hpp"
 #include "generated_agreement.hpp"
+#include "jacobian_agreement.hpp"
 #include "spec/spec_loader.hpp"
 
 using namespace idapbc;
@@ -65,4 +67,10 @@ TEST_CASE("the affine split reproduces u* and beta_hat_dot for random q_ddot",
     const bb::VecM c = bb::compensation(q, q_dot, q_ddot, beta_hat, prm);
     CHECK((u - bb::u_standard(q, p, prm) - c).norm() <= 1e-12 * (1 + u.norm()));
   }
+}
+
+TEST_CASE("ball and beam Jacobian pieces agree with GiNaC at 20 points", "[generated][jacobian]") {
+  const Verification& v = verified();
+  REQUIRE(v.report.passed());
+  agreement::require_agreement(jacobian_table(v), v.model, JACOBIAN_CPP_IMPLS(bb), 20);
 }

@@ -9,10 +9,12 @@
 
 #include "cart_pole_controller.h"
 #include "cart_pole_controller.hpp"
+#include "cart_pole_jacobian.hpp"
 #include "cart_pole_plant.hpp"
 #include "check/verification.hpp"
 #include "codegen/function_table.hpp"
 #include "generated_agreement.hpp"
+#include "jacobian_agreement.hpp"
 #include "spec/spec_loader.hpp"
 
 using namespace idapbc;
@@ -237,4 +239,10 @@ TEST_CASE("cart-pole: the adaptive split solves the acceleration loop", "[genera
     CHECK(u[0] - cp::u_standard(q, p, prm)[0] ==
           Approx(beta_hat[1] * q_dot[1] + beta_hat[2] * q_ddot[1]).epsilon(1e-10).margin(1e-12));
   }
+}
+
+TEST_CASE("cart pole Jacobian pieces agree with GiNaC at 20 points", "[generated][jacobian]") {
+  const Verification& v = verified();
+  REQUIRE(v.report.passed());
+  agreement::require_agreement(jacobian_table(v), v.model, JACOBIAN_CPP_IMPLS(cp), 20);
 }

@@ -9,8 +9,10 @@
 #include "check/verification.hpp"
 #include "codegen/function_table.hpp"
 #include "generated_agreement.hpp"
+#include "jacobian_agreement.hpp"
 #include "inertia_wheel_pendulum_controller.h"
 #include "inertia_wheel_pendulum_controller.hpp"
+#include "inertia_wheel_pendulum_jacobian.hpp"
 #include "inertia_wheel_pendulum_plant.hpp"
 #include "spec/spec_loader.hpp"
 
@@ -145,4 +147,10 @@ TEST_CASE("inertia wheel pendulum: only the wheel friction is matched", "[genera
     const iwp::Energy e = iwp::energy(q, p, prm);
     CHECK(rate[1] == Approx(-prm.gamma[1] * q_dot[1] * e.y_d[0]).epsilon(1e-12).margin(1e-15));
   }
+}
+
+TEST_CASE("inertia wheel pendulum Jacobian pieces agree with GiNaC at 20 points", "[generated][jacobian]") {
+  const Verification& v = verified();
+  REQUIRE(v.report.passed());
+  agreement::require_agreement(jacobian_table(v), v.model, JACOBIAN_CPP_IMPLS(iwp), 20);
 }

@@ -9,8 +9,10 @@
 #include "check/verification.hpp"
 #include "codegen/function_table.hpp"
 #include "generated_agreement.hpp"
+#include "jacobian_agreement.hpp"
 #include "pvtol_controller.h"
 #include "pvtol_controller.hpp"
+#include "pvtol_jacobian.hpp"
 #include "pvtol_plant.hpp"
 #include "spec/spec_loader.hpp"
 
@@ -175,4 +177,10 @@ TEST_CASE("PVTOL: nominal closed loop equals the target dynamics", "[generated][
   const Verification& v = verified();
   agreement::require_target_dynamics(v.model, pv::Params{}, &pv::plant::dynamics,
                                      &pv::plant::momentum_rate, &pv::u_standard, &pv::energy);
+}
+
+TEST_CASE("pvtol Jacobian pieces agree with GiNaC at 20 points", "[generated][jacobian]") {
+  const Verification& v = verified();
+  REQUIRE(v.report.passed());
+  agreement::require_agreement(jacobian_table(v), v.model, JACOBIAN_CPP_IMPLS(pv), 20);
 }
