@@ -24,8 +24,8 @@ struct IntegrationOptions {
   double atol = 1e-12;  ///< absolute error tolerance
   double dt = 0.01;     ///< step of the output grid [s]
   double rate_hz = 0;   ///< > 0: controller sampled at this rate and held in between
-  /// The method (--integrator); the default is the measured fastest on the
-  /// stiff adaptive loops (docs/codegen.md, "Integrators").
+  /// The method (--integrator); the default, dopri5, measured fastest at
+  /// rtol 1e-9 on the paper's cases (docs/codegen.md, "Integrators").
   Integrator method = kDefaultIntegrator;
 };
 
