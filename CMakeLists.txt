@@ -56,6 +56,8 @@ find_package(nlohmann_json 3 REQUIRED)
 # `sweep merge` still split a sweep).
 find_package(TBB REQUIRED)
 find_package(MPI COMPONENTS C)
+# SUNDIALS CVODE: the BDF integrator of `--integrator cvode` (runtime/cvode_stepper.cpp).
+find_package(SUNDIALS 6 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 
 # One place for the project's warning policy; every target links this.
 add_library(idapbc_warnings INTERFACE)

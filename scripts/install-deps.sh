@@ -16,6 +16,7 @@ packages=(
   libbenchmark-dev                 # bench/
   libdtl-dev                       # unified diffs for `idapbc diff`
   nlohmann-json3-dev               # --json reports, run summaries
+  libsundials-dev                  # CVODE BDF, `simulate --integrator cvode` (runtime/cvode_stepper.cpp)
   gnuplot-nox                      # PNG figures
   libtbb-dev                       # `idapbc sweep`: runs on every core (oneTBB)
   libopenmpi-dev openmpi-bin       # `mpirun -n N idapbc sweep`, and its test in CI

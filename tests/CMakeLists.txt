@@ -85,6 +85,13 @@ foreach(unit fixture closed_loop integrate metrics plots shared_object simulate_
   idapbc_test(test_runtime_${unit} TIER unit LIBS idapbc_runtime idapbc_hand_ball_and_beam)
 endforeach()
 
+# The closed loop's Jacobian and the stiff integrators on the shipped systems
+# (runtime/loop_jacobian.*, runtime/steppers.*).
+idapbc_test(test_runtime_jacobian TIER golden LIBS idapbc_runtime idapbc_hand_ball_and_beam
+            idapbc_builtin_systems)
+idapbc_test(test_runtime_steppers TIER golden LIBS idapbc_runtime idapbc_hand_ball_and_beam
+            idapbc_builtin_systems)
+
 # Generated code of every shipped system, compiled with -Werror in C++ and C99,
 # against GiNaC and against the physics (tests/test_generated_<system>.cpp).
 file(GLOB generated_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_generated_*.cpp)
@@ -120,7 +127,7 @@ foreach(case ball_and_beam:${PROJECT_SOURCE_DIR}/systems/ball_and_beam.toml
   list(GET parts 1 spec)
   set(out ${structured_dir}/${system})
   add_custom_command(
-    OUTPUT ${out}/${system}_controller.hpp ${out}/${system}_plant.hpp
+    OUTPUT ${out}/${system}_controller.hpp ${out}/${system}_plant.hpp ${out}/${system}_jacobian.hpp
            ${out}/c/${system}_controller.c ${out}/c/${system}_controller.h
     COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${out} --derivation structured
     COMMAND $<TARGET_FILE:idapbc> generate ${spec} -o ${out}/c --target c --derivation structured
