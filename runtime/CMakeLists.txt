@@ -11,7 +11,9 @@ target_link_libraries(idapbc_runtime
 target_link_libraries(idapbc_runtime PRIVATE TBB::tbb)
 if(MPI_C_FOUND)
   target_link_libraries(idapbc_runtime PRIVATE MPI::MPI_C)
-  set_source_files_properties(sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS "IDAPBC_HAVE_MPI;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
+  # The C interface only: the C++ bindings would need libmpi_cxx.
+  set_source_files_properties(sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS
+                              "IDAPBC_HAVE_MPI;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
 endif()
 set_target_properties(idapbc_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
