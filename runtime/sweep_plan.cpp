@@ -8,6 +8,7 @@
 
 #include "object_cache.hpp"
 #include "overrides.hpp"
+#include "steppers.hpp"
 #include "user_error.hpp"
 
 namespace idapbc::runtime {
@@ -227,7 +228,8 @@ nlohmann::json plan_json(const idapbc_system& system, const SweepPlan& plan) {
           {"rtol", num(plan.integration.rtol)},
           {"atol", num(plan.integration.atol)},
           {"dt", num(plan.integration.dt)},
-          {"rate_hz", num(plan.integration.rate_hz)}};
+          {"rate_hz", num(plan.integration.rate_hz)},
+          {"integrator", integrator_name(plan.integration.method)}};
 }
 
 std::string plan_hash(const idapbc_system& system, const SweepPlan& plan) {

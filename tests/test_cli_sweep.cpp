@@ -149,6 +149,26 @@ TEST_CASE("a plan file is the same sweep as its command line", "[sweep]") {
   check_same_results(dir / "cli", dir / "file");
 }
 
+TEST_CASE("a stiff integrator gives the same outcomes and is part of the plan", "[sweep]") {
+  const ScratchDir dir;
+  REQUIRE(run_idapbc(sweep_args(dir / "dopri5")).exit_code == 0);
+  const Run stiff = run_idapbc(sweep_args(dir / "rosenbrock4", {"--integrator", "rosenbrock4"}));
+  INFO(stiff.err);
+  REQUIRE(stiff.exit_code == 0);
+  const std::vector<std::string> a = lines_of(read_file(dir / "dopri5" / "runs.csv"));
+  const std::vector<std::string> b = lines_of(read_file(dir / "rosenbrock4" / "runs.csv"));
+  REQUIRE(a.size() == b.size());
+  const auto outcome = [](const std::string& row) {  // run,controller,q0[1],q0[2],outcome,...
+    std::size_t at = 0;
+    for (int comma = 0; comma < 4; ++comma) at = row.find(',', at) + 1;
+    return row.substr(at, row.find(',', at) - at);
+  };
+  for (std::size_t i = 1; i < a.size(); ++i) CHECK(outcome(a[i]) == outcome(b[i]));
+  // The method is part of the plan: a folder of the dopri5 sweep is refused.
+  const Run other = run_idapbc(sweep_args(dir / "dopri5", {"--integrator", "rosenbrock4"}));
+  CHECK(other.exit_code == 2);
+}
+
 TEST_CASE("bad input exits 2 with one line and writes nothing", "[sweep]") {
   const ScratchDir dir;
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
@@ -162,6 +182,7 @@ TEST_CASE("bad input exits 2 with one line and writes nothing", "[sweep]") {
       {{"--shard", "x"}, "expected K/N"},
       {{"--controllers", "paper,best"}, "unknown controller 'best'"},
       {{"--axis", "kv=steps:1:2"}, "unknown kind 'steps'"},
+      {{"--integrator", "euler"}, "unknown integrator 'euler'"},
   };
   for (const auto& [extra, message] : cases) {
     INFO(message);

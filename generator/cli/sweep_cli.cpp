@@ -17,6 +17,7 @@
 #include "spec/set_values.hpp"
 #include "spec/spec_loader.hpp"
 #include "spec/value_reader.hpp"
+#include "steppers.hpp"
 #include "sweep_command.hpp"
 #include "user_error.hpp"
 
@@ -142,7 +143,8 @@ void read_plan_file(const std::string& file, runtime::SweepPlan& plan,
   }
   static const std::set<std::string> keys{"scenario", "controllers", "set",  "samples",
                                           "seed",     "tolerance",   "axis", "rtol",
-                                          "atol",     "dt",          "rate", "description"};
+                                          "atol",     "dt",          "rate", "description",
+                                          "integrator"};
   for (const auto& [key, node] : table)
     if (!keys.count(std::string(key.str())))
       throw UserError(
@@ -172,6 +174,14 @@ void read_plan_file(const std::string& file, runtime::SweepPlan& plan,
   number("atol", plan.integration.atol);
   number("dt", plan.integration.dt);
   number("rate", plan.integration.rate_hz);
+  if (const toml::node* n = table.get("integrator")) {
+    if (!n->is_string()) throw UserError(fmt::format("{}: expected an integrator name", at(file, *n)));
+    try {
+      plan.integration.method = runtime::parse_integrator(n->as_string()->get());
+    } catch (const UserError& e) {
+      throw UserError(fmt::format("{}: {}", at(file, *n), e.what()));
+    }
+  }
   if (const toml::node* axes = table.get("axis")) {
     const toml::array* list = axes->as_array();
     if (!list) throw UserError(fmt::format("{}: expected [[axis]] tables", at(file, *axes)));
@@ -280,6 +290,11 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& args, CLI::App*& merge) {
       ->check(kDecimal);
   cmd->add_option("--rate", args.rate_hz, "Sampled-data controller at HZ (default: continuous)")
       ->check(kDecimal);
+  cmd->add_option("--integrator", args.integrator,
+                  fmt::format("Integration method: {} (default {}; docs/codegen.md, "
+                              "\"Integrators\")",
+                              runtime::integrator_names(),
+                              runtime::integrator_name(runtime::kDefaultIntegrator)));
   cmd->add_option("--out", args.out_dir,
                   "Result folder (default results/<system>/sweep-<plan hash>)");
   cmd->add_option("--threads", args.threads, "Threads (default: every core)");
@@ -319,6 +334,7 @@ int sweep(const SweepArgs& args) {
   if (args.atol) plan.integration.atol = *args.atol;
   if (args.dt) plan.integration.dt = *args.dt;
   if (args.rate_hz) plan.integration.rate_hz = *args.rate_hz;
+  if (!args.integrator.empty()) plan.integration.method = runtime::parse_integrator(args.integrator);
   runtime::validate_integration_options(plan.integration);
   runtime::Part shard;
   if (!args.shard.empty()) shard = runtime::parse_shard(args.shard);

@@ -28,6 +28,7 @@ struct SweepArgs {
   std::optional<long long> seed;  ///< not given: the plan's (else 1)
   // Not given: the plan file's, else the defaults (1e-3, 1e-9, 1e-12, 0.01 s, continuous).
   std::optional<double> tolerance, rtol, atol, dt, rate_hz;
+  std::string integrator;  ///< dopri5, rosenbrock4, cvode; empty: the plan's, else the default
   std::string out_dir;
   int threads = 0;
   bool resume = false;
