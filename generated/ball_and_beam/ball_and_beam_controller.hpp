@@ -109,24 +109,10 @@ inline VecM u_di(const VecN& q, const VecN& p, const Params& prm) {
 /// Standard IDA-PBC control (Ortega et al. 2002).
 /// Implements u = u_es + u_di (docs/mathematics.md §7).
 inline VecM u_standard(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::asinh(q[0]/prm.L);
-  const double t3 = std::cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = std::sqrt(t4);
-  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
-  const double t7 = p[0]*p[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
-  const double t12 = t10 + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - t11;
-  const double t13 = t12*q[0];
-  const double t14 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
-  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv;
+  const VecM shaping = u_es(q, p, prm);
+  const VecM damping = u_di(q, p, prm);
   VecM out;
-  out[0] = 0.5*t15/(t4*t5);
+  out[0] = damping[0] + shaping[0];
   return out;
 }
 
@@ -151,26 +137,11 @@ inline VecM u_star(const VecN& q,
                    const VecN& p,
                    const VecK& beta_hat,
                    const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::asinh(q[0]/prm.L);
-  const double t3 = std::cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = std::sqrt(t4);
-  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
-  const double t7 = p[0]*p[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
-  const double t12 = t10 + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - t11;
-  const double t13 = t12*q[0];
-  const double t14 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
-  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm.kv;
-  const double t16 = 0.5*t15/(t4*t5);
-  const double t17 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  const VecM shaping = u_es(q, p, prm);
+  const VecM damping = u_di(q, p, prm);
+  const VecM adaptation = compensation(q, q_dot, q_ddot, beta_hat, prm);
   VecM out;
-  out[0] = t16 + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + t17;
+  out[0] = adaptation[0] + damping[0] + shaping[0];
   return out;
 }
 
@@ -276,34 +247,19 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
                                      const VecN& p,
                                      const VecK& beta_hat,
                                      const Params& prm) {
-  const double t0 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
-  const double t1 = p[0]*p[0];
-  const double t2 = std::cos(q[1]);
-  const double t3 = prm.L*prm.L;
-  const double t4 = t3 + q[0]*q[0];
-  const double t5 = std::sqrt(t4);
-  const double t6 = 2.0*(beta_hat[2] + prm.g)*t2*t5;
-  const double t7 = std::asinh(q[0]/prm.L);
-  const double t8 = (1.4142135623730951*(t0*q[0] + t1) - t6 - prm.kp*q[0]*t7)*q[0];
-  const double t9 = (1.4142135623730951*t0 - prm.kp*t7)*t3;
-  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
-  const double t11 = t8 + 2.0*t9 - t10;
-  const double t12 = t11*q[0];
-  const double t13 = 1.4142135623730951*p[1];
-  const double t14 = p[0]*t5;
-  const double t15 = t12 + (1.4142135623730951*t1 - t6)*t3 - (t13 + 2.0*t14)*p[1];
-  const double t16 = t15*q[0];
-  const double t17 = t13 - t14;
-  const double t18 = t16 + (t9 - t10)*t3 + 2.0*t17*prm.kv;
-  const double t19 = 1.0/(t4*t5);
+  const AdaptiveStep paper = adaptive_paper(q, q_dot, p, beta_hat, prm);
+  const double t0 = prm.L*prm.L + q[0]*q[0];
+  const double t1 = std::sqrt(t0);
+  const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
+  const double t3 = 1.0/(t0*t1);
   AdaptiveStep out;
-  out.u0[0] = -0.5*t18*t19;
-  out.U1(0, 0) = 0.0;
-  out.U1(0, 1) = beta_hat[3];
+  out.u0[0] = paper.u0[0];
+  out.U1(0, 0) = paper.U1(0, 0);
+  out.U1(0, 1) = paper.U1(0, 1);
   out.b0[0] = 0.0;
-  out.b0[1] = -t17*prm.gamma[1]*q_dot[1]*t19;
-  out.b0[2] = -t17*prm.gamma[2]*q[0]*t2*t19;
-  out.b0[3] = -t17*prm.gamma[3]*q_dot[1]*t19;
+  out.b0[1] = -t2*prm.gamma[1]*q_dot[1]*t3;
+  out.b0[2] = -t2*prm.gamma[2]*q[0]*std::cos(q[1])*t3;
+  out.b0[3] = -t2*prm.gamma[3]*q_dot[1]*t3;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -311,32 +267,17 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t17*prm.gamma[3]*t19;
+  out.B1(3, 1) = -t2*prm.gamma[3]*t3;
   return out;
 }
 
 /// One control step of standard IDA-PBC from the measured state.
 /// Implements u = u_es + u_di with p = M(q) q_dot (docs/mathematics.md §1, §7).
 inline VecM step_standard(const VecN& q, const VecN& q_dot, const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::asinh(q[0]/prm.L);
-  const double t3 = std::cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = std::sqrt(t4);
-  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
-  const double t7 = q_dot[0]*q_dot[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
-  const double t12 = t4*t5;
-  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t0*prm.g*t3*t5;
-  const double t14 = t13*q[0];
-  const double t15 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
-  const double t16 = t14 - t15 - 2.0*(1.4142135623730951*t4*q_dot[1] - q_dot[0]*t5)*prm.kv;
+  const VecN p = momentum(q, q_dot, prm);
+  const VecM standard = u_standard(q, p, prm);
   VecM out;
-  out[0] = 0.5*t16/t12;
+  out[0] = standard[0];
   return out;
 }
 
@@ -349,43 +290,16 @@ inline ControllerStep step_paper(const VecN& q,
                                  const VecN& q_ddot,
                                  const VecK& beta_hat,
                                  const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::asinh(q[0]/prm.L);
-  const double t3 = std::cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = std::sqrt(t4);
-  const double t6 = std::sin(q[1]);
-  const double t7 = 2.0*prm.g*t6 + prm.kp*q[1];
-  const double t8 = q_dot[0]*q_dot[0];
-  const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t0);
-  const double t10 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t9;
-  const double t11 = t10*q[0];
-  const double t12 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t8);
-  const double t13 = t4*t5;
-  const double t14 = t11 + t12 + 2.0*t13*q_dot[0]*q_dot[1] + 2.0*t0*prm.g*t3*t5;
-  const double t15 = t14*q[0];
-  const double t16 = (1.4142135623730951*t7 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
-  const double t17 = q_dot[0]*t5;
-  const double t18 = 1.4142135623730951*t4*q_dot[1] - t17;
-  const double t19 = t15 - t16 - 2.0*t18*prm.kv;
-  const double t20 = 1.0/t13;
-  const double t21 = 0.5*t19*t20;
-  const double t22 = q_ddot[1] + q_dot[1];
-  const double t23 = (t4*q_dot[1]*t3 + q[0]*q_dot[0]*t6)*q[0] + t0*q_dot[0]*t6;
-  const double t24 = 1.4142135623730951*t23;
-  const double t25 = t13*q_dot[1]*t6 + q[0]*q_dot[0]*t3*t5 - t24;
-  const double t26 = t25*prm.gamma[2];
-  const double t27 = (1.4142135623730951*t4*t22 - t17)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
-  const double t28 = t27*prm.gamma[3];
+  const VecN p = momentum(q, q_dot, prm);
+  const AdaptiveStep split = adaptive_paper(q, q_dot, p, beta_hat, prm);
   ControllerStep out;
-  out.u[0] = t21 + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + beta_hat[3]*t22;
-  out.beta_hat_dot[0] = (t13*q_dot[1] - 1.4142135623730951*t4*q_dot[0])*prm.gamma[0]*q_dot[0]*t20;
-  out.beta_hat_dot[1] = -t18*prm.gamma[1]*q_dot[1]*t20;
-  out.beta_hat_dot[2] = t26*t20;
-  out.beta_hat_dot[3] = -t28*t20;
+  out.u[0] = q_ddot[1]*split.U1(0, 1) + split.u0[0];
+  out.beta_hat_dot[0] = split.b0[0];
+  out.beta_hat_dot[1] = split.b0[1];
+  out.beta_hat_dot[2] = split.b0[2];
+  out.beta_hat_dot[3] = q_ddot[1]*split.B1(3, 1) + split.b0[3];
   out.U1(0, 0) = 0.0;
-  out.U1(0, 1) = beta_hat[3];
+  out.U1(0, 1) = split.U1(0, 1);
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -393,7 +307,7 @@ inline ControllerStep step_paper(const VecN& q,
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t18*prm.gamma[3]*t20;
+  out.B1(3, 1) = split.B1(3, 1);
   return out;
 }
 
@@ -406,38 +320,16 @@ inline ControllerStep step_matched(const VecN& q,
                                    const VecN& q_ddot,
                                    const VecK& beta_hat,
                                    const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::asinh(q[0]/prm.L);
-  const double t3 = std::cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = std::sqrt(t4);
-  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
-  const double t7 = q_dot[0]*q_dot[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
-  const double t12 = t4*t5;
-  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t0*prm.g*t3*t5;
-  const double t14 = t13*q[0];
-  const double t15 = (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
-  const double t16 = q_dot[0]*t5;
-  const double t17 = 1.4142135623730951*t4*q_dot[1] - t16;
-  const double t18 = t14 - t15 - 2.0*t17*prm.kv;
-  const double t19 = 1.0/t12;
-  const double t20 = 0.5*t18*t19;
-  const double t21 = q_ddot[1] + q_dot[1];
-  const double t22 = (1.4142135623730951*t4*t21 - t16)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
-  const double t23 = t22*prm.gamma[3];
+  const VecN p = momentum(q, q_dot, prm);
+  const AdaptiveStep split = adaptive_matched(q, q_dot, p, beta_hat, prm);
   ControllerStep out;
-  out.u[0] = t20 + beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t3 + beta_hat[3]*t21;
-  out.beta_hat_dot[0] = 0.0;
-  out.beta_hat_dot[1] = -t17*prm.gamma[1]*q_dot[1]*t19;
-  out.beta_hat_dot[2] = -t17*prm.gamma[2]*q[0]*t3*t19;
-  out.beta_hat_dot[3] = -t23*t19;
+  out.u[0] = q_ddot[1]*split.U1(0, 1) + split.u0[0];
+  out.beta_hat_dot[0] = split.b0[0];
+  out.beta_hat_dot[1] = split.b0[1];
+  out.beta_hat_dot[2] = split.b0[2];
+  out.beta_hat_dot[3] = q_ddot[1]*split.B1(3, 1) + split.b0[3];
   out.U1(0, 0) = 0.0;
-  out.U1(0, 1) = beta_hat[3];
+  out.U1(0, 1) = split.U1(0, 1);
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -445,7 +337,7 @@ inline ControllerStep step_matched(const VecN& q,
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t17*prm.gamma[3]*t19;
+  out.B1(3, 1) = split.B1(3, 1);
   return out;
 }
 
@@ -486,17 +378,9 @@ inline double dHd_star_dt_paper(const VecN& q,
                                 const VecN& p,
                                 const VecK& beta_hat,
                                 const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = t0 + t1;
-  const double t3 = std::sqrt(t2);
-  const double t4 = 1.0/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6));
-  const double t5 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv*t4;
-  const double t6 = std::sin(q[1]);
-  const double t7 = 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t6)*p[0];
-  const double t8 = (beta_hat[0]*q_dot[0] + beta_hat[2]*t6)*p[1]*t3 - t7;
-  const double t9 = t8/(t2*t3);
-  return t5 + t9;
+  const Energy e = energy(q, p, prm);
+  const double t0 = (beta_hat[0]*q_dot[0] + beta_hat[2]*std::sin(q[1]))*e.Md_inv_p[0];
+  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -507,17 +391,9 @@ inline double dHd_star_dt_matched(const VecN& q,
                                   const VecN& p,
                                   const VecK& beta,
                                   const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = t0 + t1;
-  const double t3 = std::sqrt(t2);
-  const double t4 = 1.0/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + std::pow(q[0], 6));
-  const double t5 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm.kv*t4;
-  const double t6 = std::sin(q[1]);
-  const double t7 = 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t6)*p[0];
-  const double t8 = (beta[0]*q_dot[0] + beta[2]*t6)*p[1]*t3 - t7;
-  const double t9 = t8/(t2*t3);
-  return t5 + t9;
+  const Energy e = energy(q, p, prm);
+  const double t0 = (beta[0]*q_dot[0] + beta[2]*std::sin(q[1]))*e.Md_inv_p[0];
+  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
@@ -528,40 +404,12 @@ inline double dHd_dt_standard(const VecN& q,
                               const VecN& p,
                               const VecK& beta,
                               const Params& prm) {
-  const double t0 = beta[1]*q_dot[1];
-  const double t1 = std::cos(q[1]);
-  const double t2 = beta[3]*(q_ddot[1] + q_dot[1]);
-  const double t3 = t0 + beta[2]*q[0]*t1 + t2;
-  const double t4 = prm.L*prm.L;
-  const double t5 = q[0]*q[0];
-  const double t6 = std::sqrt(t4 + t5);
-  const double t7 = 3.0*t4 + t5;
-  const double t8 = std::sin(q[1]);
-  const double t9 = (t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0];
-  const double t10 = t9 + 2.0*beta[2]*t4*t1*t6;
-  const double t11 = t10*q[0];
-  const double t12 = t0 + t2;
-  const double t13 = beta[0]*q_dot[0] + beta[2]*t8;
-  const double t14 = p[0]*t6;
-  const double t15 = 2.8284271247461903*p[1] - t14;
-  const double t16 = t11 + (2.0*t12*t6 - 4.242640687119285*t13*t4)*t4 + t15*prm.kv;
-  const double t17 = t16*p[0];
-  const double t18 = 2.0*t4 + t5;
-  const double t19 = 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t4*t1)*q[0] + 2.0*t12*t4);
-  const double t20 = (t18*beta[0]*q_dot[0] + t18*beta[2]*t8)*t6 - t19;
-  const double t21 = t20*p[1];
-  const double t22 = t17 + t21;
-  const double t23 = t22*q[0];
-  const double t24 = t23 - (1.4142135623730951*p[1] - t14)*beta[2]*prm.L*prm.L*prm.L*prm.L*t1;
-  const double t25 = t24*q[0];
-  const double t26 = (t13*p[1] + t12*p[0])*t6 - 1.4142135623730951*(t13*p[0]*t4 + t12*p[1]);
-  const double t27 = t26*t4;
-  const double t28 = t27 + t15*p[0]*prm.kv;
-  const double t29 = t28*t4;
-  const double t30 = t25 + t29 - 2.0*p[1]*p[1]*prm.kv*t6;
-  const double t31 = (((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + std::pow(q[0], 6))*t6;
-  const double t32 = 1.0/t31;
-  return t30*t32;
+  const Energy e = energy(q, p, prm);
+  const double t0 = (beta[0]*q_dot[0] + beta[2]*std::sin(q[1]))*e.Md_inv_p[0];
+  const double t1 = beta[3]*(q_ddot[1] + q_dot[1]);
+  const double t2 = beta[1]*q_dot[1] + beta[2]*q[0]*std::cos(q[1]) + t1;
+  const double t3 = t2*e.Md_inv_p[1];
+  return -t0 - t3 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 }  // namespace idapbc::ball_and_beam

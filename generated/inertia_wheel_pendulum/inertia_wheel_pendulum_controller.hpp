@@ -104,18 +104,10 @@ inline VecM u_di([[maybe_unused]] const VecN& q, const VecN& p, const Params& pr
 /// Standard IDA-PBC control (Ortega et al. 2002).
 /// Implements u = u_es + u_di (docs/mathematics.md §7).
 inline VecM u_standard(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = q[0] + q[1];
-  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
-  const double t3 = t2*prm.a1;
-  const double t4 = prm.a2*prm.a2;
-  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
-  const double t6 = t5*prm.I2;
-  const double t7 = prm.a1*prm.a3 - t4;
-  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
-  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
+  const VecM shaping = u_es(q, p, prm);
+  const VecM damping = u_di(q, p, prm);
   VecM out;
-  out[0] = t9 + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t7;
+  out[0] = damping[0] + shaping[0];
   return out;
 }
 
@@ -135,22 +127,15 @@ inline VecM compensation([[maybe_unused]] const VecN& q,
 /// Implements u* = u_es + u_di + (G^T G)^-1 G^T Phi^T beta_hat (docs/mathematics.md §7).
 inline VecM u_star(const VecN& q,
                    const VecN& q_dot,
-                   [[maybe_unused]] const VecN& q_ddot,
+                   const VecN& q_ddot,
                    const VecN& p,
                    const VecK& beta_hat,
                    const Params& prm) {
-  const double t0 = q[0] + q[1];
-  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
-  const double t3 = t2*prm.a1;
-  const double t4 = prm.a2*prm.a2;
-  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
-  const double t6 = t5*prm.I2;
-  const double t7 = prm.a1*prm.a3 - t4;
-  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
-  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
+  const VecM shaping = u_es(q, p, prm);
+  const VecM damping = u_di(q, p, prm);
+  const VecM adaptation = compensation(q, q_dot, q_ddot, beta_hat, prm);
   VecM out;
-  out[0] = t9 + (p[0]*prm.a2 - p[1]*prm.a1)*prm.kv/t7 + beta_hat[1]*q_dot[1];
+  out[0] = adaptation[0] + damping[0] + shaping[0];
   return out;
 }
 
@@ -253,47 +238,14 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
                                      const VecN& p,
                                      const VecK& beta_hat,
                                      const Params& prm) {
-  const double t0 = beta_hat[1]*q_dot[1];
-  const double t1 = std::sin(q[0]);
-  const double t2 = prm.m3*t1;
-  const double t3 = ((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1;
-  const double t4 = 2.0*prm.a2 + prm.a3 - prm.a1;
-  const double t5 = (2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t4*beta_hat[1]*q_dot[1];
-  const double t6 = t5*prm.a2;
-  const double t7 = prm.a3*prm.a3;
-  const double t8 = t3 + t6 - t7*prm.m3*t1;
-  const double t9 = t8*prm.I2;
-  const double t10 = q[0] + q[1];
-  const double t11 = ((2.0*prm.a3*q[1] + prm.a2*t10)*prm.a2 - 2.0*prm.a1*prm.a3*t10)*prm.a2;
-  const double t12 = t11 - prm.a1*t7*q[1];
-  const double t13 = t12*prm.kp;
-  const double t14 = t9 + t13;
-  const double t15 = t14*prm.a2;
-  const double t16 = (beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t10)*prm.a3;
-  const double t17 = t16 - p[1]*prm.I2*prm.kv;
-  const double t18 = t17*prm.a1;
-  const double t19 = t18 - prm.I2*t7*prm.m3*t1;
-  const double t20 = t19*prm.a1;
-  const double t21 = t15 - t20;
-  const double t22 = t21*prm.a1;
-  const double t23 = ((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2;
-  const double t24 = prm.a2*prm.a2;
-  const double t25 = t23 - t24*prm.kp*q[1];
-  const double t26 = t25*prm.a2*prm.a2*prm.a2;
-  const double t27 = t22 + t26;
-  const double t28 = t27*prm.I2;
-  const double t29 = prm.a1*prm.a3;
-  const double t30 = prm.a2*prm.a2*prm.a2*prm.a2;
-  const double t31 = t28 + ((2.0*t24 - t29)*prm.a1*prm.a3 - t30)*prm.I1*prm.a2*prm.kp*q[0];
-  const double t32 = ((t4*prm.a2 - 2.0*t29)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t30;
-  const double t33 = t32*prm.I2*prm.I2;
-  const double t34 = 1.0/t33;
+  const AdaptiveStep paper = adaptive_paper(q, q_dot, p, beta_hat, prm);
+  const double t0 = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1];
   AdaptiveStep out;
-  out.u0[0] = -t31*t34;
-  out.U1(0, 0) = 0.0;
-  out.U1(0, 1) = 0.0;
+  out.u0[0] = paper.u0[0];
+  out.U1(0, 0) = paper.U1(0, 0);
+  out.U1(0, 1) = paper.U1(0, 1);
   out.b0[0] = 0.0;
-  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]/(t29 - t24);
+  out.b0[1] = t0/(prm.a1*prm.a3 - prm.a2*prm.a2);
   out.b0[2] = 0.0;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
@@ -307,22 +259,10 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
 /// One control step of standard IDA-PBC from the measured state.
 /// Implements u = u_es + u_di with p = M(q) q_dot (docs/mathematics.md §1, §7).
 inline VecM step_standard(const VecN& q, const VecN& q_dot, const Params& prm) {
-  const double t0 = q[0] + q[1];
-  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
-  const double t3 = t2*prm.a1;
-  const double t4 = prm.a2*prm.a2;
-  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
-  const double t6 = t5*prm.I2;
-  const double t7 = prm.a1*prm.a3 - t4;
-  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
-  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
-  const double t10 = (prm.I1*q_dot[0] + prm.I2*q_dot[1])*prm.a2;
-  const double t11 = t10 - prm.I2*prm.a1*(q_dot[0] + q_dot[1]);
-  const double t12 = t11*prm.kv;
-  const double t13 = t12/t7;
+  const VecN p = momentum(q, q_dot, prm);
+  const VecM standard = u_standard(q, p, prm);
   VecM out;
-  out[0] = t9 + t13;
+  out[0] = standard[0];
   return out;
 }
 
@@ -335,27 +275,13 @@ inline ControllerStep step_paper(const VecN& q,
                                  [[maybe_unused]] const VecN& q_ddot,
                                  const VecK& beta_hat,
                                  const Params& prm) {
-  const double t0 = q[0] + q[1];
-  const double t1 = std::sin(q[0]);
-  const double t2 = prm.I2*(prm.a2 - prm.a3)*prm.m3*t1;
-  const double t3 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t2;
-  const double t4 = t3*prm.a1;
-  const double t5 = prm.a2*prm.a2;
-  const double t6 = t4 + (t2 + t5*prm.kp*q[1])*prm.a2;
-  const double t7 = t6*prm.I2;
-  const double t8 = prm.a1*prm.a3 - t5;
-  const double t9 = t7 - prm.I1*t8*prm.a2*prm.kp*q[0];
-  const double t10 = t9/(((2.0*prm.a2 - prm.a1)*prm.a1 - t5)*prm.I2*prm.I2);
-  const double t11 = prm.I1*q_dot[0] + prm.I2*q_dot[1];
-  const double t12 = q_dot[0] + q_dot[1];
-  const double t13 = t11*prm.a2 - prm.I2*prm.a1*t12;
-  const double t14 = 1.0/t8;
-  const double t15 = t11*prm.a3 - prm.I2*prm.a2*t12;
+  const VecN p = momentum(q, q_dot, prm);
+  const AdaptiveStep split = adaptive_paper(q, q_dot, p, beta_hat, prm);
   ControllerStep out;
-  out.u[0] = t10 + t13*prm.kv*t14 + beta_hat[1]*q_dot[1];
-  out.beta_hat_dot[0] = -t15*prm.gamma[0]*q_dot[0]*t14;
-  out.beta_hat_dot[1] = t13*prm.gamma[1]*q_dot[1]*t14;
-  out.beta_hat_dot[2] = t15*prm.gamma[2]*t1*t14;
+  out.u[0] = split.u0[0];
+  out.beta_hat_dot[0] = split.b0[0];
+  out.beta_hat_dot[1] = split.b0[1];
+  out.beta_hat_dot[2] = split.b0[2];
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = 0.0;
   out.B1(0, 0) = 0.0;
@@ -376,24 +302,13 @@ inline ControllerStep step_matched(const VecN& q,
                                    [[maybe_unused]] const VecN& q_ddot,
                                    const VecK& beta_hat,
                                    const Params& prm) {
-  const double t0 = q[0] + q[1];
-  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
-  const double t3 = t2*prm.a1;
-  const double t4 = prm.a2*prm.a2;
-  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
-  const double t6 = t5*prm.I2;
-  const double t7 = prm.a1*prm.a3 - t4;
-  const double t8 = t6 - prm.I1*t7*prm.a2*prm.kp*q[0];
-  const double t9 = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
-  const double t10 = (prm.I1*q_dot[0] + prm.I2*q_dot[1])*prm.a2;
-  const double t11 = t10 - prm.I2*prm.a1*(q_dot[0] + q_dot[1]);
-  const double t12 = 1.0/t7;
+  const VecN p = momentum(q, q_dot, prm);
+  const AdaptiveStep split = adaptive_matched(q, q_dot, p, beta_hat, prm);
   ControllerStep out;
-  out.u[0] = t9 + t11*prm.kv*t12 + beta_hat[1]*q_dot[1];
-  out.beta_hat_dot[0] = 0.0;
-  out.beta_hat_dot[1] = t11*prm.gamma[1]*q_dot[1]*t12;
-  out.beta_hat_dot[2] = 0.0;
+  out.u[0] = split.u0[0];
+  out.beta_hat_dot[0] = split.b0[0];
+  out.beta_hat_dot[1] = split.b0[1];
+  out.beta_hat_dot[2] = split.b0[2];
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = 0.0;
   out.B1(0, 0) = 0.0;
@@ -437,13 +352,9 @@ inline double dHd_star_dt_paper(const VecN& q,
                                 const VecN& p,
                                 const VecK& beta_hat,
                                 const Params& prm) {
-  const double t0 = (2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1;
-  const double t1 = t0*prm.kv;
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = prm.a1*prm.a3;
-  const double t4 = t1/((2.0*t2 - t3)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2);
-  const double t5 = p[0]*prm.a3 - p[1]*prm.a2;
-  return -t4 - (beta_hat[0]*t5*q_dot[0] - beta_hat[2]*t5*std::sin(q[0]))/(t3 - t2);
+  const Energy e = energy(q, p, prm);
+  const double t0 = (beta_hat[0]*q_dot[0] - beta_hat[2]*std::sin(q[0]))*e.Md_inv_p[0];
+  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -454,13 +365,9 @@ inline double dHd_star_dt_matched(const VecN& q,
                                   const VecN& p,
                                   const VecK& beta,
                                   const Params& prm) {
-  const double t0 = (2.0*p[1]*prm.a1 - p[0]*prm.a2)*p[0]*prm.a2 - p[1]*p[1]*prm.a1*prm.a1;
-  const double t1 = t0*prm.kv;
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = prm.a1*prm.a3;
-  const double t4 = t1/((2.0*t2 - t3)*prm.a1*prm.a3 - prm.a2*prm.a2*prm.a2*prm.a2);
-  const double t5 = p[0]*prm.a3 - p[1]*prm.a2;
-  return -t4 - (beta[0]*t5*q_dot[0] - beta[2]*t5*std::sin(q[0]))/(t3 - t2);
+  const Energy e = energy(q, p, prm);
+  const double t0 = (beta[0]*q_dot[0] - beta[2]*std::sin(q[0]))*e.Md_inv_p[0];
+  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
@@ -471,22 +378,9 @@ inline double dHd_dt_standard(const VecN& q,
                               const VecN& p,
                               const VecK& beta,
                               const Params& prm) {
-  const double t0 = beta[0]*q_dot[0] - beta[2]*std::sin(q[0]);
-  const double t1 = (t0*prm.a2 - beta[1]*prm.a1*q_dot[1])*p[1];
-  const double t2 = t0*prm.a3;
-  const double t3 = p[0]*prm.kv;
-  const double t4 = t1 - (t2 - beta[1]*prm.a2*q_dot[1] - t3)*p[0];
-  const double t5 = t4*prm.a2;
-  const double t6 = t5 - ((t2 + 2.0*t3)*p[1] + beta[1]*p[0]*prm.a3*q_dot[1])*prm.a1;
-  const double t7 = t6*prm.a2;
-  const double t8 = (t0*p[0]*prm.a3 + beta[1]*p[1]*prm.a1*q_dot[1])*prm.a3;
-  const double t9 = t8 + p[1]*p[1]*prm.a1*prm.kv;
-  const double t10 = t9*prm.a1;
-  const double t11 = t7 + t10;
-  const double t12 = (2.0*prm.a2*prm.a2 - prm.a1*prm.a3)*prm.a1*prm.a3;
-  const double t13 = t12 - prm.a2*prm.a2*prm.a2*prm.a2;
-  const double t14 = 1.0/t13;
-  return t11*t14;
+  const Energy e = energy(q, p, prm);
+  const double t0 = (beta[0]*q_dot[0] - beta[2]*std::sin(q[0]))*e.Md_inv_p[0];
+  return -t0 - beta[1]*e.Md_inv_p[1]*q_dot[1] - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 }  // namespace idapbc::inertia_wheel_pendulum

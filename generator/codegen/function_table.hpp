@@ -20,6 +20,17 @@ struct FunctionOutput {
   GiNaC::matrix value;
 };
 
+/// A call from a composed function to one defined before it in the table.
+/// The callee's outputs are fresh symbols that the caller's code reads, so
+/// u_star is u_es + u_di + compensation and u_es is printed once.
+struct Call {
+  std::string function;           ///< the callee's name, e.g. "u_es"
+  std::string result;             ///< the local that holds what it returns, e.g. "shaping"
+  std::vector<std::string> args;  ///< the caller's inputs ("q", "p") or earlier results, in order
+  std::vector<FunctionOutput> outputs;  ///< the callee's outputs, every entry a symbol
+  std::string result_type;        ///< the callee's struct, when it has several outputs
+};
+
 struct FunctionSpec {
   std::string name;       ///< e.g. "u_es"
   std::string brief;      ///< one line: what it computes
@@ -28,6 +39,11 @@ struct FunctionSpec {
   std::vector<FunctionOutput> outputs;  ///< one output: returned; several: a struct
   std::string result_type;  ///< struct name when several outputs, e.g. "AdaptiveStep"
   bool plant = false;       ///< belongs to the plant header, not the controller
+  /// Composed functions: the calls their body makes first, and per output
+  /// what the body computes from the calls' results (equal to `value`, which
+  /// the tests compare the code with). Empty: the body computes `value`.
+  std::vector<Call> calls = {};
+  std::vector<GiNaC::matrix> code = {};
 };
 
 /// Every function of docs/mathematics.md for this system, in a stable order.

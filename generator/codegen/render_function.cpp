@@ -72,12 +72,24 @@ bool is_vector_shape(const std::string& shape) {
   return shape == "n" || shape == "m" || shape == "k";
 }
 
-bool uses(const FunctionSpec& f, const Symbols& syms, const SymbolicModel& s) {
-  for (const FunctionOutput& o : f.outputs) {
-    if (depends_on(o.value, syms)) return true;
+/// What the body computes: the outputs' values, or a composed function's code.
+std::vector<GiNaC::matrix> body_of(const FunctionSpec& f) {
+  if (!f.code.empty()) return f.code;
+  std::vector<GiNaC::matrix> body;
+  for (const FunctionOutput& o : f.outputs) body.push_back(o.value);
+  return body;
+}
+
+/// Does the body read `syms`, or (a composed function) pass the argument `name` on?
+bool uses(const FunctionSpec& f, const Symbols& syms, const SymbolicModel& s,
+          const std::string& name = "") {
+  for (const Call& c : f.calls)
+    if (std::find(c.args.begin(), c.args.end(), name) != c.args.end()) return true;
+  for (const GiNaC::matrix& value : body_of(f)) {
+    if (depends_on(value, syms)) return true;
     // Through an inverse the prelude computes from M(q) (or M_d(q)).
     for (const InverseSymbols& inv : s.inverses)
-      if (depends_on(o.value, inv.symbols()) && depends_on(inv.of(), syms)) return true;
+      if (depends_on(value, inv.symbols()) && depends_on(inv.of(), syms)) return true;
   }
   return false;
 }
@@ -89,6 +101,53 @@ std::string entry(const FunctionOutput& o, const std::string& base, unsigned i, 
   if (is_vector_shape(o.shape)) return fmt::format("{}[{}]", base, i);
   if (target == Target::C) return fmt::format("{}[{}]", base, i + j * o.value.rows());
   return fmt::format("{}({}, {})", base, i, j);
+}
+
+/// Where a call keeps output `o`: "split.u0" (C++), "split_u0" (C), or the
+/// result itself when the callee has one output.
+std::string call_base(const Call& c, const FunctionOutput& o, Target target) {
+  if (c.outputs.size() == 1) return c.result;
+  return c.result + (target == Target::C ? "_" : ".") + o.name;
+}
+
+bool returns_scalar(const Call& c) {
+  return c.outputs.size() == 1 && c.outputs[0].shape == "scalar";
+}
+
+/// The names of a call's output symbols: split.U1(0, 1), split_U1[2], e_H_d[0].
+void add_call_names(NameTable& names, const Call& c, Target target) {
+  for (const FunctionOutput& o : c.outputs) {
+    const std::string base = call_base(c, o, target);
+    for (unsigned i = 0; i < o.value.rows(); ++i)
+      for (unsigned j = 0; j < o.value.cols(); ++j)
+        names[o.value(i, j)] = o.shape == "scalar" && target == Target::C && !returns_scalar(c)
+                                   ? base + "[0]"
+                                   : entry(o, base, i, j, target);
+  }
+}
+
+/// The statements of one call: `const VecM shaping = u_es(q, p, prm);` in
+/// C++; the output arrays and `<system>_u_es(q, p, prm, shaping);` in C.
+std::vector<std::string> call_statements(const Call& c, const std::string& system,
+                                         Target target, const std::string& real) {
+  std::vector<std::string> args = c.args;
+  args.push_back("prm");
+  if (target == Target::Cpp) {
+    const std::string type = c.outputs.size() == 1 ? cpp_type(c.outputs[0].shape) : c.result_type;
+    return {fmt::format("const {} {} = {}({});", type, c.result, c.function, fmt::join(args, ", "))};
+  }
+  const std::string callee = system + "_" + c.function;
+  if (returns_scalar(c))
+    return {fmt::format("const {} {} = {}({});", real, c.result, callee, fmt::join(args, ", "))};
+  std::vector<std::string> lines;
+  for (const FunctionOutput& o : c.outputs) {
+    const std::string base = call_base(c, o, target);
+    lines.push_back(fmt::format("{} {}[{}];", real, base,
+                                std::max<unsigned>(o.value.rows() * o.value.cols(), 1)));
+    args.push_back(base);
+  }
+  lines.push_back(fmt::format("{}({});", callee, fmt::join(args, ", ")));
+  return lines;
 }
 
 }  // namespace
@@ -213,7 +272,7 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   std::vector<std::string> params, unused;
   for (Arg a : f.args) {
     const ArgInfo ai = info(a);
-    const bool used = uses(f, symbols_of(a, s), s);
+    const bool used = uses(f, symbols_of(a, s), s, ai.name);
     if (!used) unused.push_back(ai.name);
     if (target == Target::Cpp)
       params.push_back(fmt::format("{}const {}& {}", used ? "" : "[[maybe_unused]] ",
@@ -225,7 +284,7 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   Symbols constants = s.parameters;
   constants.insert(constants.end(), s.gains.begin(), s.gains.end());
   constants.insert(constants.end(), s.gamma.begin(), s.gamma.end());
-  const bool prm_used = uses(f, constants, s);
+  const bool prm_used = !f.calls.empty() || uses(f, constants, s);
   if (target == Target::Cpp) {
     params.push_back(fmt::format("{}const Params& prm", prm_used ? "" : "[[maybe_unused]] "));
   } else {
@@ -251,17 +310,22 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
       params, 3);
 
   // Body: temps shared by all outputs, then every entry of every output.
+  // A composed function first calls the functions it is made of.
   std::vector<ex> values;
-  for (const FunctionOutput& o : f.outputs)
-    for (unsigned i = 0; i < o.value.rows(); ++i)
-      for (unsigned j = 0; j < o.value.cols(); ++j) values.push_back(o.value(i, j));
+  for (const GiNaC::matrix& value : body_of(f))
+    for (unsigned i = 0; i < value.rows(); ++i)
+      for (unsigned j = 0; j < value.cols(); ++j) values.push_back(value(i, j));
   const Language lang = language_of(target, precision);
-  const NameTable names = name_table(s, target);
+  NameTable names = name_table(s, target);
+  for (const Call& c : f.calls) add_call_names(names, c, target);
   const StraightLine code = straight_line(horner_form(values, lang, names), lang, names,
                                           CseOptions{cse, "t", kMaxExpressionLength});
 
   if (target == Target::C)
     for (const std::string& u : unused) r.statements.push_back(fmt::format("(void){};", u));
+  for (const Call& c : f.calls)
+    for (const std::string& line : call_statements(c, system, target, real))
+      r.statements.push_back(wrapped_statement(line));
   for (std::string& line : inverse_prelude(s, values, system, target, cse, precision))
     r.statements.push_back(wrapped_statement(line));
   for (const auto& [name, value] : code.temps)

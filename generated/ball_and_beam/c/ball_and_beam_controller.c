@@ -73,23 +73,11 @@ void ball_and_beam_u_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                               const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                               const ball_and_beam_params* prm,
                               double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = asinh(q[0]/prm->L);
-  const double t3 = cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = sqrt(t4);
-  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
-  const double t7 = p[0]*p[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
-  const double t12 = t10 + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - t11;
-  const double t13 = t12*q[0];
-  const double t14 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
-  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv;
-  u[0] = 0.5*t15/(t4*t5);
+  double shaping[1];
+  ball_and_beam_u_es(q, p, prm, shaping);
+  double damping[1];
+  ball_and_beam_u_di(q, p, prm, damping);
+  u[0] = damping[0] + shaping[0];
 }
 
 /* Adaptive compensation of the matched uncertainty.
@@ -114,25 +102,13 @@ void ball_and_beam_u_star(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                           const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                           const ball_and_beam_params* prm,
                           double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = asinh(q[0]/prm->L);
-  const double t3 = cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = sqrt(t4);
-  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
-  const double t7 = p[0]*p[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
-  const double t12 = t10 + 2.0*(t3*t0*prm->g + p[0]*p[1])*t5 - t11;
-  const double t13 = t12*q[0];
-  const double t14 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
-  const double t15 = t13 - t14 - 2.0*(1.4142135623730951*p[1] - p[0]*t5)*prm->kv;
-  const double t16 = 0.5*t15/(t4*t5);
-  const double t17 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
-  u[0] = t16 + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + t17;
+  double shaping[1];
+  ball_and_beam_u_es(q, p, prm, shaping);
+  double damping[1];
+  ball_and_beam_u_di(q, p, prm, damping);
+  double adaptation[1];
+  ball_and_beam_compensation(q, q_dot, q_ddot, beta_hat, prm, adaptation);
+  u[0] = adaptation[0] + damping[0] + shaping[0];
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
@@ -241,33 +217,22 @@ void ball_and_beam_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH
                                     double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                     double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                                     double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
-  const double t0 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
-  const double t1 = p[0]*p[0];
-  const double t2 = cos(q[1]);
-  const double t3 = prm->L*prm->L;
-  const double t4 = t3 + q[0]*q[0];
-  const double t5 = sqrt(t4);
-  const double t6 = 2.0*(beta_hat[2] + prm->g)*t2*t5;
-  const double t7 = asinh(q[0]/prm->L);
-  const double t8 = (1.4142135623730951*(t0*q[0] + t1) - t6 - t7*prm->kp*q[0])*q[0];
-  const double t9 = (1.4142135623730951*t0 - t7*prm->kp)*t3;
-  const double t10 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t5;
-  const double t11 = t8 + 2.0*t9 - t10;
-  const double t12 = t11*q[0];
-  const double t13 = 1.4142135623730951*p[1];
-  const double t14 = p[0]*t5;
-  const double t15 = t12 + (1.4142135623730951*t1 - t6)*t3 - (t13 + 2.0*t14)*p[1];
-  const double t16 = t15*q[0];
-  const double t17 = t13 - t14;
-  const double t18 = t16 + (t9 - t10)*t3 + 2.0*t17*prm->kv;
-  const double t19 = 1.0/(t4*t5);
-  u0[0] = -0.5*t18*t19;
-  U1[0] = 0.0;
-  U1[1] = beta_hat[3];
+  double paper_u0[1];
+  double paper_U1[2];
+  double paper_b0[4];
+  double paper_B1[8];
+  ball_and_beam_adaptive_paper(q, q_dot, p, beta_hat, prm, paper_u0, paper_U1, paper_b0, paper_B1);
+  const double t0 = prm->L*prm->L + q[0]*q[0];
+  const double t1 = sqrt(t0);
+  const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
+  const double t3 = 1.0/(t0*t1);
+  u0[0] = paper_u0[0];
+  U1[0] = paper_U1[0];
+  U1[1] = paper_U1[1];
   b0[0] = 0.0;
-  b0[1] = -t17*prm->gamma[1]*q_dot[1]*t19;
-  b0[2] = -t17*t2*prm->gamma[2]*q[0]*t19;
-  b0[3] = -t17*prm->gamma[3]*q_dot[1]*t19;
+  b0[1] = -t2*prm->gamma[1]*q_dot[1]*t3;
+  b0[2] = -t2*cos(q[1])*prm->gamma[2]*q[0]*t3;
+  b0[3] = -t2*prm->gamma[3]*q_dot[1]*t3;
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -275,7 +240,7 @@ void ball_and_beam_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -t17*prm->gamma[3]*t19;
+  B1[7] = -t2*prm->gamma[3]*t3;
 }
 
 /* One control step of standard IDA-PBC from the measured state.
@@ -284,24 +249,11 @@ void ball_and_beam_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)
                                  const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                  const ball_and_beam_params* prm,
                                  double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = asinh(q[0]/prm->L);
-  const double t3 = cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = sqrt(t4);
-  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
-  const double t7 = q_dot[0]*q_dot[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
-  const double t12 = t4*t5;
-  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t3*t0*prm->g*t5;
-  const double t14 = t13*q[0];
-  const double t15 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
-  const double t16 = t14 - t15 - 2.0*(1.4142135623730951*t4*q_dot[1] - q_dot[0]*t5)*prm->kv;
-  u[0] = 0.5*t16/t12;
+  double p[2];
+  ball_and_beam_momentum(q, q_dot, prm, p);
+  double standard[1];
+  ball_and_beam_u_standard(q, p, prm, standard);
+  u[0] = standard[0];
 }
 
 /* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate
@@ -317,43 +269,20 @@ void ball_and_beam_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                               double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                               double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                               double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = asinh(q[0]/prm->L);
-  const double t3 = cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = sqrt(t4);
-  const double t6 = sin(q[1]);
-  const double t7 = 2.0*prm->g*t6 + prm->kp*q[1];
-  const double t8 = q_dot[0]*q_dot[0];
-  const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t0);
-  const double t10 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t9;
-  const double t11 = t10*q[0];
-  const double t12 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t8);
-  const double t13 = t4*t5;
-  const double t14 = t11 + t12 + 2.0*t13*q_dot[0]*q_dot[1] + 2.0*t3*t0*prm->g*t5;
-  const double t15 = t14*q[0];
-  const double t16 = (1.4142135623730951*t7 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
-  const double t17 = q_dot[0]*t5;
-  const double t18 = 1.4142135623730951*t4*q_dot[1] - t17;
-  const double t19 = t15 - t16 - 2.0*t18*prm->kv;
-  const double t20 = 1.0/t13;
-  const double t21 = 0.5*t19*t20;
-  const double t22 = q_ddot[1] + q_dot[1];
-  const double t23 = (t13*q_dot[1] - 1.4142135623730951*t4*q_dot[0])*prm->gamma[0]*q_dot[0];
-  const double t24 = (t3*t4*q_dot[1] + q[0]*q_dot[0]*t6)*q[0] + t0*q_dot[0]*t6;
-  const double t25 = 1.4142135623730951*t24;
-  const double t26 = t13*q_dot[1]*t6 + t3*q[0]*q_dot[0]*t5 - t25;
-  const double t27 = t26*prm->gamma[2];
-  const double t28 = (1.4142135623730951*t4*t22 - t17)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
-  const double t29 = t28*prm->gamma[3];
-  u[0] = t21 + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + beta_hat[3]*t22;
-  beta_hat_dot[0] = t23*t20;
-  beta_hat_dot[1] = -t18*prm->gamma[1]*q_dot[1]*t20;
-  beta_hat_dot[2] = t27*t20;
-  beta_hat_dot[3] = -t29*t20;
+  double p[2];
+  ball_and_beam_momentum(q, q_dot, prm, p);
+  double split_u0[1];
+  double split_U1[2];
+  double split_b0[4];
+  double split_B1[8];
+  ball_and_beam_adaptive_paper(q, q_dot, p, beta_hat, prm, split_u0, split_U1, split_b0, split_B1);
+  u[0] = q_ddot[1]*split_U1[1] + split_u0[0];
+  beta_hat_dot[0] = split_b0[0];
+  beta_hat_dot[1] = split_b0[1];
+  beta_hat_dot[2] = split_b0[2];
+  beta_hat_dot[3] = q_ddot[1]*split_B1[7] + split_b0[3];
   U1[0] = 0.0;
-  U1[1] = beta_hat[3];
+  U1[1] = split_U1[1];
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -361,7 +290,7 @@ void ball_and_beam_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -t18*prm->gamma[3]*t20;
+  B1[7] = split_B1[7];
 }
 
 /* One control step of adaptive IDA-PBC with the "matched" law, from measured q, q_dot and an
@@ -377,37 +306,21 @@ void ball_and_beam_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]
                                 double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                                 double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                 double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = asinh(q[0]/prm->L);
-  const double t3 = cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = sqrt(t4);
-  const double t6 = 2.0*prm->g*sin(q[1]) + prm->kp*q[1];
-  const double t7 = q_dot[0]*q_dot[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*t2*prm->kp + 2.0*t3*prm->g*q[0]*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t4*t4*q_dot[1]*q_dot[1] - t0*t7);
-  const double t12 = t4*t5;
-  const double t13 = t10 + t11 + 2.0*t12*q_dot[0]*q_dot[1] + 2.0*t3*t0*prm->g*t5;
-  const double t14 = t13*q[0];
-  const double t15 = (1.4142135623730951*t6 - t2*prm->kp)*prm->L*prm->L*prm->L*prm->L;
-  const double t16 = q_dot[0]*t5;
-  const double t17 = 1.4142135623730951*t4*q_dot[1] - t16;
-  const double t18 = t14 - t15 - 2.0*t17*prm->kv;
-  const double t19 = 1.0/t12;
-  const double t20 = 0.5*t18*t19;
-  const double t21 = q_ddot[1] + q_dot[1];
-  const double t22 = (1.4142135623730951*t4*t21 - t16)*q_dot[1] - q_ddot[1]*q_dot[0]*t5;
-  const double t23 = t22*prm->gamma[3];
-  u[0] = t20 + beta_hat[1]*q_dot[1] + beta_hat[2]*t3*q[0] + beta_hat[3]*t21;
-  beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = -t17*prm->gamma[1]*q_dot[1]*t19;
-  beta_hat_dot[2] = -t17*t3*prm->gamma[2]*q[0]*t19;
-  beta_hat_dot[3] = -t23*t19;
+  double p[2];
+  ball_and_beam_momentum(q, q_dot, prm, p);
+  double split_u0[1];
+  double split_U1[2];
+  double split_b0[4];
+  double split_B1[8];
+  ball_and_beam_adaptive_matched(q, q_dot, p, beta_hat, prm, split_u0, split_U1, split_b0,
+      split_B1);
+  u[0] = q_ddot[1]*split_U1[1] + split_u0[0];
+  beta_hat_dot[0] = split_b0[0];
+  beta_hat_dot[1] = split_b0[1];
+  beta_hat_dot[2] = split_b0[2];
+  beta_hat_dot[3] = q_ddot[1]*split_B1[7] + split_b0[3];
   U1[0] = 0.0;
-  U1[1] = beta_hat[3];
+  U1[1] = split_U1[1];
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -415,7 +328,7 @@ void ball_and_beam_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -t17*prm->gamma[3]*t19;
+  B1[7] = split_B1[7];
 }
 
 /* Desired energy and its derivatives.
@@ -460,17 +373,13 @@ double ball_and_beam_dHd_star_dt_paper(const double q[IDAPBC_RESTRICT IDAPBC_LEN
                                        const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                                        const ball_and_beam_params* prm) {
   (void)q_ddot;
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = t0 + t1;
-  const double t3 = sqrt(t2);
-  const double t4 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv;
-  const double t5 = t4/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6));
-  const double t6 = sin(q[1]);
-  const double t7 = 1.4142135623730951*(beta_hat[0]*t2*q_dot[0] + beta_hat[2]*t2*t6)*p[0];
-  const double t8 = (beta_hat[0]*q_dot[0] + beta_hat[2]*t6)*p[1]*t3 - t7;
-  const double t9 = t8/(t2*t3);
-  return t5 + t9;
+  double e_H_d[1];
+  double e_y_d[1];
+  double e_grad_q_Hd[2];
+  double e_Md_inv_p[2];
+  ball_and_beam_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
+  const double t0 = (beta_hat[0]*q_dot[0] + beta_hat[2]*sin(q[1]))*e_Md_inv_p[0];
+  return -t0 - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -482,17 +391,13 @@ double ball_and_beam_dHd_star_dt_matched(const double q[IDAPBC_RESTRICT IDAPBC_L
                                          const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                                          const ball_and_beam_params* prm) {
   (void)q_ddot;
-  const double t0 = prm->L*prm->L;
-  const double t1 = q[0]*q[0];
-  const double t2 = t0 + t1;
-  const double t3 = sqrt(t2);
-  const double t4 = ((2.8284271247461903*p[1]*t3 - p[0]*t2)*p[0] - 2.0*p[1]*p[1])*prm->kv;
-  const double t5 = t4/(((3.0*t1 + t0)*t0 + 3.0*q[0]*q[0]*q[0]*q[0])*t0 + pow(q[0], 6));
-  const double t6 = sin(q[1]);
-  const double t7 = 1.4142135623730951*(beta[0]*t2*q_dot[0] + beta[2]*t2*t6)*p[0];
-  const double t8 = (beta[0]*q_dot[0] + beta[2]*t6)*p[1]*t3 - t7;
-  const double t9 = t8/(t2*t3);
-  return t5 + t9;
+  double e_H_d[1];
+  double e_y_d[1];
+  double e_grad_q_Hd[2];
+  double e_Md_inv_p[2];
+  ball_and_beam_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
+  const double t0 = (beta[0]*q_dot[0] + beta[2]*sin(q[1]))*e_Md_inv_p[0];
+  return -t0 - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
@@ -503,39 +408,16 @@ double ball_and_beam_dHd_dt_standard(const double q[IDAPBC_RESTRICT IDAPBC_LENGT
                                      const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                      const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                                      const ball_and_beam_params* prm) {
-  const double t0 = beta[1]*q_dot[1];
-  const double t1 = cos(q[1]);
-  const double t2 = beta[3]*(q_ddot[1] + q_dot[1]);
-  const double t3 = t0 + beta[2]*t1*q[0] + t2;
-  const double t4 = prm->L*prm->L;
-  const double t5 = q[0]*q[0];
-  const double t6 = sqrt(t4 + t5);
-  const double t7 = 3.0*t4 + t5;
-  const double t8 = sin(q[1]);
-  const double t9 = (t3*t6 - 1.4142135623730951*(t7*beta[0]*q_dot[0] + t7*beta[2]*t8))*q[0];
-  const double t10 = t9 + 2.0*beta[2]*t1*t4*t6;
-  const double t11 = t10*q[0];
-  const double t12 = t0 + t2;
-  const double t13 = beta[0]*q_dot[0] + beta[2]*t8;
-  const double t14 = p[0]*t6;
-  const double t15 = 2.8284271247461903*p[1] - t14;
-  const double t16 = t11 + (2.0*t12*t6 - 4.242640687119285*t13*t4)*t4 + t15*prm->kv;
-  const double t17 = t16*p[0];
-  const double t18 = 2.0*t4 + t5;
-  const double t19 = 1.4142135623730951*((t3*q[0] + 2.0*beta[2]*t1*t4)*q[0] + 2.0*t12*t4);
-  const double t20 = (t18*beta[0]*q_dot[0] + t18*beta[2]*t8)*t6 - t19;
-  const double t21 = t20*p[1];
-  const double t22 = t17 + t21;
-  const double t23 = t22*q[0];
-  const double t24 = (1.4142135623730951*p[1] - t14)*beta[2]*t1*prm->L*prm->L*prm->L*prm->L;
-  const double t25 = t23 - t24;
-  const double t26 = t25*q[0];
-  const double t27 = (t13*p[1] + t12*p[0])*t6 - 1.4142135623730951*(t13*p[0]*t4 + t12*p[1]);
-  const double t28 = t27*t4;
-  const double t29 = t28 + t15*p[0]*prm->kv;
-  const double t30 = t29*t4;
-  const double t31 = t26 + t30 - 2.0*p[1]*p[1]*prm->kv*t6;
-  return t31/((((3.0*t5 + t4)*t4 + 3.0*q[0]*q[0]*q[0]*q[0])*t4 + pow(q[0], 6))*t6);
+  double e_H_d[1];
+  double e_y_d[1];
+  double e_grad_q_Hd[2];
+  double e_Md_inv_p[2];
+  ball_and_beam_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
+  const double t0 = (beta[0]*q_dot[0] + beta[2]*sin(q[1]))*e_Md_inv_p[0];
+  const double t1 = beta[3]*(q_ddot[1] + q_dot[1]);
+  const double t2 = beta[1]*q_dot[1] + beta[2]*cos(q[1])*q[0] + t1;
+  const double t3 = t2*e_Md_inv_p[1];
+  return -t0 - t3 - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.

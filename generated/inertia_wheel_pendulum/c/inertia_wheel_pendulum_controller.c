@@ -70,17 +70,11 @@ void inertia_wheel_pendulum_u_standard(const double q[IDAPBC_RESTRICT IDAPBC_LEN
                                        const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                        const inertia_wheel_pendulum_params* prm,
                                        double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
-  const double t0 = q[0] + q[1];
-  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
-  const double t3 = t2*prm->a1;
-  const double t4 = prm->a2*prm->a2;
-  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
-  const double t6 = t5*prm->I2;
-  const double t7 = prm->a1*prm->a3 - t4;
-  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
-  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
-  u[0] = t9 + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t7;
+  double shaping[1];
+  inertia_wheel_pendulum_u_es(q, p, prm, shaping);
+  double damping[1];
+  inertia_wheel_pendulum_u_di(q, p, prm, damping);
+  u[0] = damping[0] + shaping[0];
 }
 
 /* Adaptive compensation of the matched uncertainty.
@@ -106,18 +100,13 @@ void inertia_wheel_pendulum_u_star(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(
                                    const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
                                    const inertia_wheel_pendulum_params* prm,
                                    double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
-  (void)q_ddot;
-  const double t0 = q[0] + q[1];
-  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
-  const double t3 = t2*prm->a1;
-  const double t4 = prm->a2*prm->a2;
-  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
-  const double t6 = t5*prm->I2;
-  const double t7 = prm->a1*prm->a3 - t4;
-  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
-  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
-  u[0] = t9 + (p[0]*prm->a2 - p[1]*prm->a1)*prm->kv/t7 + beta_hat[1]*q_dot[1];
+  double shaping[1];
+  inertia_wheel_pendulum_u_es(q, p, prm, shaping);
+  double damping[1];
+  inertia_wheel_pendulum_u_di(q, p, prm, damping);
+  double adaptation[1];
+  inertia_wheel_pendulum_compensation(q, q_dot, q_ddot, beta_hat, prm, adaptation);
+  u[0] = adaptation[0] + damping[0] + shaping[0];
 }
 
 /* Adaptive law "paper" (the seed paper's eq. 26, sign derived).
@@ -232,48 +221,18 @@ void inertia_wheel_pendulum_adaptive_matched(
     double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
     double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
     double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
-  const double t0 = beta_hat[1]*q_dot[1];
-  const double t1 = sin(q[0]);
-  const double t2 = prm->m3*t1;
-  const double t3 = ((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1;
-  const double t4 = 2.0*prm->a2 + prm->a3 - prm->a1;
-  const double t5 = (2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t4*beta_hat[1]*q_dot[1];
-  const double t6 = t5*prm->a2;
-  const double t7 = prm->a3*prm->a3;
-  const double t8 = t3 + t6 - t7*prm->m3*t1;
-  const double t9 = t8*prm->I2;
-  const double t10 = q[0] + q[1];
-  const double t11 = (2.0*prm->a3*q[1] + prm->a2*t10)*prm->a2 - 2.0*prm->a1*prm->a3*t10;
-  const double t12 = t11*prm->a2;
-  const double t13 = t12 - prm->a1*t7*q[1];
-  const double t14 = t13*prm->kp;
-  const double t15 = t9 + t14;
-  const double t16 = t15*prm->a2;
-  const double t17 = (beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t10)*prm->a3;
-  const double t18 = t17 - p[1]*prm->I2*prm->kv;
-  const double t19 = t18*prm->a1;
-  const double t20 = t19 - prm->I2*t7*prm->m3*t1;
-  const double t21 = t20*prm->a1;
-  const double t22 = t16 - t21;
-  const double t23 = t22*prm->a1;
-  const double t24 = ((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2;
-  const double t25 = prm->a2*prm->a2;
-  const double t26 = t24 - t25*prm->kp*q[1];
-  const double t27 = t26*prm->a2*prm->a2*prm->a2;
-  const double t28 = t23 + t27;
-  const double t29 = t28*prm->I2;
-  const double t30 = prm->a1*prm->a3;
-  const double t31 = prm->a2*prm->a2*prm->a2*prm->a2;
-  const double t32 = ((2.0*t25 - t30)*prm->a1*prm->a3 - t31)*prm->I1*prm->a2*prm->kp*q[0];
-  const double t33 = t29 + t32;
-  const double t34 = ((t4*prm->a2 - 2.0*t30)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t31;
-  const double t35 = t34*prm->I2*prm->I2;
-  const double t36 = 1.0/t35;
-  u0[0] = -t33*t36;
-  U1[0] = 0.0;
-  U1[1] = 0.0;
+  double paper_u0[1];
+  double paper_U1[2];
+  double paper_b0[3];
+  double paper_B1[6];
+  inertia_wheel_pendulum_adaptive_paper(q, q_dot, p, beta_hat, prm, paper_u0, paper_U1, paper_b0,
+      paper_B1);
+  const double t0 = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1];
+  u0[0] = paper_u0[0];
+  U1[0] = paper_U1[0];
+  U1[1] = paper_U1[1];
   b0[0] = 0.0;
-  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]/(t30 - t25);
+  b0[1] = t0/(prm->a1*prm->a3 - prm->a2*prm->a2);
   b0[2] = 0.0;
   B1[0] = 0.0;
   B1[3] = 0.0;
@@ -289,21 +248,11 @@ void inertia_wheel_pendulum_step_standard(const double q[IDAPBC_RESTRICT IDAPBC_
                                           const double q_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                           const inertia_wheel_pendulum_params* prm,
                                           double u[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
-  const double t0 = q[0] + q[1];
-  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
-  const double t3 = t2*prm->a1;
-  const double t4 = prm->a2*prm->a2;
-  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
-  const double t6 = t5*prm->I2;
-  const double t7 = prm->a1*prm->a3 - t4;
-  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
-  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
-  const double t10 = (prm->I1*q_dot[0] + prm->I2*q_dot[1])*prm->a2;
-  const double t11 = t10 - prm->I2*prm->a1*(q_dot[0] + q_dot[1]);
-  const double t12 = t11*prm->kv;
-  const double t13 = t12/t7;
-  u[0] = t9 + t13;
+  double p[2];
+  inertia_wheel_pendulum_momentum(q, q_dot, prm, p);
+  double standard[1];
+  inertia_wheel_pendulum_u_standard(q, p, prm, standard);
+  u[0] = standard[0];
 }
 
 /* One control step of adaptive IDA-PBC with the "paper" law, from measured q, q_dot and an estimate
@@ -320,26 +269,18 @@ void inertia_wheel_pendulum_step_paper(const double q[IDAPBC_RESTRICT IDAPBC_LEN
                                        double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                        double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
   (void)q_ddot;
-  const double t0 = q[0] + q[1];
-  const double t1 = sin(q[0]);
-  const double t2 = prm->I2*(prm->a2 - prm->a3)*prm->m3*t1;
-  const double t3 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t2;
-  const double t4 = t3*prm->a1;
-  const double t5 = prm->a2*prm->a2;
-  const double t6 = t4 + (t2 + t5*prm->kp*q[1])*prm->a2;
-  const double t7 = t6*prm->I2;
-  const double t8 = prm->a1*prm->a3 - t5;
-  const double t9 = t7 - prm->I1*t8*prm->a2*prm->kp*q[0];
-  const double t10 = t9/(((2.0*prm->a2 - prm->a1)*prm->a1 - t5)*prm->I2*prm->I2);
-  const double t11 = prm->I1*q_dot[0] + prm->I2*q_dot[1];
-  const double t12 = q_dot[0] + q_dot[1];
-  const double t13 = t11*prm->a2 - prm->I2*prm->a1*t12;
-  const double t14 = 1.0/t8;
-  const double t15 = t11*prm->a3 - prm->I2*prm->a2*t12;
-  u[0] = t10 + t13*prm->kv*t14 + beta_hat[1]*q_dot[1];
-  beta_hat_dot[0] = -t15*prm->gamma[0]*q_dot[0]*t14;
-  beta_hat_dot[1] = t13*prm->gamma[1]*q_dot[1]*t14;
-  beta_hat_dot[2] = t15*prm->gamma[2]*t1*t14;
+  double p[2];
+  inertia_wheel_pendulum_momentum(q, q_dot, prm, p);
+  double split_u0[1];
+  double split_U1[2];
+  double split_b0[3];
+  double split_B1[6];
+  inertia_wheel_pendulum_adaptive_paper(q, q_dot, p, beta_hat, prm, split_u0, split_U1, split_b0,
+      split_B1);
+  u[0] = split_u0[0];
+  beta_hat_dot[0] = split_b0[0];
+  beta_hat_dot[1] = split_b0[1];
+  beta_hat_dot[2] = split_b0[2];
   U1[0] = 0.0;
   U1[1] = 0.0;
   B1[0] = 0.0;
@@ -364,23 +305,18 @@ void inertia_wheel_pendulum_step_matched(const double q[IDAPBC_RESTRICT IDAPBC_L
                                          double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                          double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
   (void)q_ddot;
-  const double t0 = q[0] + q[1];
-  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
-  const double t3 = t2*prm->a1;
-  const double t4 = prm->a2*prm->a2;
-  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
-  const double t6 = t5*prm->I2;
-  const double t7 = prm->a1*prm->a3 - t4;
-  const double t8 = t6 - prm->I1*t7*prm->a2*prm->kp*q[0];
-  const double t9 = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
-  const double t10 = (prm->I1*q_dot[0] + prm->I2*q_dot[1])*prm->a2;
-  const double t11 = t10 - prm->I2*prm->a1*(q_dot[0] + q_dot[1]);
-  const double t12 = 1.0/t7;
-  u[0] = t9 + t11*prm->kv*t12 + beta_hat[1]*q_dot[1];
-  beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = t11*prm->gamma[1]*q_dot[1]*t12;
-  beta_hat_dot[2] = 0.0;
+  double p[2];
+  inertia_wheel_pendulum_momentum(q, q_dot, prm, p);
+  double split_u0[1];
+  double split_U1[2];
+  double split_b0[3];
+  double split_B1[6];
+  inertia_wheel_pendulum_adaptive_matched(q, q_dot, p, beta_hat, prm, split_u0, split_U1, split_b0,
+      split_B1);
+  u[0] = split_u0[0];
+  beta_hat_dot[0] = split_b0[0];
+  beta_hat_dot[1] = split_b0[1];
+  beta_hat_dot[2] = split_b0[2];
   U1[0] = 0.0;
   U1[1] = 0.0;
   B1[0] = 0.0;
@@ -429,14 +365,13 @@ double inertia_wheel_pendulum_dHd_star_dt_paper(
     const double beta_hat[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
     const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
-  const double t0 = (2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2;
-  const double t1 = t0 - p[1]*p[1]*prm->a1*prm->a1;
-  const double t2 = t1*prm->kv;
-  const double t3 = prm->a2*prm->a2;
-  const double t4 = prm->a1*prm->a3;
-  const double t5 = t2/((2.0*t3 - t4)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2);
-  const double t6 = p[0]*prm->a3 - p[1]*prm->a2;
-  return -t5 - (beta_hat[0]*t6*q_dot[0] - beta_hat[2]*t6*sin(q[0]))/(t4 - t3);
+  double e_H_d[1];
+  double e_y_d[1];
+  double e_grad_q_Hd[2];
+  double e_Md_inv_p[2];
+  inertia_wheel_pendulum_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
+  const double t0 = (beta_hat[0]*q_dot[0] - beta_hat[2]*sin(q[0]))*e_Md_inv_p[0];
+  return -t0 - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -449,14 +384,13 @@ double inertia_wheel_pendulum_dHd_star_dt_matched(
     const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
     const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
-  const double t0 = (2.0*p[1]*prm->a1 - p[0]*prm->a2)*p[0]*prm->a2;
-  const double t1 = t0 - p[1]*p[1]*prm->a1*prm->a1;
-  const double t2 = t1*prm->kv;
-  const double t3 = prm->a2*prm->a2;
-  const double t4 = prm->a1*prm->a3;
-  const double t5 = t2/((2.0*t3 - t4)*prm->a1*prm->a3 - prm->a2*prm->a2*prm->a2*prm->a2);
-  const double t6 = p[0]*prm->a3 - p[1]*prm->a2;
-  return -t5 - (beta[0]*t6*q_dot[0] - beta[2]*t6*sin(q[0]))/(t4 - t3);
+  double e_H_d[1];
+  double e_y_d[1];
+  double e_grad_q_Hd[2];
+  double e_Md_inv_p[2];
+  inertia_wheel_pendulum_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
+  const double t0 = (beta[0]*q_dot[0] - beta[2]*sin(q[0]))*e_Md_inv_p[0];
+  return -t0 - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
@@ -469,22 +403,13 @@ double inertia_wheel_pendulum_dHd_dt_standard(
     const double beta[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
     const inertia_wheel_pendulum_params* prm) {
   (void)q_ddot;
-  const double t0 = beta[0]*q_dot[0] - beta[2]*sin(q[0]);
-  const double t1 = (t0*prm->a2 - beta[1]*prm->a1*q_dot[1])*p[1];
-  const double t2 = t0*prm->a3;
-  const double t3 = p[0]*prm->kv;
-  const double t4 = t1 - (t2 - beta[1]*prm->a2*q_dot[1] - t3)*p[0];
-  const double t5 = t4*prm->a2;
-  const double t6 = t5 - ((t2 + 2.0*t3)*p[1] + beta[1]*p[0]*prm->a3*q_dot[1])*prm->a1;
-  const double t7 = t6*prm->a2;
-  const double t8 = (t0*p[0]*prm->a3 + beta[1]*p[1]*prm->a1*q_dot[1])*prm->a3;
-  const double t9 = t8 + p[1]*p[1]*prm->a1*prm->kv;
-  const double t10 = t9*prm->a1;
-  const double t11 = t7 + t10;
-  const double t12 = (2.0*prm->a2*prm->a2 - prm->a1*prm->a3)*prm->a1*prm->a3;
-  const double t13 = t12 - prm->a2*prm->a2*prm->a2*prm->a2;
-  const double t14 = 1.0/t13;
-  return t11*t14;
+  double e_H_d[1];
+  double e_y_d[1];
+  double e_grad_q_Hd[2];
+  double e_Md_inv_p[2];
+  inertia_wheel_pendulum_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
+  const double t0 = (beta[0]*q_dot[0] - beta[2]*sin(q[0]))*e_Md_inv_p[0];
+  return -t0 - beta[1]*e_Md_inv_p[1]*q_dot[1] - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
