@@ -76,23 +76,24 @@ inline VecN momentum(const VecN& q, const VecN& q_dot, const Params& prm) {
 /// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
 ///   (docs/mathematics.md §7).
 inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = prm.L*prm.L;
-  const double t1 = q[0]*q[0];
-  const double t2 = std::asinh(q[0]/prm.L);
-  const double t3 = std::cos(q[1]);
-  const double t4 = t0 + t1;
-  const double t5 = std::sqrt(t4);
-  const double t6 = 2.0*prm.g*std::sin(q[1]) + prm.kp*q[1];
-  const double t7 = p[0]*p[0];
-  const double t8 = 1.4142135623730951*((t6*q[0] + t7)*q[0] + 2.0*t6*t0);
-  const double t9 = (2.0*t0 + t1)*prm.kp*t2 + 2.0*prm.g*q[0]*t3*t5 - t8;
-  const double t10 = t9*q[0];
-  const double t11 = 1.4142135623730951*(t7*t0 - p[1]*p[1]);
-  const double t12 = t10 + 2.0*(p[0]*p[1] + t0*prm.g*t3)*t5 - t11;
-  const double t13 = t12*q[0];
-  const double t14 = t13 - (1.4142135623730951*t6 - prm.kp*t2)*prm.L*prm.L*prm.L*prm.L;
+  const double t0 = std::asinh(q[0]/prm.L);
+  const double t1 = std::cos(q[1]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = prm.L*prm.L;
+  const double t4 = q[0]*q[0];
+  const double t5 = t3 + t4;
+  const double t6 = std::sqrt(t5);
+  const double t7 = 2.0*prm.g*t2 + prm.kp*q[1];
+  const double t8 = p[0]*p[0];
+  const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t3);
+  const double t10 = (2.0*t3 + t4)*prm.kp*t0 + 2.0*prm.g*q[0]*t1*t6 - t9;
+  const double t11 = t10*q[0];
+  const double t12 = 1.4142135623730951*(t8*t3 - p[1]*p[1]);
+  const double t13 = t11 + 2.0*(p[0]*p[1] + t3*prm.g*t1)*t6 - t12;
+  const double t14 = t13*q[0];
+  const double t15 = t14 - (1.4142135623730951*t7 - prm.kp*t0)*t3*t3;
   VecM out;
-  out[0] = 0.5*t14/(t4*t5);
+  out[0] = 0.5*t15/(t5*t6);
   return out;
 }
 
@@ -100,9 +101,8 @@ inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
 /// Implements u_di = -Kv G^T M_d^-1 p (docs/mathematics.md §7).
 inline VecM u_di(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = prm.L*prm.L + q[0]*q[0];
-  const double t1 = std::sqrt(t0);
   VecM out;
-  out[0] = -(1.4142135623730951*p[1] - p[0]*t1)*prm.kv/(t0*t1);
+  out[0] = -(1.4142135623730951*p[1]/(t0*std::sqrt(t0)) - p[0]/t0)*prm.kv;
   return out;
 }
 
@@ -123,9 +123,10 @@ inline VecM compensation(const VecN& q,
                          const VecN& q_ddot,
                          const VecK& beta_hat,
                          [[maybe_unused]] const Params& prm) {
-  const double t0 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
+  const double t0 = std::cos(q[1]);
+  const double t1 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
   VecM out;
-  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*std::cos(q[1]) + t0;
+  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t0 + t1;
   return out;
 }
 
@@ -152,20 +153,18 @@ inline VecK beta_hat_dot_paper(const VecN& q,
                                const VecN& q_ddot,
                                const VecN& p,
                                const Params& prm) {
-  const double t0 = prm.L*prm.L + q[0]*q[0];
-  const double t1 = std::sqrt(t0);
-  const double t2 = 1.0/(t0*t1);
-  const double t3 = std::cos(q[1]);
-  const double t4 = std::sin(q[1]);
-  const double t5 = 1.4142135623730951*(p[0]*t0*t4 + p[1]*q[0]*t3);
-  const double t6 = (p[0]*q[0]*t3 + p[1]*t4)*t1 - t5;
-  const double t7 = t6*prm.gamma[2];
-  const double t8 = q_ddot[1] + q_dot[1];
+  const double t0 = std::sin(q[1]);
+  const double t1 = std::cos(q[1]);
+  const double t2 = prm.L*prm.L + q[0]*q[0];
+  const double t3 = std::sqrt(t2);
+  const double t4 = 1.0/t2;
+  const double t5 = 1.4142135623730951*p[0]/t3 - p[1]*t4;
+  const double t6 = 1.4142135623730951*p[1]/(t2*t3) - p[0]*t4;
   VecK out;
-  out[0] = -(1.4142135623730951*p[0]*t0 - p[1]*t1)*prm.gamma[0]*q_dot[0]*t2;
-  out[1] = -(1.4142135623730951*p[1] - p[0]*t1)*prm.gamma[1]*q_dot[1]*t2;
-  out[2] = t7*t2;
-  out[3] = -(1.4142135623730951*p[1]*t8 - p[0]*t8*t1)*prm.gamma[3]*t2;
+  out[0] = -t5*prm.gamma[0]*q_dot[0];
+  out[1] = -t6*prm.gamma[1]*q_dot[1];
+  out[2] = -(t5*t0 + t6*q[0]*t1)*prm.gamma[2];
+  out[3] = -t6*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
 
@@ -177,16 +176,14 @@ inline VecK beta_hat_dot_matched(const VecN& q,
                                  const VecN& q_ddot,
                                  const VecN& p,
                                  const Params& prm) {
-  const double t0 = prm.L*prm.L + q[0]*q[0];
-  const double t1 = std::sqrt(t0);
-  const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
-  const double t3 = 1.0/(t0*t1);
-  const double t4 = q_ddot[1] + q_dot[1];
+  const double t0 = std::cos(q[1]);
+  const double t1 = prm.L*prm.L + q[0]*q[0];
+  const double t2 = 1.4142135623730951*p[1]/(t1*std::sqrt(t1)) - p[0]/t1;
   VecK out;
   out[0] = 0.0;
-  out[1] = -t2*prm.gamma[1]*q_dot[1]*t3;
-  out[2] = -t2*prm.gamma[2]*q[0]*std::cos(q[1])*t3;
-  out[3] = -(1.4142135623730951*p[1]*t4 - p[0]*t4*t1)*prm.gamma[3]*t3;
+  out[1] = -t2*prm.gamma[1]*q_dot[1];
+  out[2] = -t2*prm.gamma[2]*q[0]*t0;
+  out[3] = -t2*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
 
@@ -197,38 +194,36 @@ inline AdaptiveStep adaptive_paper(const VecN& q,
                                    const VecN& p,
                                    const VecK& beta_hat,
                                    const Params& prm) {
-  const double t0 = std::sin(q[1]);
-  const double t1 = 2.0*prm.g*t0 + prm.kp*q[1];
-  const double t2 = p[0]*p[0];
-  const double t3 = std::cos(q[1]);
+  const double t0 = std::asinh(q[0]/prm.L);
+  const double t1 = std::cos(q[1]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = (beta_hat[1] + beta_hat[3])*q_dot[1];
   const double t4 = prm.L*prm.L;
-  const double t5 = t4 + q[0]*q[0];
-  const double t6 = std::sqrt(t5);
-  const double t7 = 2.0*(beta_hat[2] + prm.g)*t3*t6;
-  const double t8 = std::asinh(q[0]/prm.L);
-  const double t9 = (1.4142135623730951*(t1*q[0] + t2) - t7 - prm.kp*q[0]*t8)*q[0];
-  const double t10 = (1.4142135623730951*t1 - prm.kp*t8)*t4;
-  const double t11 = 2.0*(beta_hat[1] + beta_hat[3])*q_dot[1]*t6;
-  const double t12 = t9 + 2.0*t10 - t11;
-  const double t13 = t12*q[0];
-  const double t14 = 1.4142135623730951*p[1];
-  const double t15 = p[0]*t6;
-  const double t16 = t13 + (1.4142135623730951*t2 - t7)*t4 - (t14 + 2.0*t15)*p[1];
-  const double t17 = t16*q[0];
-  const double t18 = t14 - t15;
-  const double t19 = t17 + (t10 - t11)*t4 + 2.0*t18*prm.kv;
-  const double t20 = 1.0/(t5*t6);
-  const double t21 = 1.4142135623730951*(p[0]*t5*t0 + p[1]*q[0]*t3);
-  const double t22 = (p[0]*q[0]*t3 + p[1]*t0)*t6 - t21;
-  const double t23 = t22*prm.gamma[2];
+  const double t5 = q[0]*q[0];
+  const double t6 = t4 + t5;
+  const double t7 = std::sqrt(t6);
+  const double t8 = 2.0*prm.g*t2 + prm.kp*q[1];
+  const double t9 = p[0]*p[0];
+  const double t10 = 1.4142135623730951*((t8*q[0] + t9)*q[0] + 2.0*t8*t4);
+  const double t11 = (2.0*t4 + t5)*prm.kp*t0 + 2.0*prm.g*q[0]*t1*t7 - t10;
+  const double t12 = t11*q[0];
+  const double t13 = 1.4142135623730951*(t9*t4 - p[1]*p[1]);
+  const double t14 = t12 + 2.0*(p[0]*p[1] + t4*prm.g*t1)*t7 - t13;
+  const double t15 = t14*q[0];
+  const double t16 = t15 - (1.4142135623730951*t8 - prm.kp*t0)*t4*t4;
+  const double t17 = 1.0/(t6*t7);
+  const double t18 = 0.5*t16*t17;
+  const double t19 = 1.0/t6;
+  const double t20 = 1.4142135623730951*p[1]*t17 - p[0]*t19;
+  const double t21 = 1.4142135623730951*p[0]/t7 - p[1]*t19;
   AdaptiveStep out;
-  out.u0[0] = -0.5*t19*t20;
+  out.u0[0] = t3 + t18 + beta_hat[2]*q[0]*t1 - t20*prm.kv;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
-  out.b0[0] = -(1.4142135623730951*p[0]*t5 - p[1]*t6)*prm.gamma[0]*q_dot[0]*t20;
-  out.b0[1] = -t18*prm.gamma[1]*q_dot[1]*t20;
-  out.b0[2] = t23*t20;
-  out.b0[3] = -t18*prm.gamma[3]*q_dot[1]*t20;
+  out.b0[0] = -t21*prm.gamma[0]*q_dot[0];
+  out.b0[1] = -t20*prm.gamma[1]*q_dot[1];
+  out.b0[2] = -(t21*t2 + t20*q[0]*t1)*prm.gamma[2];
+  out.b0[3] = -t20*prm.gamma[3]*q_dot[1];
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -236,7 +231,7 @@ inline AdaptiveStep adaptive_paper(const VecN& q,
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t18*prm.gamma[3]*t20;
+  out.B1(3, 1) = -t20*prm.gamma[3];
   return out;
 }
 
@@ -248,18 +243,17 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
                                      const VecK& beta_hat,
                                      const Params& prm) {
   const AdaptiveStep paper = adaptive_paper(q, q_dot, p, beta_hat, prm);
-  const double t0 = prm.L*prm.L + q[0]*q[0];
-  const double t1 = std::sqrt(t0);
-  const double t2 = 1.4142135623730951*p[1] - p[0]*t1;
-  const double t3 = 1.0/(t0*t1);
+  const double t0 = std::cos(q[1]);
+  const double t1 = prm.L*prm.L + q[0]*q[0];
+  const double t2 = 1.4142135623730951*p[1]/(t1*std::sqrt(t1)) - p[0]/t1;
   AdaptiveStep out;
   out.u0[0] = paper.u0[0];
   out.U1(0, 0) = paper.U1(0, 0);
   out.U1(0, 1) = paper.U1(0, 1);
   out.b0[0] = 0.0;
-  out.b0[1] = -t2*prm.gamma[1]*q_dot[1]*t3;
-  out.b0[2] = -t2*prm.gamma[2]*q[0]*std::cos(q[1])*t3;
-  out.b0[3] = -t2*prm.gamma[3]*q_dot[1]*t3;
+  out.b0[1] = -t2*prm.gamma[1]*q_dot[1];
+  out.b0[2] = -t2*prm.gamma[2]*q[0]*t0;
+  out.b0[3] = -t2*prm.gamma[3]*q_dot[1];
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -267,7 +261,7 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t2*prm.gamma[3]*t3;
+  out.B1(3, 1) = -t2*prm.gamma[3];
   return out;
 }
 
@@ -345,28 +339,30 @@ inline ControllerStep step_matched(const VecN& q,
 /// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
 ///   (docs/mathematics.md §4).
 inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = 1.4142135623730951*std::asinh(q[0]/prm.L) - 2.0*q[1];
-  const double t1 = prm.L*prm.L;
-  const double t2 = q[0]*q[0];
-  const double t3 = t1 + t2;
-  const double t4 = std::sqrt(t3);
-  const double t5 = 1.0/t3;
-  const double t6 = 1.4142135623730951*p[0]/t4 - p[1]*t5;
-  const double t7 = 1.0/(t3*t4);
-  const double t8 = 1.4142135623730951*p[1]*t7 - p[0]*t5;
-  const double t9 = prm.g*(std::cos(q[1]) - 1.0);
-  const double t10 = t0*prm.kp;
-  const double t11 = t3*t3;
-  const double t12 = 1.0/t11;
-  const double t13 = 0.5*(2.0*p[0]*t12 - 4.242640687119285*p[1]/(t11*t4))*p[1]*q[0];
-  const double t14 = 0.5*(1.4142135623730951*p[0]*t7 - 2.0*p[1]*t12)*p[0]*q[0];
+  const double t0 = std::asinh(q[0]/prm.L);
+  const double t1 = std::cos(q[1]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = 1.4142135623730951*t0 - 2.0*q[1];
+  const double t4 = prm.L*prm.L;
+  const double t5 = q[0]*q[0];
+  const double t6 = t4 + t5;
+  const double t7 = std::sqrt(t6);
+  const double t8 = 1.0/t6;
+  const double t9 = 1.4142135623730951*p[0]/t7 - p[1]*t8;
+  const double t10 = 1.0/(t6*t7);
+  const double t11 = 1.4142135623730951*p[1]*t10 - p[0]*t8;
+  const double t12 = t3*prm.kp;
+  const double t13 = t6*t6;
+  const double t14 = 1.0/t13;
+  const double t15 = 0.5*(2.0*p[0]*t14 - 4.242640687119285*p[1]/(t13*t7))*p[1]*q[0];
+  const double t16 = 0.5*(1.4142135623730951*p[0]*t10 - 2.0*p[1]*t14)*p[0]*q[0];
   Energy out;
-  out.H_d = 0.125*t0*t0*prm.kp + 0.5*t6*p[0] + 0.5*t8*p[1] - t9;
-  out.y_d[0] = (1.4142135623730951*p[1] - p[0]*t4)*t7;
-  out.grad_q_Hd[0] = 0.3535533905932738*t10/(prm.L*std::sqrt(t2/t1 + 1.0)) + t13 - t14;
-  out.grad_q_Hd[1] = prm.g*std::sin(q[1]) - 0.5*t10;
-  out.Md_inv_p[0] = t6;
-  out.Md_inv_p[1] = t8;
+  out.H_d = 0.125*t3*t3*prm.kp + 0.5*t9*p[0] + 0.5*t11*p[1] - prm.g*(t1 - 1.0);
+  out.y_d[0] = (1.4142135623730951*p[1] - p[0]*t7)*t10;
+  out.grad_q_Hd[0] = 0.3535533905932738*t12/(prm.L*std::sqrt(t5/t4 + 1.0)) + t15 - t16;
+  out.grad_q_Hd[1] = prm.g*t2 - 0.5*t12;
+  out.Md_inv_p[0] = t9;
+  out.Md_inv_p[1] = t11;
   return out;
 }
 
@@ -379,8 +375,9 @@ inline double dHd_star_dt_paper(const VecN& q,
                                 const VecK& beta_hat,
                                 const Params& prm) {
   const Energy e = energy(q, p, prm);
-  const double t0 = (beta_hat[0]*q_dot[0] + beta_hat[2]*std::sin(q[1]))*e.Md_inv_p[0];
-  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
+  const double t0 = std::sin(q[1]);
+  const double t1 = (beta_hat[0]*q_dot[0] + beta_hat[2]*t0)*e.Md_inv_p[0];
+  return -t1 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -392,8 +389,8 @@ inline double dHd_star_dt_matched(const VecN& q,
                                   const VecK& beta,
                                   const Params& prm) {
   const Energy e = energy(q, p, prm);
-  const double t0 = (beta[0]*q_dot[0] + beta[2]*std::sin(q[1]))*e.Md_inv_p[0];
-  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
+  const double t0 = std::sin(q[1]);
+  return -(beta[0]*q_dot[0] + beta[2]*t0)*e.Md_inv_p[0] - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
@@ -405,11 +402,12 @@ inline double dHd_dt_standard(const VecN& q,
                               const VecK& beta,
                               const Params& prm) {
   const Energy e = energy(q, p, prm);
-  const double t0 = (beta[0]*q_dot[0] + beta[2]*std::sin(q[1]))*e.Md_inv_p[0];
-  const double t1 = beta[3]*(q_ddot[1] + q_dot[1]);
-  const double t2 = beta[1]*q_dot[1] + beta[2]*q[0]*std::cos(q[1]) + t1;
-  const double t3 = t2*e.Md_inv_p[1];
-  return -t0 - t3 - e.y_d[0]*e.y_d[0]*prm.kv;
+  const double t0 = std::sin(q[1]);
+  const double t1 = std::cos(q[1]);
+  const double t2 = (beta[0]*q_dot[0] + beta[2]*t0)*e.Md_inv_p[0];
+  const double t3 = beta[1]*q_dot[1] + beta[2]*q[0]*t1 + beta[3]*(q_ddot[1] + q_dot[1]);
+  const double t4 = t3*e.Md_inv_p[1];
+  return -t2 - t4 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 }  // namespace idapbc::ball_and_beam

@@ -21,15 +21,16 @@ struct Dynamics {
 /// Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V -
 ///   b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3).
 inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, const Params& prm) {
-  const double t0 = beta[2] + prm.g;
-  const double t1 = (t0*std::cos(q[1]) + 2.0*q_dot[0]*q_dot[1])*q[0];
+  const double t0 = std::sin(q[1]);
+  const double t1 = std::cos(q[1]);
+  const double t2 = beta[2] + prm.g;
   Dynamics out;
   out.mass(0, 0) = 1.0;
   out.mass(0, 1) = 0.0;
   out.mass(1, 0) = 0.0;
   out.mass(1, 1) = beta[3] + prm.L*prm.L + q[0]*q[0];
-  out.force[0] = q[0]*q_dot[1]*q_dot[1] - t0*std::sin(q[1]) - beta[0]*q_dot[0];
-  out.force[1] = -t1 - (beta[1] + beta[3])*q_dot[1];
+  out.force[0] = q[0]*q_dot[1]*q_dot[1] - t2*t0 - beta[0]*q_dot[0];
+  out.force[1] = -(t2*t1 + 2.0*q_dot[0]*q_dot[1])*q[0] - (beta[1] + beta[3])*q_dot[1];
   out.G(0, 0) = 0.0;
   out.G(1, 0) = 1.0;
   return out;

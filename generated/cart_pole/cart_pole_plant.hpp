@@ -21,12 +21,13 @@ struct Dynamics {
 /// Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V -
 ///   b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3).
 inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, const Params& prm) {
-  const double t0 = prm.lp*prm.mp*std::cos(q[0]);
+  const double t0 = std::cos(q[0]);
   const double t1 = std::sin(q[0]);
+  const double t2 = prm.lp*prm.mp*t0;
   Dynamics out;
   out.mass(0, 0) = prm.Jp;
-  out.mass(0, 1) = t0;
-  out.mass(1, 0) = t0;
+  out.mass(0, 1) = t2;
+  out.mass(1, 0) = t2;
   out.mass(1, 1) = beta[2] + prm.mc + prm.mp;
   out.force[0] = prm.g*prm.lp*prm.mp*t1 - beta[0]*q_dot[0];
   out.force[1] = prm.lp*prm.mp*q_dot[0]*q_dot[0]*t1 - beta[1]*q_dot[1];

@@ -80,16 +80,17 @@ inline VecN momentum([[maybe_unused]] const VecN& q, const VecN& q_dot, const Pa
 /// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
 ///   (docs/mathematics.md §7).
 inline VecM u_es(const VecN& q, [[maybe_unused]] const VecN& p, const Params& prm) {
-  const double t0 = q[0] + q[1];
-  const double t1 = prm.I2*(prm.a2 - prm.a3)*prm.m3*std::sin(q[0]);
-  const double t2 = (prm.a1*prm.a3*t0 - prm.a2*(prm.a2*t0 + prm.a3*q[1]))*prm.kp - t1;
-  const double t3 = t2*prm.a1;
-  const double t4 = prm.a2*prm.a2;
-  const double t5 = t3 + (t1 + t4*prm.kp*q[1])*prm.a2;
-  const double t6 = t5*prm.I2;
-  const double t7 = t6 - prm.I1*(prm.a1*prm.a3 - t4)*prm.a2*prm.kp*q[0];
+  const double t0 = std::sin(q[0]);
+  const double t1 = q[0] + q[1];
+  const double t2 = prm.I2*(prm.a2 - prm.a3)*prm.m3*t0;
+  const double t3 = (prm.a1*prm.a3*t1 - prm.a2*(prm.a2*t1 + prm.a3*q[1]))*prm.kp - t2;
+  const double t4 = t3*prm.a1;
+  const double t5 = prm.a2*prm.a2;
+  const double t6 = t4 + (t2 + t5*prm.kp*q[1])*prm.a2;
+  const double t7 = t6*prm.I2;
+  const double t8 = t7 - prm.I1*(prm.a1*prm.a3 - t5)*prm.a2*prm.kp*q[0];
   VecM out;
-  out[0] = t7/(((2.0*prm.a2 - prm.a1)*prm.a1 - t4)*prm.I2*prm.I2);
+  out[0] = t8/(((2.0*prm.a2 - prm.a1)*prm.a1 - t5)*prm.I2*prm.I2);
   return out;
 }
 
@@ -146,12 +147,13 @@ inline VecK beta_hat_dot_paper(const VecN& q,
                                [[maybe_unused]] const VecN& q_ddot,
                                const VecN& p,
                                const Params& prm) {
-  const double t0 = p[0]*prm.a3 - p[1]*prm.a2;
-  const double t1 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  const double t0 = std::sin(q[0]);
+  const double t1 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t2 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
   VecK out;
-  out[0] = -t0*prm.gamma[0]*q_dot[0]*t1;
-  out[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]*t1;
-  out[2] = t0*prm.gamma[2]*std::sin(q[0])*t1;
+  out[0] = -t1*prm.gamma[0]*q_dot[0]*t2;
+  out[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]*t2;
+  out[2] = t1*prm.gamma[2]*t0*t2;
   return out;
 }
 
@@ -178,50 +180,27 @@ inline AdaptiveStep adaptive_paper(const VecN& q,
                                    const VecN& p,
                                    const VecK& beta_hat,
                                    const Params& prm) {
-  const double t0 = beta_hat[1]*q_dot[1];
-  const double t1 = std::sin(q[0]);
-  const double t2 = prm.m3*t1;
-  const double t3 = ((2.0*t0 - t2)*prm.a3 - (2.0*p[1] + p[0])*prm.kv)*prm.a1;
-  const double t4 = 2.0*prm.a2 + prm.a3 - prm.a1;
-  const double t5 = (2.0*p[0] + p[1])*prm.kv + prm.a2*prm.m3*t1 - t4*beta_hat[1]*q_dot[1];
-  const double t6 = t5*prm.a2;
-  const double t7 = prm.a3*prm.a3;
-  const double t8 = t3 + t6 - t7*prm.m3*t1;
-  const double t9 = t8*prm.I2;
-  const double t10 = q[0] + q[1];
-  const double t11 = ((2.0*prm.a3*q[1] + prm.a2*t10)*prm.a2 - 2.0*prm.a1*prm.a3*t10)*prm.a2;
-  const double t12 = t11 - prm.a1*t7*q[1];
-  const double t13 = t12*prm.kp;
-  const double t14 = t9 + t13;
-  const double t15 = t14*prm.a2;
-  const double t16 = (beta_hat[1]*prm.I2*q_dot[1] - prm.a3*prm.kp*t10)*prm.a3;
-  const double t17 = t16 - p[1]*prm.I2*prm.kv;
-  const double t18 = t17*prm.a1;
-  const double t19 = t18 - prm.I2*t7*prm.m3*t1;
-  const double t20 = t19*prm.a1;
-  const double t21 = t15 - t20;
-  const double t22 = t21*prm.a1;
-  const double t23 = ((t0 - t2)*prm.a2 + prm.a3*prm.m3*t1 - p[0]*prm.kv)*prm.I2;
-  const double t24 = prm.a2*prm.a2;
-  const double t25 = t23 - t24*prm.kp*q[1];
-  const double t26 = t25*prm.a2*prm.a2*prm.a2;
-  const double t27 = t22 + t26;
-  const double t28 = t27*prm.I2;
-  const double t29 = prm.a1*prm.a3;
-  const double t30 = prm.a2*prm.a2*prm.a2*prm.a2;
-  const double t31 = t28 + ((2.0*t24 - t29)*prm.a1*prm.a3 - t30)*prm.I1*prm.a2*prm.kp*q[0];
-  const double t32 = ((t4*prm.a2 - 2.0*t29)*prm.a2 + prm.a1*prm.a1*prm.a3)*prm.a1 - t30;
-  const double t33 = t32*prm.I2*prm.I2;
-  const double t34 = 1.0/t33;
-  const double t35 = p[0]*prm.a3 - p[1]*prm.a2;
-  const double t36 = 1.0/(t29 - t24);
+  const double t0 = std::sin(q[0]);
+  const double t1 = q[0] + q[1];
+  const double t2 = prm.I2*(prm.a2 - prm.a3)*prm.m3*t0;
+  const double t3 = (prm.a1*prm.a3*t1 - prm.a2*(prm.a2*t1 + prm.a3*q[1]))*prm.kp - t2;
+  const double t4 = t3*prm.a1;
+  const double t5 = prm.a2*prm.a2;
+  const double t6 = t4 + (t2 + t5*prm.kp*q[1])*prm.a2;
+  const double t7 = t6*prm.I2;
+  const double t8 = prm.a1*prm.a3 - t5;
+  const double t9 = t7 - prm.I1*t8*prm.a2*prm.kp*q[0];
+  const double t10 = t9/(((2.0*prm.a2 - prm.a1)*prm.a1 - t5)*prm.I2*prm.I2);
+  const double t11 = p[0]*prm.a2 - p[1]*prm.a1;
+  const double t12 = 1.0/t8;
+  const double t13 = p[0]*prm.a3 - p[1]*prm.a2;
   AdaptiveStep out;
-  out.u0[0] = -t31*t34;
+  out.u0[0] = t10 + t11*prm.kv*t12 + beta_hat[1]*q_dot[1];
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = 0.0;
-  out.b0[0] = -t35*prm.gamma[0]*q_dot[0]*t36;
-  out.b0[1] = (p[0]*prm.a2 - p[1]*prm.a1)*prm.gamma[1]*q_dot[1]*t36;
-  out.b0[2] = t35*prm.gamma[2]*t1*t36;
+  out.b0[0] = -t13*prm.gamma[0]*q_dot[0]*t12;
+  out.b0[1] = t11*prm.gamma[1]*q_dot[1]*t12;
+  out.b0[2] = t13*prm.gamma[2]*t0*t12;
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -324,23 +303,25 @@ inline ControllerStep step_matched(const VecN& q,
 /// Implements H_d = 1/2 p^T M_d^-1 p + V_d, y_d = G^T M_d^-1 p, grad_q H_d, M_d^-1 p
 ///   (docs/mathematics.md §4).
 inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = prm.I1 - prm.I2;
-  const double t1 = prm.a1 - prm.a2;
-  const double t2 = 1.0/t1;
-  const double t3 = t0*prm.m3*(std::cos(q[0]) - 1.0)*t2;
-  const double t4 = prm.I1*prm.a2 - prm.I2*prm.a1;
-  const double t5 = t4*q[0]/(prm.I2*t1) - q[1];
-  const double t6 = p[0]*prm.a3 - p[1]*prm.a2;
-  const double t7 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
-  const double t8 = p[0]*prm.a2 - p[1]*prm.a1;
-  const double t9 = t8*t7;
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = prm.I1 - prm.I2;
+  const double t3 = prm.a1 - prm.a2;
+  const double t4 = 1.0/t3;
+  const double t5 = t2*prm.m3*(t0 - 1.0)*t4;
+  const double t6 = prm.I1*prm.a2 - prm.I2*prm.a1;
+  const double t7 = t6*q[0]/(prm.I2*t3) - q[1];
+  const double t8 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t9 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  const double t10 = p[0]*prm.a2 - p[1]*prm.a1;
+  const double t11 = t10*t9;
   Energy out;
-  out.H_d = t3 + 0.5*t5*t5*prm.kp + 0.5*p[0]*t6*t7 - 0.5*t8*p[1]*t7;
-  out.y_d[0] = -t9;
-  out.grad_q_Hd[0] = (t5*t4*prm.kp/prm.I2 - t0*prm.m3*std::sin(q[0]))*t2;
-  out.grad_q_Hd[1] = -t5*prm.kp;
-  out.Md_inv_p[0] = t6*t7;
-  out.Md_inv_p[1] = -t9;
+  out.H_d = t5 + 0.5*t7*t7*prm.kp + 0.5*p[0]*t8*t9 - 0.5*t10*p[1]*t9;
+  out.y_d[0] = -t11;
+  out.grad_q_Hd[0] = (t7*t6*prm.kp/prm.I2 - t2*prm.m3*t1)*t4;
+  out.grad_q_Hd[1] = -t7*prm.kp;
+  out.Md_inv_p[0] = t8*t9;
+  out.Md_inv_p[1] = -t11;
   return out;
 }
 
@@ -353,8 +334,9 @@ inline double dHd_star_dt_paper(const VecN& q,
                                 const VecK& beta_hat,
                                 const Params& prm) {
   const Energy e = energy(q, p, prm);
-  const double t0 = (beta_hat[0]*q_dot[0] - beta_hat[2]*std::sin(q[0]))*e.Md_inv_p[0];
-  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
+  const double t0 = std::sin(q[0]);
+  const double t1 = (beta_hat[0]*q_dot[0] - beta_hat[2]*t0)*e.Md_inv_p[0];
+  return -t1 - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -366,8 +348,8 @@ inline double dHd_star_dt_matched(const VecN& q,
                                   const VecK& beta,
                                   const Params& prm) {
   const Energy e = energy(q, p, prm);
-  const double t0 = (beta[0]*q_dot[0] - beta[2]*std::sin(q[0]))*e.Md_inv_p[0];
-  return -t0 - e.y_d[0]*e.y_d[0]*prm.kv;
+  const double t0 = std::sin(q[0]);
+  return -(beta[0]*q_dot[0] - beta[2]*t0)*e.Md_inv_p[0] - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 /// Predicted d/dt H_d of the standard loop on the true plant.
@@ -379,8 +361,9 @@ inline double dHd_dt_standard(const VecN& q,
                               const VecK& beta,
                               const Params& prm) {
   const Energy e = energy(q, p, prm);
-  const double t0 = (beta[0]*q_dot[0] - beta[2]*std::sin(q[0]))*e.Md_inv_p[0];
-  return -t0 - beta[1]*e.Md_inv_p[1]*q_dot[1] - e.y_d[0]*e.y_d[0]*prm.kv;
+  const double t0 = std::sin(q[0]);
+  const double t1 = (beta[0]*q_dot[0] - beta[2]*t0)*e.Md_inv_p[0];
+  return -t1 - beta[1]*e.Md_inv_p[1]*q_dot[1] - e.y_d[0]*e.y_d[0]*prm.kv;
 }
 
 }  // namespace idapbc::inertia_wheel_pendulum

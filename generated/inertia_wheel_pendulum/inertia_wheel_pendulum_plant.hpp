@@ -21,12 +21,13 @@ struct Dynamics {
 /// Implements (M + A(beta)) q_ddot = G u - M_dot q_dot + 1/2 grad_q(q_dot^T M q_dot) - grad_q V -
 ///   b(beta), Phi^T beta = A q_ddot + b (docs/mathematics.md §3).
 inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, const Params& prm) {
+  const double t0 = std::sin(q[0]);
   Dynamics out;
   out.mass(0, 0) = prm.I1;
   out.mass(0, 1) = prm.I2;
   out.mass(1, 0) = prm.I2;
   out.mass(1, 1) = prm.I2;
-  out.force[0] = (beta[2] + prm.m3)*std::sin(q[0]) - beta[0]*q_dot[0];
+  out.force[0] = (beta[2] + prm.m3)*t0 - beta[0]*q_dot[0];
   out.force[1] = -beta[1]*q_dot[1];
   out.G(0, 0) = 0.0;
   out.G(1, 0) = 1.0;

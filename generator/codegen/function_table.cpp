@@ -71,6 +71,47 @@ ex rate_from_energy(const Call& e, const SymbolicModel& s, const matrix& W, cons
   return rate;
 }
 
+/// The laws that read M_d^-1 p written around it, as docs/mathematics.md
+/// §7-§9 states them: v = M_d^-1 p is one node of every output (the design's
+/// expanded forms spread it over each entry), so the CSE computes it once
+/// and u_di, the adaptive laws and their affine split are a few products
+/// each: u_di = -Kv G^T v, beta_hat_dot = -Gamma Phi v (paper) or
+/// -Gamma Phi Pi_G v (matched), b0 and B1 from Phi at q_ddot = 0 and its
+/// derivatives by q_ddot. The tests compare the code with the design's own
+/// expressions.
+struct AroundMdInvP {
+  matrix u_di;
+  matrix beta_hat_dot[2];  ///< paper, matched
+  matrix b0[2], B1[2];
+  matrix u0;               ///< u_es + u_di + the compensation at q_ddot = 0
+};
+
+AroundMdInvP around_md_inv_p(const SymbolicModel& s, const ControlDesign& d) {
+  AroundMdInvP a;
+  const matrix& v = d.Md_inv_p;
+  GiNaC::exmap no_acceleration;
+  for (const ex& x : s.q_ddot) no_acceleration[x] = 0;
+  const matrix minus_gamma = s.Gamma.mul_scalar(-1);
+  a.u_di = s.Kv.mul(s.G.transpose()).mul(v).mul_scalar(-1);
+  const matrix projectors[2] = {GiNaC::ex_to<matrix>(GiNaC::unit_matrix(s.n)), d.Pi_G};
+  const matrix Phi0 = subs(s.Phi, no_acceleration);
+  for (int law = 0; law < 2; ++law) {
+    const matrix pv = projectors[law].mul(v);
+    a.beta_hat_dot[law] = minus_gamma.mul(s.Phi).mul(pv);
+    a.b0[law] = minus_gamma.mul(Phi0).mul(pv);
+    a.B1[law] = matrix(s.k, s.n);
+    for (std::size_t j = 0; j < s.n; ++j) {
+      const matrix Phi_j = map_entries(s.Phi, [&](const ex& e) {
+        return e.diff(GiNaC::ex_to<GiNaC::symbol>(s.q_ddot[j]));
+      });
+      const matrix column_j = minus_gamma.mul(Phi_j).mul(pv);
+      for (std::size_t i = 0; i < s.k; ++i) a.B1[law](i, j) = column_j(i, 0);
+    }
+  }
+  a.u0 = d.u_es.add(a.u_di).add(subs(d.compensation, no_acceleration));
+  return a;
+}
+
 }  // namespace
 
 std::vector<FunctionSpec> function_table(const Verification& v) {
@@ -78,6 +119,7 @@ std::vector<FunctionSpec> function_table(const Verification& v) {
   const SymbolicModel& s = v.model;
   using A = Arg;
   std::vector<FunctionSpec> f;
+  const AroundMdInvP around = around_md_inv_p(s, d);
 
   f.push_back({"momentum", "Momentum of the nominal model.", "p = M(q) q_dot (docs/mathematics.md §1)",
                {A::Q, A::QDot}, {{"p", "n", d.momentum}}, "", false});
@@ -87,6 +129,7 @@ std::vector<FunctionSpec> function_table(const Verification& v) {
   f.push_back({"u_di", "Damping injection of standard IDA-PBC.",
                "u_di = -Kv G^T M_d^-1 p (docs/mathematics.md §7)",
                {A::Q, A::P}, {{"u_di", "m", d.u_di}}, "", false});
+  f.back().code = {around.u_di};
   f.push_back({"u_standard", "Standard IDA-PBC control (Ortega et al. 2002).",
                "u = u_es + u_di (docs/mathematics.md §7)",
                {A::Q, A::P}, {{"u", "m", d.u_es.add(d.u_di)}}, "", false});
@@ -108,9 +151,11 @@ std::vector<FunctionSpec> function_table(const Verification& v) {
   f.push_back({"beta_hat_dot_paper", "Adaptive law \"paper\" (the seed paper's eq. 26, sign derived).",
                "beta_hat_dot = -Gamma Phi M_d^-1 p (docs/mathematics.md §8)",
                {A::Q, A::QDot, A::QDdot, A::P}, {{"beta_hat_dot", "k", d.paper.beta_hat_dot}}, "", false});
+  f.back().code = {around.beta_hat_dot[0]};
   f.push_back({"beta_hat_dot_matched", "Adaptive law \"matched\".",
                "beta_hat_dot = -Gamma Phi Pi_G M_d^-1 p, Pi_G = G (G^T G)^-1 G^T (docs/mathematics.md §8)",
                {A::Q, A::QDot, A::QDdot, A::P}, {{"beta_hat_dot", "k", d.matched.beta_hat_dot}}, "", false});
+  f.back().code = {around.beta_hat_dot[1]};
   for (const auto& [name, law] : {std::pair<std::string, const AdaptiveLawDesign*>{"paper", &d.paper},
                                   {"matched", &d.matched}})
     f.push_back({"adaptive_" + name,
@@ -119,13 +164,14 @@ std::vector<FunctionSpec> function_table(const Verification& v) {
                  {A::Q, A::QDot, A::P, A::BetaHat},
                  {{"u0", "m", d.u0}, {"U1", "mn", d.U1}, {"b0", "k", law->b0}, {"B1", "kn", law->B1}},
                  "AdaptiveStep", false});
+  f[f.size() - 2].code = {around.u0, d.U1, around.b0[0], around.B1[0]};  // adaptive_paper
   // adaptive_matched shares u0 and U1 with adaptive_paper (the laws differ
   // in b0 and B1 only); adaptive_paper is one CSE over all its outputs.
   {
     FunctionSpec& matched = f.back();  // adaptive_matched, the loop's last
     matched.calls = {call(f, "adaptive_paper", "paper", {"q", "q_dot", "p", "beta_hat"})};
     matched.code = {result_of(matched.calls[0], "u0"), result_of(matched.calls[0], "U1"),
-                    d.matched.b0, d.matched.B1};
+                    around.b0[1], around.B1[1]};
   }
   // One call per control period, from what the sensors give (q, q_dot and,
   // when Phi needs it, an estimate of q_ddot): p = M(q) q_dot is formed

@@ -369,16 +369,35 @@ Code CodePrinter::render_power(const ex& e) {
   return call("pow", {operand(base), operand(exponent)});
 }
 
+namespace {
+
+/// base^k as a node the printer prints as an integer power (a sum keeps the
+/// sign it was given, see idapbc_printed_power).
+ex power_node(const ex& base, long k) {
+  if (k == 1) return base;
+  if (is_exactly_a<GiNaC::add>(base)) return idapbc_printed_power(base, k);
+  return GiNaC::pow(base, k);
+}
+
+}  // namespace
+
 Code CodePrinter::integer_power(const ex& base, long n) {
   if (n == 1) return operand(base);
   if (language_ == Language::Math)
     return {wrap(operand(base), Binding::Atom) + "^" + std::to_string(n), Binding::Product};
-  if (n <= 4) {
-    // Small powers as repeated multiplication: as accurate as pow(), and faster.
+  if (n == 2) {
     const std::string factor = wrap(operand(base), Binding::Atom);
-    std::string text = factor;
-    for (long i = 1; i < n; ++i) text += "*" + factor;
-    return {text, Binding::Product};
+    return {factor + "*" + factor, Binding::Product};
+  }
+  // Larger powers are built from smaller ones, x^(2j) = x^j*x^j and
+  // x^(2j+1) = x^(2j)*x, through operand(): the CSE then computes x^2 once
+  // for x^2, x^3 and x^4 (L^4 prints as t0*t0 when t0 = L*L), and a power
+  // up to x^kMaxMultipliedPower costs a few multiplications instead of
+  // pow(). As accurate as pow() to a few units in the last place.
+  if (n <= 4 || (n <= kMaxMultipliedPower && multiplies_large_powers())) {
+    const Code a = operand(power_node(base, n % 2 == 0 ? n / 2 : n - 1));
+    const Code b = operand(n % 2 == 0 ? power_node(base, n / 2) : base);
+    return {wrap(a, Binding::Product) + "*" + wrap(b, Binding::Product), Binding::Product};
   }
   return call("pow", {operand(base), Code{std::to_string(n), Binding::Atom}});
 }
@@ -411,6 +430,12 @@ GiNaC::exvector CodePrinter::in_canonical_order(const GiNaC::exvector& operands)
   GiNaC::exvector ordered;
   for (const auto& entry : keyed) ordered.push_back(entry.second);
   return ordered;
+}
+
+bool is_library_call(const ex& e) {
+  if (!is_a<GiNaC::function>(e) || is_a<GiNaC::fderivative>(e) || is_printed_power(e)) return false;
+  const std::string name = ex_to<GiNaC::function>(e).get_name();
+  return name != "abs" && find_math_function(name) != nullptr;
 }
 
 const Code& PlainPrinter::code(const ex& e) {

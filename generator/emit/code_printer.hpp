@@ -82,6 +82,12 @@ class CodePrinter {
 
   Language language() const { return language_; }
 
+  /// Powers x^5..x^kMaxMultipliedPower print as products of smaller powers
+  /// when this is true (the CSE's printers: the smaller powers become
+  /// temporaries), and as pow(x, n) otherwise (plain code stays short).
+  static constexpr long kMaxMultipliedPower = 16;
+  virtual bool multiplies_large_powers() const { return false; }
+
  private:
   Code render_symbol(const GiNaC::ex& e) const;
   Code render_sum(const GiNaC::ex& e);
@@ -99,6 +105,10 @@ class CodePrinter {
   Language language_;
   const NameTable& names_;
 };
+
+/// True for a call of the math library that costs a function call (sin,
+/// asinh, ...), not for sqrt, fabs or the printer's own power nodes.
+bool is_library_call(const GiNaC::ex& e);
 
 /// Prints without temporaries; remembers the code of every node it printed,
 /// so a DAG costs time proportional to the size of its text.

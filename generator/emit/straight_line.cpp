@@ -1,6 +1,7 @@
 #include "emit/straight_line.hpp"
 
 #include <cctype>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -79,6 +80,7 @@ class UseCounter final : public CodePrinter {
     return {};
   }
   const std::string& order_key(const ex& e) override { return plain_.order_key(e); }
+  bool multiplies_large_powers() const override { return true; }
 
  private:
   PlainPrinter& plain_;
@@ -112,6 +114,7 @@ class TempPrinter final : public CodePrinter {
     return CodePrinter::divide(denominator);
   }
   const std::string& order_key(const ex& e) override { return plain_.order_key(e); }
+  bool multiplies_large_powers() const override { return true; }
 
  private:
   PlainPrinter& plain_;
@@ -162,11 +165,28 @@ StraightLine straight_line(const std::vector<ex>& outputs, Language lang, const 
   std::set<ex, GiNaC::ex_is_less> forced;
   std::vector<ex> shared;
   std::map<ex, std::string, GiNaC::ex_is_less> temp_names;
+  // Calls of the math library (sin, asinh, ...) are hoisted: each is a temp,
+  // and they and what their arguments need come first. A call clobbers
+  // every floating-point register, so whatever is computed before it and
+  // used after it is saved to the stack and loaded again; computed first,
+  // the calls leave only their own results to save.
+  std::set<ex, GiNaC::ex_is_less> hoisted;
+  const std::function<void(const ex&)> hoist = [&](const ex& e) {
+    if (!hoisted.insert(e).second) return;
+    for (const ex& child : counter.children(e)) hoist(child);
+  };
+  for (const ex& e : counter.post_order())
+    if (detail::is_library_call(e)) {
+      forced.insert(e);
+      hoist(e);
+    }
   const auto choose_temps = [&] {
     shared.clear();
     temp_names.clear();
+    std::vector<ex> later;
     for (const ex& e : counter.post_order())
-      if (counter.uses(e) > 1 || forced.count(e)) shared.push_back(e);
+      if (counter.uses(e) > 1 || forced.count(e)) (hoisted.count(e) ? shared : later).push_back(e);
+    shared.insert(shared.end(), later.begin(), later.end());
     for (size_t i = 0; i < shared.size(); ++i)
       temp_names.emplace(shared[i], options.prefix + std::to_string(i));
   };

@@ -43,15 +43,16 @@ void inertia_wheel_pendulum_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)
                                  const inertia_wheel_pendulum_params* prm,
                                  double u_es[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   (void)p;
-  const double t0 = q[0] + q[1];
-  const double t1 = prm->I2*(prm->a2 - prm->a3)*prm->m3*sin(q[0]);
-  const double t2 = (prm->a1*prm->a3*t0 - prm->a2*(prm->a2*t0 + prm->a3*q[1]))*prm->kp - t1;
-  const double t3 = t2*prm->a1;
-  const double t4 = prm->a2*prm->a2;
-  const double t5 = t3 + (t1 + t4*prm->kp*q[1])*prm->a2;
-  const double t6 = t5*prm->I2;
-  const double t7 = t6 - prm->I1*(prm->a1*prm->a3 - t4)*prm->a2*prm->kp*q[0];
-  u_es[0] = t7/(((2.0*prm->a2 - prm->a1)*prm->a1 - t4)*prm->I2*prm->I2);
+  const double t0 = sin(q[0]);
+  const double t1 = q[0] + q[1];
+  const double t2 = prm->I2*(prm->a2 - prm->a3)*prm->m3*t0;
+  const double t3 = (prm->a1*prm->a3*t1 - prm->a2*(prm->a2*t1 + prm->a3*q[1]))*prm->kp - t2;
+  const double t4 = t3*prm->a1;
+  const double t5 = prm->a2*prm->a2;
+  const double t6 = t4 + (t2 + t5*prm->kp*q[1])*prm->a2;
+  const double t7 = t6*prm->I2;
+  const double t8 = t7 - prm->I1*(prm->a1*prm->a3 - t5)*prm->a2*prm->kp*q[0];
+  u_es[0] = t8/(((2.0*prm->a2 - prm->a1)*prm->a1 - t5)*prm->I2*prm->I2);
 }
 
 /* Damping injection of standard IDA-PBC.
@@ -119,11 +120,12 @@ void inertia_wheel_pendulum_beta_hat_dot_paper(
     const inertia_wheel_pendulum_params* prm,
     double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(3)]) {
   (void)q_ddot;
-  const double t0 = p[0]*prm->a3 - p[1]*prm->a2;
-  const double t1 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
-  beta_hat_dot[0] = -t0*prm->gamma[0]*q_dot[0]*t1;
-  beta_hat_dot[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]*t1;
-  beta_hat_dot[2] = t0*prm->gamma[2]*sin(q[0])*t1;
+  const double t0 = sin(q[0]);
+  const double t1 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t2 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  beta_hat_dot[0] = -t1*prm->gamma[0]*q_dot[0]*t2;
+  beta_hat_dot[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]*t2;
+  beta_hat_dot[2] = t1*prm->gamma[2]*t0*t2;
 }
 
 /* Adaptive law "matched".
@@ -156,51 +158,26 @@ void inertia_wheel_pendulum_adaptive_paper(
     double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
     double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(3)],
     double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(6)]) {
-  const double t0 = beta_hat[1]*q_dot[1];
-  const double t1 = sin(q[0]);
-  const double t2 = prm->m3*t1;
-  const double t3 = ((2.0*t0 - t2)*prm->a3 - (2.0*p[1] + p[0])*prm->kv)*prm->a1;
-  const double t4 = 2.0*prm->a2 + prm->a3 - prm->a1;
-  const double t5 = (2.0*p[0] + p[1])*prm->kv + prm->a2*prm->m3*t1 - t4*beta_hat[1]*q_dot[1];
-  const double t6 = t5*prm->a2;
-  const double t7 = prm->a3*prm->a3;
-  const double t8 = t3 + t6 - t7*prm->m3*t1;
-  const double t9 = t8*prm->I2;
-  const double t10 = q[0] + q[1];
-  const double t11 = (2.0*prm->a3*q[1] + prm->a2*t10)*prm->a2 - 2.0*prm->a1*prm->a3*t10;
-  const double t12 = t11*prm->a2;
-  const double t13 = t12 - prm->a1*t7*q[1];
-  const double t14 = t13*prm->kp;
-  const double t15 = t9 + t14;
-  const double t16 = t15*prm->a2;
-  const double t17 = (beta_hat[1]*prm->I2*q_dot[1] - prm->a3*prm->kp*t10)*prm->a3;
-  const double t18 = t17 - p[1]*prm->I2*prm->kv;
-  const double t19 = t18*prm->a1;
-  const double t20 = t19 - prm->I2*t7*prm->m3*t1;
-  const double t21 = t20*prm->a1;
-  const double t22 = t16 - t21;
-  const double t23 = t22*prm->a1;
-  const double t24 = ((t0 - t2)*prm->a2 + prm->a3*prm->m3*t1 - p[0]*prm->kv)*prm->I2;
-  const double t25 = prm->a2*prm->a2;
-  const double t26 = t24 - t25*prm->kp*q[1];
-  const double t27 = t26*prm->a2*prm->a2*prm->a2;
-  const double t28 = t23 + t27;
-  const double t29 = t28*prm->I2;
-  const double t30 = prm->a1*prm->a3;
-  const double t31 = prm->a2*prm->a2*prm->a2*prm->a2;
-  const double t32 = ((2.0*t25 - t30)*prm->a1*prm->a3 - t31)*prm->I1*prm->a2*prm->kp*q[0];
-  const double t33 = t29 + t32;
-  const double t34 = ((t4*prm->a2 - 2.0*t30)*prm->a2 + prm->a1*prm->a1*prm->a3)*prm->a1 - t31;
-  const double t35 = t34*prm->I2*prm->I2;
-  const double t36 = 1.0/t35;
-  const double t37 = p[0]*prm->a3 - p[1]*prm->a2;
-  const double t38 = 1.0/(t30 - t25);
-  u0[0] = -t33*t36;
+  const double t0 = sin(q[0]);
+  const double t1 = q[0] + q[1];
+  const double t2 = prm->I2*(prm->a2 - prm->a3)*prm->m3*t0;
+  const double t3 = (prm->a1*prm->a3*t1 - prm->a2*(prm->a2*t1 + prm->a3*q[1]))*prm->kp - t2;
+  const double t4 = t3*prm->a1;
+  const double t5 = prm->a2*prm->a2;
+  const double t6 = t4 + (t2 + t5*prm->kp*q[1])*prm->a2;
+  const double t7 = t6*prm->I2;
+  const double t8 = prm->a1*prm->a3 - t5;
+  const double t9 = t7 - prm->I1*t8*prm->a2*prm->kp*q[0];
+  const double t10 = t9/(((2.0*prm->a2 - prm->a1)*prm->a1 - t5)*prm->I2*prm->I2);
+  const double t11 = p[0]*prm->a2 - p[1]*prm->a1;
+  const double t12 = 1.0/t8;
+  const double t13 = p[0]*prm->a3 - p[1]*prm->a2;
+  u0[0] = t10 + t11*prm->kv*t12 + beta_hat[1]*q_dot[1];
   U1[0] = 0.0;
   U1[1] = 0.0;
-  b0[0] = -t37*prm->gamma[0]*q_dot[0]*t38;
-  b0[1] = (p[0]*prm->a2 - p[1]*prm->a1)*prm->gamma[1]*q_dot[1]*t38;
-  b0[2] = t37*prm->gamma[2]*t1*t38;
+  b0[0] = -t13*prm->gamma[0]*q_dot[0]*t12;
+  b0[1] = t11*prm->gamma[1]*q_dot[1]*t12;
+  b0[2] = t13*prm->gamma[2]*t0*t12;
   B1[0] = 0.0;
   B1[3] = 0.0;
   B1[1] = 0.0;
@@ -337,22 +314,24 @@ void inertia_wheel_pendulum_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(
                                    double y_d[IDAPBC_RESTRICT IDAPBC_LENGTH(1)],
                                    double grad_q_Hd[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                    double Md_inv_p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
-  const double t0 = prm->I1 - prm->I2;
-  const double t1 = prm->a1 - prm->a2;
-  const double t2 = 1.0/t1;
-  const double t3 = (cos(q[0]) - 1.0)*t0*prm->m3*t2;
-  const double t4 = prm->I1*prm->a2 - prm->I2*prm->a1;
-  const double t5 = t4*q[0]/(prm->I2*t1) - q[1];
-  const double t6 = p[0]*prm->a3 - p[1]*prm->a2;
-  const double t7 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
-  const double t8 = p[0]*prm->a2 - p[1]*prm->a1;
-  const double t9 = t8*t7;
-  *H_d = t3 + 0.5*t5*t5*prm->kp + 0.5*p[0]*t6*t7 - 0.5*t8*p[1]*t7;
-  y_d[0] = -t9;
-  grad_q_Hd[0] = (t5*t4*prm->kp/prm->I2 - t0*prm->m3*sin(q[0]))*t2;
-  grad_q_Hd[1] = -t5*prm->kp;
-  Md_inv_p[0] = t6*t7;
-  Md_inv_p[1] = -t9;
+  const double t0 = cos(q[0]);
+  const double t1 = sin(q[0]);
+  const double t2 = prm->I1 - prm->I2;
+  const double t3 = prm->a1 - prm->a2;
+  const double t4 = 1.0/t3;
+  const double t5 = (t0 - 1.0)*t2*prm->m3*t4;
+  const double t6 = prm->I1*prm->a2 - prm->I2*prm->a1;
+  const double t7 = t6*q[0]/(prm->I2*t3) - q[1];
+  const double t8 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t9 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  const double t10 = p[0]*prm->a2 - p[1]*prm->a1;
+  const double t11 = t10*t9;
+  *H_d = t5 + 0.5*t7*t7*prm->kp + 0.5*p[0]*t8*t9 - 0.5*t10*p[1]*t9;
+  y_d[0] = -t11;
+  grad_q_Hd[0] = (t7*t6*prm->kp/prm->I2 - t2*prm->m3*t1)*t4;
+  grad_q_Hd[1] = -t7*prm->kp;
+  Md_inv_p[0] = t8*t9;
+  Md_inv_p[1] = -t11;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
@@ -370,8 +349,9 @@ double inertia_wheel_pendulum_dHd_star_dt_paper(
   double e_grad_q_Hd[2];
   double e_Md_inv_p[2];
   inertia_wheel_pendulum_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
-  const double t0 = (beta_hat[0]*q_dot[0] - beta_hat[2]*sin(q[0]))*e_Md_inv_p[0];
-  return -t0 - e_y_d[0]*e_y_d[0]*prm->kv;
+  const double t0 = sin(q[0]);
+  const double t1 = (beta_hat[0]*q_dot[0] - beta_hat[2]*t0)*e_Md_inv_p[0];
+  return -t1 - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "matched".
@@ -389,8 +369,9 @@ double inertia_wheel_pendulum_dHd_star_dt_matched(
   double e_grad_q_Hd[2];
   double e_Md_inv_p[2];
   inertia_wheel_pendulum_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
-  const double t0 = (beta[0]*q_dot[0] - beta[2]*sin(q[0]))*e_Md_inv_p[0];
-  return -t0 - e_y_d[0]*e_y_d[0]*prm->kv;
+  const double t0 = sin(q[0]);
+  const double t1 = (beta[0]*q_dot[0] - beta[2]*t0)*e_Md_inv_p[0];
+  return -t1 - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* Predicted d/dt H_d of the standard loop on the true plant.
@@ -408,8 +389,9 @@ double inertia_wheel_pendulum_dHd_dt_standard(
   double e_grad_q_Hd[2];
   double e_Md_inv_p[2];
   inertia_wheel_pendulum_energy(q, p, prm, e_H_d, e_y_d, e_grad_q_Hd, e_Md_inv_p);
-  const double t0 = (beta[0]*q_dot[0] - beta[2]*sin(q[0]))*e_Md_inv_p[0];
-  return -t0 - beta[1]*e_Md_inv_p[1]*q_dot[1] - e_y_d[0]*e_y_d[0]*prm->kv;
+  const double t0 = sin(q[0]);
+  const double t1 = (beta[0]*q_dot[0] - beta[2]*t0)*e_Md_inv_p[0];
+  return -t1 - beta[1]*e_Md_inv_p[1]*q_dot[1] - e_y_d[0]*e_y_d[0]*prm->kv;
 }
 
 /* The true plant in Lagrangian form: mass q_ddot = G u + force.
@@ -422,11 +404,12 @@ void inertia_wheel_pendulum_plant_dynamics(const double q[IDAPBC_RESTRICT IDAPBC
                                            double mass[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                                            double force[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                            double G[IDAPBC_RESTRICT IDAPBC_LENGTH(2)]) {
+  const double t0 = sin(q[0]);
   mass[0] = prm->I1;
   mass[2] = prm->I2;
   mass[1] = prm->I2;
   mass[3] = prm->I2;
-  force[0] = (beta[2] + prm->m3)*sin(q[0]) - beta[0]*q_dot[0];
+  force[0] = (beta[2] + prm->m3)*t0 - beta[0]*q_dot[0];
   force[1] = -beta[1]*q_dot[1];
   G[0] = 0.0;
   G[1] = 1.0;
