@@ -94,16 +94,19 @@ TEST_CASE("a subexpression shared by several outputs is computed once", "[cse]")
   CHECK(count(text, "std::sqrt(") == 1);
   CHECK(count(text, "std::sin(") == 1);
   CHECK(count(text, "x*x + y*y") == 1);
-  // sqrt(r) and the sum under it each get a temp, so does sin(x); cos(x), used
-  // once, stays inline.
+  // sqrt(r) and the sum under it each get a temp. Calls of the math library
+  // are hoisted: sin(x) and cos(x), used once, get temps too, and come first
+  // (a call clobbers every floating-point register).
   CHECK(count(text, "std::cos(x)") == 1);
-  REQUIRE(code.temps.size() == 3);
-  CHECK(code.temps[0] == std::pair<std::string, std::string>{"t0", "x*x + y*y"});
-  CHECK(code.temps[1] == std::pair<std::string, std::string>{"t1", "std::sqrt(t0)"});
-  CHECK(code.temps[2] == std::pair<std::string, std::string>{"t2", "std::sin(x)"});
-  CHECK(code.outputs[0] == "a*t1");
-  CHECK(code.outputs[1] == "b/t1");
-  CHECK(code.outputs[2] == "t0*t1*c");  // factors in text order: "(x*x..." < "c"
+  REQUIRE(code.temps.size() == 4);
+  CHECK(code.temps[0] == std::pair<std::string, std::string>{"t0", "std::sin(x)"});
+  CHECK(code.temps[1] == std::pair<std::string, std::string>{"t1", "std::cos(x)"});
+  CHECK(code.temps[2] == std::pair<std::string, std::string>{"t2", "x*x + y*y"});
+  CHECK(code.temps[3] == std::pair<std::string, std::string>{"t3", "std::sqrt(t2)"});
+  CHECK(code.outputs[0] == "a*t3");
+  CHECK(code.outputs[1] == "b/t3");
+  CHECK(code.outputs[2] == "t2*t3*c");  // factors in text order: "(x*x..." < "c"
+  CHECK(code.outputs[4] == "t1 + t0");
   CHECK(same_values(read_back(code), outputs));
 }
 
@@ -241,4 +244,38 @@ TEST_CASE("long expressions are cut into temps until every line fits", "[cse][wi
   CHECK(longest > 60);
   // And the cut is deterministic.
   CHECK(all_text(straight_line(outputs, Language::Cpp, names(), options)) == all_text(code));
+}
+
+TEST_CASE("powers reuse the smaller powers the code computes", "[cse][power]") {
+  // L^4 beside L^2 (issue 11): x^4 = (x^2)^2, x^3 = x^2*x, and x^7 a few
+  // multiplications of temps instead of pow().
+  const std::vector<ex> outputs = {a * pow(x, 2), b * pow(x, 4), c * pow(x, 3), pow(y, 7)};
+  const StraightLine code = cse(outputs);
+  const std::string text = all_text(code);
+  INFO(text);
+  CHECK(count(text, "x*x") == 1);
+  CHECK(count(text, "pow") == 0);
+  CHECK(code.temps[0] == std::pair<std::string, std::string>{"t0", "x*x"});
+  CHECK(code.outputs[1] == "b*t0*t0");
+  CHECK(code.outputs[2] == "c*t0*x");
+  CHECK(same_values(read_back(code), outputs));
+  // Without CSE, x^4 prints as before and large powers call pow.
+  const StraightLine plain = straight_line(outputs, Language::Cpp, names(), {false, "t"});
+  CHECK(plain.outputs[1] == "b*x*x*x*x");
+  CHECK(plain.outputs[3] == "std::pow(y, 7)");
+}
+
+TEST_CASE("C++ and C order operands alike, so they round alike", "[cse][determinism]") {
+  // std::cos(x) sorts after q-like names in C++ text and cos(x) before them
+  // in C; operands are ordered by the C text in both.
+  const std::vector<ex> outputs = {a * x * cos(y) + b, sin(y) * b * y};
+  const StraightLine cpp = cse(outputs, Language::Cpp);
+  const StraightLine c = cse(outputs, Language::C);
+  INFO(all_text(cpp) << "\n" << all_text(c));
+  for (std::size_t i = 0; i < outputs.size(); ++i) CHECK(cpp.outputs[i] == c.outputs[i]);
+  for (std::size_t i = 0; i < cpp.temps.size(); ++i) {
+    std::string t = cpp.temps[i].second;
+    for (std::size_t at; (at = t.find("std::")) != std::string::npos;) t.erase(at, 5);
+    CHECK(t == c.temps[i].second);
+  }
 }

@@ -86,12 +86,12 @@ inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
   const double t7 = 2.0*prm.g*t2 + prm.kp*q[1];
   const double t8 = p[0]*p[0];
   const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t3);
-  const double t10 = (2.0*t3 + t4)*prm.kp*t0 + 2.0*prm.g*q[0]*t1*t6 - t9;
+  const double t10 = (2.0*t3 + t4)*t0*prm.kp + 2.0*t1*prm.g*q[0]*t6 - t9;
   const double t11 = t10*q[0];
   const double t12 = 1.4142135623730951*(t8*t3 - p[1]*p[1]);
-  const double t13 = t11 + 2.0*(p[0]*p[1] + t3*prm.g*t1)*t6 - t12;
+  const double t13 = t11 + 2.0*(t1*t3*prm.g + p[0]*p[1])*t6 - t12;
   const double t14 = t13*q[0];
-  const double t15 = t14 - (1.4142135623730951*t7 - prm.kp*t0)*t3*t3;
+  const double t15 = t14 - (1.4142135623730951*t7 - t0*prm.kp)*t3*t3;
   VecM out;
   out[0] = 0.5*t15/(t5*t6);
   return out;
@@ -126,7 +126,7 @@ inline VecM compensation(const VecN& q,
   const double t0 = std::cos(q[1]);
   const double t1 = beta_hat[3]*(q_ddot[1] + q_dot[1]);
   VecM out;
-  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*q[0]*t0 + t1;
+  out[0] = beta_hat[1]*q_dot[1] + beta_hat[2]*t0*q[0] + t1;
   return out;
 }
 
@@ -163,7 +163,7 @@ inline VecK beta_hat_dot_paper(const VecN& q,
   VecK out;
   out[0] = -t5*prm.gamma[0]*q_dot[0];
   out[1] = -t6*prm.gamma[1]*q_dot[1];
-  out[2] = -(t5*t0 + t6*q[0]*t1)*prm.gamma[2];
+  out[2] = -(t5*t0 + t6*t1*q[0])*prm.gamma[2];
   out[3] = -t6*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
@@ -182,7 +182,7 @@ inline VecK beta_hat_dot_matched(const VecN& q,
   VecK out;
   out[0] = 0.0;
   out[1] = -t2*prm.gamma[1]*q_dot[1];
-  out[2] = -t2*prm.gamma[2]*q[0]*t0;
+  out[2] = -t2*t0*prm.gamma[2]*q[0];
   out[3] = -t2*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
@@ -205,24 +205,24 @@ inline AdaptiveStep adaptive_paper(const VecN& q,
   const double t8 = 2.0*prm.g*t2 + prm.kp*q[1];
   const double t9 = p[0]*p[0];
   const double t10 = 1.4142135623730951*((t8*q[0] + t9)*q[0] + 2.0*t8*t4);
-  const double t11 = (2.0*t4 + t5)*prm.kp*t0 + 2.0*prm.g*q[0]*t1*t7 - t10;
+  const double t11 = (2.0*t4 + t5)*t0*prm.kp + 2.0*t1*prm.g*q[0]*t7 - t10;
   const double t12 = t11*q[0];
   const double t13 = 1.4142135623730951*(t9*t4 - p[1]*p[1]);
-  const double t14 = t12 + 2.0*(p[0]*p[1] + t4*prm.g*t1)*t7 - t13;
+  const double t14 = t12 + 2.0*(t1*t4*prm.g + p[0]*p[1])*t7 - t13;
   const double t15 = t14*q[0];
-  const double t16 = t15 - (1.4142135623730951*t8 - prm.kp*t0)*t4*t4;
+  const double t16 = t15 - (1.4142135623730951*t8 - t0*prm.kp)*t4*t4;
   const double t17 = 1.0/(t6*t7);
   const double t18 = 0.5*t16*t17;
   const double t19 = 1.0/t6;
   const double t20 = 1.4142135623730951*p[1]*t17 - p[0]*t19;
   const double t21 = 1.4142135623730951*p[0]/t7 - p[1]*t19;
   AdaptiveStep out;
-  out.u0[0] = t3 + t18 + beta_hat[2]*q[0]*t1 - t20*prm.kv;
+  out.u0[0] = t3 + t18 + beta_hat[2]*t1*q[0] - t20*prm.kv;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
   out.b0[0] = -t21*prm.gamma[0]*q_dot[0];
   out.b0[1] = -t20*prm.gamma[1]*q_dot[1];
-  out.b0[2] = -(t21*t2 + t20*q[0]*t1)*prm.gamma[2];
+  out.b0[2] = -(t21*t2 + t20*t1*q[0])*prm.gamma[2];
   out.b0[3] = -t20*prm.gamma[3]*q_dot[1];
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
@@ -252,7 +252,7 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
   out.U1(0, 1) = paper.U1(0, 1);
   out.b0[0] = 0.0;
   out.b0[1] = -t2*prm.gamma[1]*q_dot[1];
-  out.b0[2] = -t2*prm.gamma[2]*q[0]*t0;
+  out.b0[2] = -t2*t0*prm.gamma[2]*q[0];
   out.b0[3] = -t2*prm.gamma[3]*q_dot[1];
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
@@ -357,7 +357,7 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t15 = 0.5*(2.0*p[0]*t14 - 4.242640687119285*p[1]/(t13*t7))*p[1]*q[0];
   const double t16 = 0.5*(1.4142135623730951*p[0]*t10 - 2.0*p[1]*t14)*p[0]*q[0];
   Energy out;
-  out.H_d = 0.125*t3*t3*prm.kp + 0.5*t9*p[0] + 0.5*t11*p[1] - prm.g*(t1 - 1.0);
+  out.H_d = 0.125*t3*t3*prm.kp + 0.5*t9*p[0] + 0.5*t11*p[1] - (t1 - 1.0)*prm.g;
   out.y_d[0] = (1.4142135623730951*p[1] - p[0]*t7)*t10;
   out.grad_q_Hd[0] = 0.3535533905932738*t12/(prm.L*std::sqrt(t5/t4 + 1.0)) + t15 - t16;
   out.grad_q_Hd[1] = prm.g*t2 - 0.5*t12;
@@ -405,7 +405,7 @@ inline double dHd_dt_standard(const VecN& q,
   const double t0 = std::sin(q[1]);
   const double t1 = std::cos(q[1]);
   const double t2 = (beta[0]*q_dot[0] + beta[2]*t0)*e.Md_inv_p[0];
-  const double t3 = beta[1]*q_dot[1] + beta[2]*q[0]*t1 + beta[3]*(q_ddot[1] + q_dot[1]);
+  const double t3 = beta[1]*q_dot[1] + beta[2]*t1*q[0] + beta[3]*(q_ddot[1] + q_dot[1]);
   const double t4 = t3*e.Md_inv_p[1];
   return -t2 - t4 - e.y_d[0]*e.y_d[0]*prm.kv;
 }

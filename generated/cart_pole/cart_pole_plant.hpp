@@ -23,7 +23,7 @@ struct Dynamics {
 inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, const Params& prm) {
   const double t0 = std::cos(q[0]);
   const double t1 = std::sin(q[0]);
-  const double t2 = prm.lp*prm.mp*t0;
+  const double t2 = t0*prm.lp*prm.mp;
   Dynamics out;
   out.mass(0, 0) = prm.Jp;
   out.mass(0, 1) = t2;
@@ -41,9 +41,9 @@ inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, con
 inline VecN momentum_rate(const VecN& q, const VecN& q_dot, const VecN& q_ddot, const Params& prm) {
   const double t0 = std::cos(q[0]);
   const double t1 = std::sin(q[0]);
-  const double t2 = (prm.lp*(q_ddot[0]*t0 - q_dot[0]*q_dot[0]*t1) + q_ddot[1])*prm.mp;
+  const double t2 = ((t0*q_ddot[0] - q_dot[0]*q_dot[0]*t1)*prm.lp + q_ddot[1])*prm.mp;
   VecN out;
-  out[0] = prm.Jp*q_ddot[0] + prm.lp*prm.mp*(q_ddot[1]*t0 - q_dot[0]*q_dot[1]*t1);
+  out[0] = (t0*q_ddot[1] - q_dot[0]*q_dot[1]*t1)*prm.lp*prm.mp + prm.Jp*q_ddot[0];
   out[1] = t2 + prm.mc*q_ddot[1];
   return out;
 }

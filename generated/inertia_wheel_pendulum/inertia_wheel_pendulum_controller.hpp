@@ -308,7 +308,7 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t2 = prm.I1 - prm.I2;
   const double t3 = prm.a1 - prm.a2;
   const double t4 = 1.0/t3;
-  const double t5 = t2*prm.m3*(t0 - 1.0)*t4;
+  const double t5 = (t0 - 1.0)*t2*prm.m3*t4;
   const double t6 = prm.I1*prm.a2 - prm.I2*prm.a1;
   const double t7 = t6*q[0]/(prm.I2*t3) - q[1];
   const double t8 = p[0]*prm.a3 - p[1]*prm.a2;

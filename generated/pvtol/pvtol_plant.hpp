@@ -37,7 +37,7 @@ inline Dynamics dynamics(const VecN& q, const VecN& q_dot, const VecK& beta, con
   out.force[1] = -beta[1]*q_dot[1] - prm.g;
   out.force[2] = -beta[2]*q_dot[2];
   out.G(0, 0) = -t0;
-  out.G(0, 1) = prm.eps*t1;
+  out.G(0, 1) = t1*prm.eps;
   out.G(1, 0) = t1;
   out.G(1, 1) = prm.eps*t0;
   out.G(2, 0) = 0.0;

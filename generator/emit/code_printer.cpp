@@ -438,6 +438,22 @@ bool is_library_call(const ex& e) {
   return name != "abs" && find_math_function(name) != nullptr;
 }
 
+Language order_language(Language language) {
+  return language == Language::Math ? Language::Math : Language::C;
+}
+
+PlainPrinter::PlainPrinter(Language language, const NameTable& names, PlainPrinter* keys)
+    : CodePrinter(language, names), keys_(keys) {
+  if (keys_ == nullptr && order_language(language) != language) {
+    own_keys_ = std::make_unique<PlainPrinter>(order_language(language), names);
+    keys_ = own_keys_.get();
+  }
+}
+
+const std::string& PlainPrinter::order_key(const ex& e) {
+  return keys_ != nullptr ? keys_->code(e).text : code(e).text;
+}
+
 const Code& PlainPrinter::code(const ex& e) {
   const auto found = memo_.find(e);
   if (found != memo_.end()) return found->second;

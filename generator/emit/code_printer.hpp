@@ -23,6 +23,7 @@
 #include <ginac/ginac.h>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -114,16 +115,26 @@ bool is_library_call(const GiNaC::ex& e);
 /// so a DAG costs time proportional to the size of its text.
 class PlainPrinter final : public CodePrinter {
  public:
-  using CodePrinter::CodePrinter;
+  /// Operands are ordered by their code in order_language(language), read
+  /// from `keys` when given (which must print in that language), else by a
+  /// printer of its own.
+  PlainPrinter(Language language, const NameTable& names, PlainPrinter* keys = nullptr);
   /// The plain code of `e` (memoized).
   const Code& code(const GiNaC::ex& e);
-  const std::string& order_key(const GiNaC::ex& e) override { return code(e).text; }
+  const std::string& order_key(const GiNaC::ex& e) override;
 
  protected:
   Code operand(const GiNaC::ex& e) override { return code(e); }
 
  private:
   std::map<GiNaC::ex, Code, GiNaC::ex_is_less> memo_;
+  PlainPrinter* keys_;                   ///< nullptr: this printer's own code is the key
+  std::unique_ptr<PlainPrinter> own_keys_;
 };
+
+/// The language whose text orders operands: C for C++, C and C in float, so
+/// that every C-like target multiplies and adds in the same order and
+/// rounds the same way (std::cos and cos sort differently against q[0]).
+Language order_language(Language language);
 
 }  // namespace idapbc::detail
