@@ -18,6 +18,7 @@ packages=(
   nlohmann-json3-dev               # --json reports, run summaries
   gnuplot-nox                      # PNG figures
   gcc-arm-none-eabi libnewlib-arm-none-eabi  # the Cortex-M4F build check (scripts/cortex-m.sh)
+  valgrind                         # instruction counts of the step (bench/callgrind_step.sh)
   help2man                         # the idapbc.1 man page, from --help
   dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)
 )
