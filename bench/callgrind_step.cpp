@@ -11,7 +11,33 @@
 
 #include "step_variants.hpp"
 
+#ifdef CALLGRIND_STEP_PREPARED
+#include <Eigen/Core>
+#include <array>
+
+#include "ball_and_beam_controller.hpp"
+#endif
+
 namespace {
+
+#ifdef CALLGRIND_STEP_PREPARED
+namespace bb = idapbc::ball_and_beam;
+
+/// The generated step as firmware calls it: Params filled once, outside the
+/// loop, instead of from the flat array at every call (what the runtime's
+/// calling convention, and so bench::step_generated_cse, does).
+__attribute__((noinline)) void step_generated_prepared(const double* q, const double* q_dot,
+                                                       const double* p, const double* beta_hat,
+                                                       const bb::Params& P, double* out) {
+  const bb::AdaptiveStep s =
+      bb::adaptive_paper(Eigen::Map<const bb::VecN>(q), Eigen::Map<const bb::VecN>(q_dot),
+                         Eigen::Map<const bb::VecN>(p), Eigen::Map<const bb::VecK>(beta_hat), P);
+  bb::VecM::Map(out) = s.u0;
+  bb::MatMN::Map(out + 1) = s.U1;
+  bb::VecK::Map(out + 3) = s.b0;
+  bb::MatKN::Map(out + 7) = s.B1;
+}
+#endif
 
 /// States in the spec's domain (|q1| <= 20, |q2| <= pi), velocities and
 /// momenta in [-2, 2], estimates near the paper's initial ones, from a
@@ -30,15 +56,19 @@ double next_unit(unsigned long long& x) {  // in [-1, 1)
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: callgrind_step generated|generated_c|hand CALLS\n");
+    std::fprintf(stderr, "usage: callgrind_step generated|generated_c|generated_prepared|hand CALLS\n");
     return 2;
   }
   bench::StepFunction step = nullptr;
+  bool prepared = false;
+#ifdef CALLGRIND_STEP_PREPARED
+  prepared = std::strcmp(argv[1], "generated_prepared") == 0;
+#endif
   if (std::strcmp(argv[1], "generated") == 0) step = bench::step_generated_cse;
   if (std::strcmp(argv[1], "generated_c") == 0) step = bench::step_generated_c;
   if (std::strcmp(argv[1], "hand") == 0) step = bench::step_hand;
   const long calls = std::atol(argv[2]);
-  if (step == nullptr || calls <= 0) {
+  if ((step == nullptr && !prepared) || calls <= 0) {
     std::fprintf(stderr, "callgrind_step: unknown variant '%s' or bad count '%s'\n", argv[1], argv[2]);
     return 2;
   }
@@ -54,8 +84,23 @@ int main(int argc, char** argv) {
   const double prm[8] = {0.5, 9.81, 1, 20, 0.001, 0.1, 0.5, 0.01};  // the spec's defaults
   double out[bench::kStepOutputs];
   double checksum = 0;
+#ifdef CALLGRIND_STEP_PREPARED
+  bb::Params P;
+  P.L = prm[0];
+  P.g = prm[1];
+  P.kp = prm[2];
+  P.kv = prm[3];
+  for (int i = 0; i < bb::k; ++i) P.gamma[i] = prm[4 + i];
+#endif
   for (long i = 0; i < calls; ++i) {
     const State& s = states[i % 64];
+#ifdef CALLGRIND_STEP_PREPARED
+    if (prepared) {
+      step_generated_prepared(s.q, s.q_dot, s.p, s.beta_hat, P, out);
+      for (double x : out) checksum += x;
+      continue;
+    }
+#endif
     step(s.q, s.q_dot, s.p, s.beta_hat, prm, out);
     for (double x : out) checksum += x;
   }

@@ -10,7 +10,10 @@
 #
 # Prints instructions per call of each variant and the ratios to the
 # hand-written step; exits 1 when the generated C++ step needs more
-# instructions than the hand-written one.
+# instructions than the hand-written one. The generated variants fill their
+# Params struct from the flat parameter array at every call (the runtime's
+# convention, runtime/system_abi.h); the last line shows the generated C++
+# step with Params filled once, as firmware would hold them.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 calls="${1:-10000}"
@@ -30,7 +33,9 @@ eigen="$(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)"
 "$cc" -std=c99 "${flags[@]}" -I"$dir/c" \
   -c "$dir/c/ball_and_beam_controller.c" -o "$work/gen_c.o"
 "$cxx" -std=c++17 "${flags[@]}" -I"$root/bench" -c "$root/bench/step_hand.cpp" -o "$work/hand.o"
-"$cxx" -std=c++17 "${flags[@]}" -I"$root/bench" -c "$root/bench/callgrind_step.cpp" -o "$work/main.o"
+# shellcheck disable=SC2086
+"$cxx" -std=c++17 "${flags[@]}" $eigen -I"$root/bench" -I"$dir" -DCALLGRIND_STEP_PREPARED \
+  -c "$root/bench/callgrind_step.cpp" -o "$work/main.o"
 "$cxx" "$work"/*.o -o "$work/callgrind_step" -lm
 
 # Instructions executed inside one function (and what it calls: sin, cos,
@@ -45,10 +50,12 @@ count() {
 hand=$(count hand 'bench::step_hand*')
 generated=$(count generated 'bench::step_generated_cse*')
 generated_c=$(count generated_c 'bench::step_generated_c*')
+prepared=$(count generated_prepared '*step_generated_prepared*')
 echo "calls: $calls (64 fixed states, prm = the spec's defaults)"
-awk -v h="$hand" -v g="$generated" -v c="$generated_c" -v n="$calls" 'BEGIN {
+awk -v h="$hand" -v g="$generated" -v c="$generated_c" -v p="$prepared" -v n="$calls" 'BEGIN {
   printf "hand-written    %8.1f instructions per call  1.000\n", h / n
   printf "generated C++   %8.1f instructions per call  %.3f\n", g / n, g / h
   printf "generated C99   %8.1f instructions per call  %.3f\n", c / n, c / h
+  printf "generated C++, Params filled once (not the runtime convention)  %.1f  %.3f\n", p / n, p / h
   exit (g > h) ? 1 : 0
 }'

@@ -45,13 +45,18 @@ struct CseOptions {
 ///  - whole numerators and denominators: a*b in 2*a*b and a*b/c, c*d in
 ///    x/(c*d) and y/(c*d);
 ///  - x and -x, and x and 2*x (a sign or constant factor is applied to the
-///    shared code, it never makes a temp of its own).
+///    shared code, it never makes a temp of its own);
+///  - smaller integer powers inside larger ones: x^4 is x^2*x^2, x^3 is
+///    x^2*x, x^7 is x^6*x with x^6 = x^3*x^3 (no pow() up to x^16).
 /// What is not: a common factor of two different products (a*b in a*b*c and
 /// a*b*d) or a common part of two different sums, because GiNaC's products
-/// and sums are n-ary; x^2 inside x^3; symbols and numbers (nothing to save).
+/// and sums are n-ary; symbols and numbers (nothing to save).
 ///
-/// Temps are numbered in order of first evaluation and every temp is defined
-/// before its first use (by outputs or other temps). Deterministic: the same
+/// Calls of the math library (sin, asinh, ...) always get a temp, and they
+/// and the temps their arguments need come first: a call clobbers every
+/// floating-point register, so values live across it are spilled.
+/// Otherwise temps are numbered in order of first evaluation; every temp is
+/// defined before its first use (by outputs or other temps). Deterministic: the same
 /// expressions give the same text. Throws CodegenError as print_expression(),
 /// when `options.prefix` is not a valid identifier, or when a temp name would
 /// shadow a name used in `names`.
