@@ -21,6 +21,7 @@ packages=(
   libtbb-dev                       # `idapbc sweep`: runs on every core (oneTBB)
   libopenmpi-dev openmpi-bin       # `mpirun -n N idapbc sweep`, and its test in CI
   gcc-arm-none-eabi libnewlib-arm-none-eabi  # the Cortex-M4F build check (scripts/cortex-m.sh)
+  valgrind                         # instruction counts of the step (bench/callgrind_step.sh)
   help2man                         # the idapbc.1 man page, from --help
   dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)
 )

@@ -23,6 +23,7 @@
 #include <ginac/ginac.h>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,12 @@ class CodePrinter {
 
   Language language() const { return language_; }
 
+  /// Powers x^5..x^kMaxMultipliedPower print as products of smaller powers
+  /// when this is true (the CSE's printers: the smaller powers become
+  /// temporaries), and as pow(x, n) otherwise (plain code stays short).
+  static constexpr long kMaxMultipliedPower = 16;
+  virtual bool multiplies_large_powers() const { return false; }
+
  private:
   Code render_symbol(const GiNaC::ex& e) const;
   Code render_sum(const GiNaC::ex& e);
@@ -100,20 +107,34 @@ class CodePrinter {
   const NameTable& names_;
 };
 
+/// True for a call of the math library that costs a function call (sin,
+/// asinh, ...), not for sqrt, fabs or the printer's own power nodes.
+bool is_library_call(const GiNaC::ex& e);
+
 /// Prints without temporaries; remembers the code of every node it printed,
 /// so a DAG costs time proportional to the size of its text.
 class PlainPrinter final : public CodePrinter {
  public:
-  using CodePrinter::CodePrinter;
+  /// Operands are ordered by their code in order_language(language), read
+  /// from `keys` when given (which must print in that language), else by a
+  /// printer of its own.
+  PlainPrinter(Language language, const NameTable& names, PlainPrinter* keys = nullptr);
   /// The plain code of `e` (memoized).
   const Code& code(const GiNaC::ex& e);
-  const std::string& order_key(const GiNaC::ex& e) override { return code(e).text; }
+  const std::string& order_key(const GiNaC::ex& e) override;
 
  protected:
   Code operand(const GiNaC::ex& e) override { return code(e); }
 
  private:
   std::map<GiNaC::ex, Code, GiNaC::ex_is_less> memo_;
+  PlainPrinter* keys_;                   ///< nullptr: this printer's own code is the key
+  std::unique_ptr<PlainPrinter> own_keys_;
 };
+
+/// The language whose text orders operands: C for C++, C and C in float, so
+/// that every C-like target multiplies and adds in the same order and
+/// rounds the same way (std::cos and cos sort differently against q[0]).
+Language order_language(Language language);
 
 }  // namespace idapbc::detail
