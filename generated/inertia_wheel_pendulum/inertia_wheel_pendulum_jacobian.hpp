@@ -47,8 +47,9 @@ inline PlantJacobian plant(const VecN& q,
                            [[maybe_unused]] const VecN& q_ddot,
                            const VecK& beta,
                            const Params& prm) {
+  const double t0 = std::cos(q[0]);
   PlantJacobian out;
-  out.r_q(0, 0) = (beta[2] + prm.m3)*std::cos(q[0]);
+  out.r_q(0, 0) = (beta[2] + prm.m3)*t0;
   out.r_q(0, 1) = 0.0;
   out.r_q(1, 0) = 0.0;
   out.r_q(1, 1) = 0.0;
@@ -69,19 +70,19 @@ inline PlantJacobian plant(const VecN& q,
 inline StandardJacobian standard(const VecN& q,
                                  [[maybe_unused]] const VecN& q_dot,
                                  const Params& prm) {
-  const double t0 = prm.a1*prm.a3;
-  const double t1 = ((prm.a1 + prm.a3 - prm.a2)*prm.a2 - t0)*prm.I2*prm.m3*std::cos(q[0]);
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = t0 - t2;
-  const double t4 = t1 - prm.a1*t3*prm.kp;
-  const double t5 = t4*prm.I2;
-  const double t6 = t5 + prm.I1*t3*prm.a2*prm.kp;
-  const double t7 = (2.0*prm.a2 - prm.a1)*prm.a1 - t2;
-  const double t8 = (prm.a1*(t0 - prm.a2*(prm.a2 + prm.a3)) + prm.a2*prm.a2*prm.a2)*prm.kp;
-  const double t9 = 1.0/t3;
+  const double t0 = std::cos(q[0]);
+  const double t1 = prm.a1*prm.a3;
+  const double t2 = ((prm.a1 + prm.a3 - prm.a2)*prm.a2 - t1)*t0*prm.I2*prm.m3;
+  const double t3 = prm.a2*prm.a2;
+  const double t4 = t1 - t3;
+  const double t5 = t2 - prm.a1*t4*prm.kp;
+  const double t6 = t5*prm.I2;
+  const double t7 = t6 + prm.I1*t4*prm.a2*prm.kp;
+  const double t8 = (2.0*prm.a2 - prm.a1)*prm.a1 - t3;
+  const double t9 = 1.0/t4;
   StandardJacobian out;
-  out.u_q(0, 0) = -t6/(t7*prm.I2*prm.I2);
-  out.u_q(0, 1) = t8/(t7*prm.I2);
+  out.u_q(0, 0) = -t7/(t8*prm.I2*prm.I2);
+  out.u_q(0, 1) = (prm.a1*(t1 - prm.a2*(prm.a2 + prm.a3)) + t3*prm.a2)*prm.kp/(t8*prm.I2);
   out.u_q_dot(0, 0) = (prm.I1*prm.a2 - prm.I2*prm.a1)*prm.kv*t9;
   out.u_q_dot(0, 1) = -prm.I2*(prm.a1 - prm.a2)*prm.kv*t9;
   return out;
@@ -95,18 +96,18 @@ inline AdaptiveJacobian adaptive_paper(const VecN& q,
                                        [[maybe_unused]] const VecN& q_ddot,
                                        const VecK& beta_hat,
                                        const Params& prm) {
-  const double t0 = prm.a1*prm.a3;
-  const double t1 = std::cos(q[0]);
-  const double t2 = ((prm.a1 + prm.a3 - prm.a2)*prm.a2 - t0)*prm.I2*prm.m3*t1;
-  const double t3 = prm.a2*prm.a2;
-  const double t4 = t0 - t3;
-  const double t5 = t2 - prm.a1*t4*prm.kp;
-  const double t6 = t5*prm.I2;
-  const double t7 = t6 + prm.I1*t4*prm.a2*prm.kp;
-  const double t8 = (2.0*prm.a2 - prm.a1)*prm.a1 - t3;
-  const double t9 = (prm.a1*(t0 - prm.a2*(prm.a2 + prm.a3)) + prm.a2*prm.a2*prm.a2)*prm.kp;
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = prm.a1*prm.a3;
+  const double t3 = ((prm.a1 + prm.a3 - prm.a2)*prm.a2 - t2)*t0*prm.I2*prm.m3;
+  const double t4 = prm.a2*prm.a2;
+  const double t5 = t2 - t4;
+  const double t6 = t3 - prm.a1*t5*prm.kp;
+  const double t7 = t6*prm.I2;
+  const double t8 = t7 + prm.I1*t5*prm.a2*prm.kp;
+  const double t9 = (2.0*prm.a2 - prm.a1)*prm.a1 - t4;
   const double t10 = prm.I1*prm.a2 - prm.I2*prm.a1;
-  const double t11 = 1.0/t4;
+  const double t11 = 1.0/t5;
   const double t12 = prm.a1 - prm.a2;
   const double t13 = prm.I1*q_dot[0];
   const double t14 = prm.I2*q_dot[1];
@@ -115,10 +116,9 @@ inline AdaptiveJacobian adaptive_paper(const VecN& q,
   const double t17 = (2.0*t13 + t14)*prm.a3 - (prm.I2*t16 + prm.I2*q_dot[0])*prm.a2;
   const double t18 = t17*prm.gamma[0];
   const double t19 = prm.a2 - prm.a3;
-  const double t20 = std::sin(q[0]);
   AdaptiveJacobian out;
-  out.u_q(0, 0) = -t7/(t8*prm.I2*prm.I2);
-  out.u_q(0, 1) = t9/(t8*prm.I2);
+  out.u_q(0, 0) = -t8/(t9*prm.I2*prm.I2);
+  out.u_q(0, 1) = (prm.a1*(t2 - prm.a2*(prm.a2 + prm.a3)) + t4*prm.a2)*prm.kp/(t9*prm.I2);
   out.u_q_dot(0, 0) = t10*prm.kv*t11;
   out.u_q_dot(0, 1) = beta_hat[1] - prm.I2*t12*prm.kv*t11;
   out.u_beta_hat(0, 0) = 0.0;
@@ -128,14 +128,14 @@ inline AdaptiveJacobian adaptive_paper(const VecN& q,
   out.b_q(0, 1) = 0.0;
   out.b_q(1, 0) = 0.0;
   out.b_q(1, 1) = 0.0;
-  out.b_q(2, 0) = (t15*prm.a3 - prm.I2*prm.a2*t16)*prm.gamma[2]*t1*t11;
+  out.b_q(2, 0) = (t15*prm.a3 - prm.I2*prm.a2*t16)*t0*prm.gamma[2]*t11;
   out.b_q(2, 1) = 0.0;
   out.b_q_dot(0, 0) = -t18*t11;
   out.b_q_dot(0, 1) = prm.I2*t19*prm.gamma[0]*q_dot[0]*t11;
   out.b_q_dot(1, 0) = t10*prm.gamma[1]*q_dot[1]*t11;
   out.b_q_dot(1, 1) = (t15*prm.a2 - prm.I2*t12*q_dot[1] - prm.I2*prm.a1*t16)*prm.gamma[1]*t11;
-  out.b_q_dot(2, 0) = (prm.I1*prm.a3 - prm.I2*prm.a2)*prm.gamma[2]*t20*t11;
-  out.b_q_dot(2, 1) = -prm.I2*t19*prm.gamma[2]*t20*t11;
+  out.b_q_dot(2, 0) = (prm.I1*prm.a3 - prm.I2*prm.a2)*prm.gamma[2]*t1*t11;
+  out.b_q_dot(2, 1) = -prm.I2*t19*prm.gamma[2]*t1*t11;
   out.b_beta_hat(0, 0) = 0.0;
   out.b_beta_hat(0, 1) = 0.0;
   out.b_beta_hat(0, 2) = 0.0;
@@ -156,24 +156,24 @@ inline AdaptiveJacobian adaptive_matched(const VecN& q,
                                          [[maybe_unused]] const VecN& q_ddot,
                                          const VecK& beta_hat,
                                          const Params& prm) {
-  const double t0 = prm.a1*prm.a3;
-  const double t1 = ((prm.a1 + prm.a3 - prm.a2)*prm.a2 - t0)*prm.I2*prm.m3*std::cos(q[0]);
-  const double t2 = prm.a2*prm.a2;
-  const double t3 = t0 - t2;
-  const double t4 = t1 - prm.a1*t3*prm.kp;
-  const double t5 = t4*prm.I2;
-  const double t6 = t5 + prm.I1*t3*prm.a2*prm.kp;
-  const double t7 = (2.0*prm.a2 - prm.a1)*prm.a1 - t2;
-  const double t8 = (prm.a1*(t0 - prm.a2*(prm.a2 + prm.a3)) + prm.a2*prm.a2*prm.a2)*prm.kp;
+  const double t0 = std::cos(q[0]);
+  const double t1 = prm.a1*prm.a3;
+  const double t2 = ((prm.a1 + prm.a3 - prm.a2)*prm.a2 - t1)*t0*prm.I2*prm.m3;
+  const double t3 = prm.a2*prm.a2;
+  const double t4 = t1 - t3;
+  const double t5 = t2 - prm.a1*t4*prm.kp;
+  const double t6 = t5*prm.I2;
+  const double t7 = t6 + prm.I1*t4*prm.a2*prm.kp;
+  const double t8 = (2.0*prm.a2 - prm.a1)*prm.a1 - t3;
   const double t9 = prm.I1*prm.a2 - prm.I2*prm.a1;
-  const double t10 = 1.0/t3;
+  const double t10 = 1.0/t4;
   const double t11 = prm.a1 - prm.a2;
   const double t12 = (prm.I1*q_dot[0] + prm.I2*q_dot[1])*prm.a2;
   const double t13 = t12 - prm.I2*t11*q_dot[1] - prm.I2*prm.a1*(q_dot[0] + q_dot[1]);
   const double t14 = t13*prm.gamma[1];
   AdaptiveJacobian out;
-  out.u_q(0, 0) = -t6/(t7*prm.I2*prm.I2);
-  out.u_q(0, 1) = t8/(t7*prm.I2);
+  out.u_q(0, 0) = -t7/(t8*prm.I2*prm.I2);
+  out.u_q(0, 1) = (prm.a1*(t1 - prm.a2*(prm.a2 + prm.a3)) + t3*prm.a2)*prm.kp/(t8*prm.I2);
   out.u_q_dot(0, 0) = t9*prm.kv*t10;
   out.u_q_dot(0, 1) = beta_hat[1] - prm.I2*t11*prm.kv*t10;
   out.u_beta_hat(0, 0) = 0.0;
