@@ -124,6 +124,69 @@ TEST_CASE("V_d = -g(1 - cos q2) + ... fails the Hessian check", "[check][mistake
   CHECK(result(v.report, "equilibrium.gradient").status == CheckStatus::Pass);
 }
 
+namespace {
+
+/// The 1-based line of the first line of `spec` starting with `key = `.
+int line_of_key(const Spec& spec, const std::string& key) {
+  std::istringstream in(spec.text);
+  std::string line;
+  for (int i = 1; std::getline(in, line); ++i)
+    if (line.rfind(key + " = ", 0) == 0) return i;
+  FAIL("no key " << key);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("each check names the fields it concerns, where they are written", "[check][location]") {
+  SECTION("kinetic PDE: M_d (a given J2 second); potential PDE: V_d, then M_d") {
+    const Spec spec = ball_and_beam_with("[[\"sqrt(2)*sqrt(L^2 + q1^2)\"",
+                                         "[[\"1.1*sqrt(2)*sqrt(L^2 + q1^2)\"");
+    const Verification v = verify(spec);
+    const CheckResult& kinetic = result(v.report, "pde.kinetic");
+    REQUIRE(kinetic.locations.size() == 1);  // J2 is solved: M_d alone decides
+    CHECK(kinetic.locations[0].field == "design.M_d");
+    CHECK(kinetic.locations[0].loc.file == "mutated_ball_and_beam.toml");
+    CHECK(kinetic.locations[0].loc.line == line_of_key(spec, "M_d"));
+    CHECK(kinetic.locations[0].loc.column == 7);  // the value's '['
+    const CheckResult& potential = result(v.report, "pde.potential");
+    REQUIRE(potential.locations.size() == 2);
+    CHECK(potential.locations[0].loc.line == line_of_key(spec, "V_d"));
+    CHECK(potential.locations[1].field == "design.M_d");
+    // The text report: the FAIL line starts as a compiler's error does.
+    const std::string text = format_report_text(v.report);
+    CHECK(text.find("\nmutated_ball_and_beam.toml:" + std::to_string(line_of_key(spec, "M_d")) +
+                    ":7: FAIL  kinetic matching PDE") != std::string::npos);
+  }
+  SECTION("an explicit J2 is the kinetic PDE's second field") {
+    const Spec spec = ball_and_beam_with(
+        "J2 = \"solve\"", "J2 = [[\"0\", \"q1*p1\"], [\"-q1*p1\", \"0\"]]");
+    const Verification v = verify(spec);
+    const CheckResult& kinetic = result(v.report, "pde.kinetic");
+    CHECK(kinetic.status == CheckStatus::Fail);
+    REQUIRE(kinetic.locations.size() == 2);
+    CHECK(kinetic.locations[0].field == "design.M_d");
+    CHECK(kinetic.locations[1].field == "design.J2");
+    CHECK(kinetic.locations[1].loc.line == line_of_key(spec, "J2"));
+  }
+  SECTION("Hess V_d: V_d, then q_star") {
+    const Spec spec = ball_and_beam_with("g*(1 - cos(q2))", "-g*(1 - cos(q2))");
+    const Verification v = verify(spec);
+    const CheckResult& hessian = result(v.report, "equilibrium.hessian");
+    REQUIRE(hessian.locations.size() == 2);
+    CHECK(hessian.locations[0].field == "design.V_d");
+    CHECK(hessian.locations[0].loc.line == line_of_key(spec, "V_d"));
+    CHECK(hessian.locations[1].field == "design.q_star");
+    CHECK(hessian.locations[1].loc.line == line_of_key(spec, "q_star"));
+    const std::string text = format_report_text(v.report);
+    CHECK(text.find("\nmutated_ball_and_beam.toml:" + std::to_string(line_of_key(spec, "q_star")) +
+                    ":10: note: Hess V_d(q*) > 0 also depends on design.q_star\n") !=
+          std::string::npos);
+    // A PASS line has no location in front.
+    CHECK(text.find("\nPASS  grad V_d(q*) = 0") != std::string::npos);
+  }
+}
+
 TEST_CASE("synthetic n = 3, m = 2 system with G(q) passes", "[check]") {
   const Spec spec = load_spec(std::string(IDAPBC_TEST_DATA) + "/synthetic_3dof.toml");
   const Verification v = verify(spec);

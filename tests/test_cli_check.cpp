@@ -237,10 +237,32 @@ fs::path mutated_spec(const ScratchDir& dir, const std::string& from, const std:
   return spec;
 }
 
-/// The report line of the check titled `title`, or "" when there is none.
+/// The report line of the check titled `title` without the location a FAIL
+/// line starts with, or "" when there is none.
 std::string report_line(const std::string& report, const std::string& title) {
-  for (const std::string& line : lines_of(report))
+  for (std::string line : lines_of(report)) {
+    if (const auto at = line.find(": FAIL  "); at != std::string::npos) line.erase(0, at + 2);
     if (line.size() > 6 && line.compare(6, title.size(), title) == 0) return line;
+  }
+  return {};
+}
+
+/// "spec:LINE:COL: " of the first occurrence of `key = ` in the file: where
+/// its value starts.
+std::string field_location(const fs::path& spec, const std::string& key) {
+  const std::vector<std::string> lines = lines_of(read_file(spec));
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (starts_with(lines[i], key + " = "))
+      return spec.string() + ":" + std::to_string(i + 1) + ":" + std::to_string(key.size() + 4) +
+             ": ";
+  FAIL("no line '" << key << " = ' in " << spec);
+  return {};
+}
+
+/// The line of the report that starts with `prefix`, or "".
+std::string line_starting(const std::string& report, const std::string& prefix) {
+  for (const std::string& line : lines_of(report))
+    if (starts_with(line, prefix)) return line;
   return {};
 }
 
@@ -298,6 +320,53 @@ TEST_CASE("check exits 1 on a failing design and says which check failed", "[cli
     // The potential PDE fails too (the g term of V_d matches the g term of V).
     CHECK(starts_with(report_line(r.out, "Hess V_d(q*) > 0"), "FAIL"));
     CHECK(r.out.find("q* is not a strict minimum of V_d") != std::string::npos);
+  }
+}
+
+TEST_CASE("a FAIL line starts with file:line:col of the field to change", "[cli][check]") {
+  const ScratchDir dir;
+  SECTION("a wrong M_d: the kinetic PDE points at M_d, the potential PDE at V_d") {
+    const fs::path spec = mutated_spec(dir, R"~("sqrt(2)*sqrt(L^2 + q1^2)", "L^2)~",
+                                       R"~("1.1*sqrt(2)*sqrt(L^2 + q1^2)", "L^2)~");
+    const Run r = run_idapbc({"check", spec.string()});
+    INFO(r.out);
+    CHECK(r.exit_code == 1);
+    CHECK(starts_with(line_starting(r.out, field_location(spec, "M_d") + "FAIL  kinetic matching PDE"),
+                      field_location(spec, "M_d") + "FAIL  kinetic matching PDE  residual != 0"));
+    CHECK_FALSE(line_starting(r.out, field_location(spec, "V_d") + "FAIL  potential matching PDE").empty());
+    // The other field the potential PDE depends on, as a compiler's note.
+    CHECK(line_starting(r.out, field_location(spec, "M_d") + "note: potential matching PDE") ==
+          field_location(spec, "M_d") + "note: potential matching PDE also depends on design.M_d");
+    // PASS lines keep their column.
+    CHECK(starts_with(line_starting(r.out, "PASS  M symmetric"), "PASS  M symmetric"));
+  }
+  SECTION("a wrong V_d: the Hessian points at V_d, with q_star as a note") {
+    const fs::path spec = mutated_spec(dir, "V_d = \"g*(1 - cos(q2))", "V_d = \"-g*(1 - cos(q2))");
+    const Run text = run_idapbc({"check", spec.string()});
+    INFO(text.out);
+    CHECK(text.exit_code == 1);
+    CHECK_FALSE(line_starting(text.out, field_location(spec, "V_d") + "FAIL  Hess V_d(q*) > 0").empty());
+    CHECK_FALSE(line_starting(text.out, field_location(spec, "q_star") +
+                                            "note: Hess V_d(q*) > 0 also depends on design.q_star")
+                    .empty());
+    CHECK(text.out.find(field_location(spec, "M_d") + "FAIL") == std::string::npos);
+    // --json has the same locations, the field to change first.
+    const Run json = run_idapbc({"check", "--json", spec.string()});
+    const nlohmann::json j = nlohmann::json::parse(json.out);
+    bool seen = false;
+    for (const auto& c : j.at("checks")) {
+      if (c.at("id") != "equilibrium.hessian") continue;
+      seen = true;
+      const auto& where = c.at("locations");
+      REQUIRE(where.size() == 2);
+      CHECK(where[0].at("field") == "design.V_d");
+      CHECK(where[0].at("file") == spec.string());
+      CHECK(field_location(spec, "V_d") ==
+            spec.string() + ":" + std::to_string(where[0].at("line").get<int>()) + ":" +
+                std::to_string(where[0].at("column").get<int>()) + ": ");
+      CHECK(where[1].at("field") == "design.q_star");
+    }
+    CHECK(seen);
   }
 }
 

@@ -56,6 +56,16 @@ std::string wrapped(const std::string& lead, const std::string& text, std::size_
   return out + "\n";
 }
 
+/// "file:line:col: " as a compiler starts an error, so that an editor can
+/// jump there; "" for a location without a line.
+std::string location_prefix(const SourceLoc& loc) {
+  if (loc.line <= 0) return {};
+  std::string out = (loc.file.empty() ? std::string("<input>") : loc.file) + ":" +
+                    std::to_string(loc.line);
+  if (loc.column > 0) out += ":" + std::to_string(loc.column);
+  return out + ": ";
+}
+
 }  // namespace
 
 std::string format_report_text(const CheckReport& report, bool with_timing) {
@@ -69,8 +79,20 @@ std::string format_report_text(const CheckReport& report, bool with_timing) {
     // too): the figure and method wrap under the status word.
     std::string text = r.figure;
     if (!r.method.empty()) text += fmt::format("  [{}]", r.method);
-    out += wrapped(fmt::format("{}  {:<{}}  ", status_word(r.status), r.title, width), text, 6);
+    // A FAIL line starts with where the field to change is written, as a
+    // compiler's error does; the other fields it concerns follow as notes.
+    const bool located = r.status == CheckStatus::Fail && !r.locations.empty();
+    const std::string where = located ? location_prefix(r.locations.front().loc) : "";
+    // (Its title is not padded: the location has moved it out of the column.)
+    out += wrapped(fmt::format("{}{}  {:<{}}  ", where, status_word(r.status), r.title,
+                               located ? 0 : width),
+                   text, 6);
     for (const std::string& d : r.details) out += wrapped("      ", d, 8);
+    if (located)
+      for (std::size_t i = 1; i < r.locations.size(); ++i)
+        out += wrapped(location_prefix(r.locations[i].loc),
+                       fmt::format("note: {} also depends on {}", r.title, r.locations[i].field),
+                       8);
   }
   out += fmt::format("{} checks: {} passed, {} failed, {} info", report.results.size(), pass,
                      fail, info);
@@ -94,6 +116,11 @@ std::string format_report_json(const CheckReport& report) {
     c["figure"] = r.figure;
     c["method"] = r.method;
     c["details"] = r.details;
+    // Every field the check concerns, the one to change first first.
+    c["locations"] = nlohmann::ordered_json::array();
+    for (const FieldLocation& f : r.locations)
+      c["locations"].push_back(
+          {{"field", f.field}, {"file", f.loc.file}, {"line", f.loc.line}, {"column", f.loc.column}});
     j["checks"].push_back(c);
   }
   nlohmann::ordered_json shown = nlohmann::ordered_json::object();

@@ -80,8 +80,10 @@ class Checker {
     const bool invertible = !model_.M_singular && !model_.M_d_singular;
     if (invertible) {
       find_J2();
-      check_pde("pde.kinetic", "kinetic matching PDE", kinetic_residual(model_, model_.J2));
-      check_pde("pde.potential", "potential matching PDE", potential_residual(model_));
+      check_pde("pde.kinetic", "kinetic matching PDE", kinetic_residual(model_, model_.J2),
+                {field(spec_.M_d), j2_field()});
+      check_pde("pde.potential", "potential matching PDE", potential_residual(model_),
+                {field(spec_.V_d), field(spec_.M_d)});
       check_equilibrium();
     }
     // The laws are only meaningful for a design that matches.
@@ -112,11 +114,26 @@ class Checker {
 
   CheckResult& add(std::string id, std::string title) {
     stage(title);
-    report_.results.push_back({std::move(id), std::move(title), CheckStatus::Pass, "", "", {}});
+    report_.results.push_back({std::move(id), std::move(title), CheckStatus::Pass, "", "", {}, {}});
     return report_.results.back();
   }
 
   GiNaC::exmap equilibrium() const { return model_.at_equilibrium(); }
+
+  /// Records the fields `r` concerns, the one to change first first; a field
+  /// the spec does not write (J2 left out) has no line and is skipped.
+  static void locate(CheckResult& r, std::initializer_list<FieldLocation> fields) {
+    for (const FieldLocation& f : fields)
+      if (f.loc.line > 0) r.locations.push_back(f);
+  }
+  static FieldLocation field(const SpecMatrix& a) { return {a.key, a.loc}; }
+  static FieldLocation field(const SpecExpr& e) { return {e.key, e.loc}; }
+  FieldLocation q_star_field() const { return {"design.q_star", spec_.q_star_loc}; }
+  /// J2 where the spec gives it as a matrix, else nothing (a solved J2 is
+  /// decided by M_d).
+  FieldLocation j2_field() const {
+    return spec_.solve_J2 ? FieldLocation{} : field(spec_.J2);
+  }
 
   /// Smallest eigenvalue of a symmetric matrix at a point.
   static double min_eigenvalue(const matrix& a, const GiNaC::exmap& point) {
@@ -142,6 +159,7 @@ class Checker {
 
   void check_inertia() {
     CheckResult& r = add("model.M", "M symmetric, M(q*) > 0");
+    locate(r, {field(spec_.M), q_star_field()});
     if (model_.M_singular) {
       r.status = CheckStatus::Fail;
       r.figure = "M is singular (det M = 0 identically)";
@@ -156,6 +174,7 @@ class Checker {
 
   void check_input_matrix() {
     CheckResult& r = add("model.G", "G full column rank, G_perp G = 0");
+    locate(r, {field(spec_.G)});
     double worst = std::numeric_limits<double>::infinity();
     for (const auto& pt : domain_points(options_.positivity_samples)) {
       Eigen::JacobiSVD<Eigen::MatrixXd> svd(to_eigen(model_.G, pt));
@@ -180,6 +199,7 @@ class Checker {
 
   void check_desired_inertia() {
     CheckResult& r = add("design.M_d", "M_d symmetric, M_d > 0 at q* and on the domain");
+    locate(r, {field(spec_.M_d)});
     const double at_star = min_eigenvalue(model_.M_d, equilibrium());
     double worst = at_star;
     GiNaC::exmap worst_point = equilibrium();
@@ -209,11 +229,14 @@ class Checker {
   bool find_J2() {
     if (!spec_.solve_J2) {
       CheckResult& r = add("design.J2", "J2 skew (given)");
+      locate(r, {j2_field()});
       r.figure = "J2 = " + str(model_.J2);
       r.method = "skew symmetry on load";
       return true;
     }
     CheckResult& r = add("design.J2", "J2 solved from the kinetic PDE");
+    // No J2 solves the PDE: the M_d chosen is what to change.
+    locate(r, {field(spec_.M_d), j2_field()});
     if (model_.m == model_.n) {
       r.figure = "J2 = 0 (fully actuated: nothing to match)";
       r.method = "no PDE";
@@ -246,8 +269,10 @@ class Checker {
     return true;
   }
 
-  void check_pde(const std::string& id, const std::string& title, const matrix& residual) {
+  void check_pde(const std::string& id, const std::string& title, const matrix& residual,
+                 std::initializer_list<FieldLocation> fields) {
     CheckResult& r = add(id, title);
+    locate(r, fields);
     if (model_.m == model_.n) {
       r.figure = "fully actuated: no PDE";
       r.method = "none needed";
@@ -272,6 +297,7 @@ class Checker {
 
   void check_equilibrium() {
     CheckResult& g = add("equilibrium.gradient", "grad V_d(q*) = 0");
+    locate(g, {field(spec_.V_d), q_star_field()});
     GiNaC::exmap at_star;
     for (std::size_t i = 0; i < model_.n; ++i) at_star[model_.q[i]] = model_.q_star(i, 0);
     const matrix grad = subs(gradient(model_.V_d, model_.q), at_star);
@@ -286,6 +312,7 @@ class Checker {
       }
     }
     CheckResult& h = add("equilibrium.hessian", "Hess V_d(q*) > 0");
+    locate(h, {field(spec_.V_d), q_star_field()});
     const matrix hess = jacobian(gradient(model_.V_d, model_.q), model_.q);
     const Eigen::MatrixXd hn = to_eigen(hess, equilibrium());
     const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(hn).eigenvalues();
@@ -300,6 +327,7 @@ class Checker {
 
   void check_poles(const ControlDesign& d) {
     CheckResult& r = add("design.poles", "no pole of the control laws inside the domain");
+    locate(r, {field(spec_.M_d), j2_field(), field(spec_.G)});
     std::vector<ex> laws;
     for (const matrix* a : std::initializer_list<const matrix*>{&model_.G_perp, &model_.J2, &d.u_es, &d.u_di, &d.compensation, &d.u0,
                             &d.U1, &d.paper.b0, &d.paper.B1, &d.matched.b0, &d.matched.B1}) {
@@ -327,6 +355,7 @@ class Checker {
 
   void check_linearization(const ControlDesign& d) {
     CheckResult& r = add("stability.linearization", "standard closed loop linearized at (q*, 0)");
+    locate(r, {field(spec_.Kv), field(spec_.V_d), field(spec_.M_d)});
     const matrix p = column(model_.p);
     const matrix u = d.u_es.add(d.u_di);
     const matrix q_dot = model_.M_inv.mul(p);
@@ -368,12 +397,14 @@ class Checker {
       return;
     }
     CheckResult& split = add("adaptive.split", "matched / unmatched parts of Phi^T beta");
+    locate(split, {field(spec_.Phi)});
     split.status = CheckStatus::Info;
     split.figure = "unmatched (I - Pi_G) Phi^T beta = " + str(d.unmatched_part);
     split.method = "Pi_G = G (G^T G)^-1 G^T";
     split.details.push_back("matched Pi_G Phi^T beta = " + str(d.matched_part));
 
     CheckResult& acc = add("adaptive.acceleration", "controller needs accelerations");
+    locate(acc, {field(spec_.Phi)});
     acc.status = CheckStatus::Info;
     if (d.needs_acceleration) {
       acc.figure = "yes: u* and/or beta_hat_dot depend on q_ddot (algebraic loop; on hardware "
@@ -390,6 +421,7 @@ class Checker {
       const std::string name = law == AdaptiveLaw::Paper ? "paper" : "matched";
       CheckResult& r = add("adaptive.remainder." + name,
                            fmt::format("d/dt H_d* for law \"{}\"{}", name, chosen ? " (chosen)" : ""));
+      locate(r, {field(spec_.Phi)});
       const ex predicted = subs(column({d.law(law).remainder}), model_.q_dot_from_p)(0, 0);
       const ex derived = derived_remainder(model_, d, law);
       const ZeroVerdict agree = tester_.test(derived - predicted);

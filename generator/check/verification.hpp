@@ -9,10 +9,17 @@
 
 #include "model/control_laws.hpp"
 #include "model/matching.hpp"
+#include "spec/diagnostics.hpp"
 
 namespace idapbc {
 
 enum class CheckStatus { Pass, Fail, Info };
+
+/// A field of the spec a check concerns, and where it is written.
+struct FieldLocation {
+  std::string field;  ///< the spec key, e.g. "design.M_d"
+  SourceLoc loc;
+};
 
 struct CheckResult {
   std::string id;      ///< stable machine name, e.g. "pde.kinetic"
@@ -21,6 +28,9 @@ struct CheckResult {
   std::string figure;  ///< the number or object that decided, e.g. "min eigenvalue 0.25"
   std::string method;  ///< how it was decided, e.g. "symbolic"
   std::vector<std::string> details;  ///< further lines (residuals, counterexamples, eigenvalues)
+  /// The fields it concerns, the one to change first: a FAIL line starts with
+  /// the first one's file:line:col, as a compiler's error does.
+  std::vector<FieldLocation> locations;
 };
 
 /// A derived expression for --show / --latex.
