@@ -7,7 +7,9 @@
  * a shared object and loaded with dlopen (a user's new spec).
  *
  * Conventions: vectors are contiguous doubles; matrices are column-major.
- * The flat parameter vector `prm` is [parameters..., gains..., gamma_1..k].
+ * The flat parameter vector `prm` is [parameters..., gains..., gamma_1..k],
+ * where the gains block holds the controller gains, then the spec's design
+ * constants (both the controller's, tunable with --set; n_gains counts both).
  * Pure C so that the table is ABI-stable across compilers.
  */
 #ifndef IDAPBC_SYSTEM_ABI_H
@@ -48,7 +50,8 @@ typedef struct idapbc_system {
   const char* spec_hash;
   const char* generator_version;
   int n, m, k, n_prm;
-  int n_parameters, n_gains; /* prm = [n_parameters, n_gains, k gamma] */
+  int n_parameters, n_gains; /* prm = [n_parameters, n_gains, k gamma]; n_gains: gains
+                              * and design constants */
   const idapbc_named* coordinates; /* n */
   const idapbc_named* inputs;      /* m */
   const idapbc_named* uncertain;   /* k */

@@ -65,6 +65,7 @@ endfunction()
 
 idapbc_test(test_diagnostics TIER unit LIBS idapbc_spec)
 idapbc_test(test_spec_loader TIER unit LIBS idapbc_spec)
+idapbc_test(test_spec_definitions TIER unit LIBS idapbc_spec)
 idapbc_test(test_spec_limits TIER unit LIBS idapbc_spec)
 # It asks the build's compilers which macros they predefine.
 target_compile_definitions(test_spec_limits PRIVATE IDAPBC_C_COMPILER="${CMAKE_C_COMPILER}"

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "check/math_text.hpp"
 #include "check/report_format.hpp"
 #include "check/verification.hpp"
 #include "spec/spec_loader.hpp"
@@ -260,4 +261,27 @@ TEST_CASE("a singular M_d is a FAIL line of the report, not an exception", "[che
     CHECK(md.status == CheckStatus::Fail);
     if (d == Derivation::Symbolic) CHECK_THAT(md.figure, Catch::Contains("M_d is singular"));
   }
+}
+
+TEST_CASE("a design with definitions, a design constant and sign() in Phi passes", "[check][definitions]") {
+  const Spec spec = load_spec(std::string(IDAPBC_TEST_DATA) + "/spec_language.toml");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  REQUIRE(v.report.passed());
+  // The report says what the names stand for, and writes the figures with them.
+  const std::string text = format_report_text(v.report);
+  CHECK(text.find("\nwhere r2 = L^2 + q1^2; r = sqrt(r2); theta = q2 - asinh(q1/L)/sqrt(2)\n") !=
+        std::string::npos);
+  CHECK(result(v.report, "design.J2").figure == "J2(1,2) = a*(p1*r - sqrt(2)*p2)*q1/r");
+  // --show: the definitions first, then every quantity folded.
+  REQUIRE(v.report.shown.size() > 3);
+  CHECK(v.report.shown[0].name == "r2");
+  CHECK(v.report.shown[1].name == "r");
+  CHECK(math_text(v.report.shown[1].value) == "sqrt(r2)");
+  const std::string shown = format_shown(v.report, false);
+  CHECK(shown.find("u_di = kv*(p1*r - sqrt(2)*p2)/(a*r^3)\n") != std::string::npos);
+  // Folding is for display: the model itself has no definition's symbol.
+  for (const Definition& d : spec.definitions) CHECK_FALSE(v.model.V_d.has(d.symbol));
+  // sign(q1_dot) of Phi reaches the adaptive law.
+  CHECK(shown.find("sign(q1_dot)") != std::string::npos);
 }

@@ -469,3 +469,29 @@ TEST_CASE("--latex prints the same expressions in LaTeX", "[cli][check][show]") 
   // sqrt(L^2 + q1^2) in J2, as LaTeX does it.
   CHECK(shown(r.out, "J2[1,2]", ": ").find("\\sqrt{") != std::string::npos);
 }
+
+TEST_CASE("definitions and design constants reach --show and the generated code", "[cli][definitions]") {
+  const std::string spec = std::string(IDAPBC_TEST_DATA) + "/spec_language.toml";
+  const Run show = run_idapbc({"check", "--show", spec});
+  INFO(show.out << show.err);
+  REQUIRE(show.exit_code == 0);
+  CHECK(show.out.find("\nwhere r2 = L^2 + q1^2; r = sqrt(r2); theta = q2 - asinh(q1/L)/sqrt(2)\n") !=
+        std::string::npos);
+  CHECK(show.out.find("\nr = sqrt(r2)\n") != std::string::npos);
+  CHECK(show.out.find("\nu_di = kv*(p1*r - sqrt(2)*p2)/(a*r^3)\n") != std::string::npos);
+
+  const ScratchDir dir;
+  const Run gen = run_idapbc({"generate", spec, "-o", (dir / "out").string()});
+  INFO(gen.err);
+  REQUIRE(gen.exit_code == 0);
+  const std::string controller = read_file(dir / "out/ball_and_beam_defs_controller.hpp");
+  CHECK(controller.find("// The spec's definitions, written out in the expressions below:\n"
+                        "//   r2 = L^2 + q1^2\n//   r = sqrt(r2)\n") != std::string::npos);
+  // The design constant is a member of Params, counted with the gains in prm.
+  CHECK(controller.find("  double a = 2.0;  ///< scale of M_d\n") != std::string::npos);
+  CHECK(controller.find("prm.a") != std::string::npos);
+  CHECK(read_file(dir / "out/ball_and_beam_defs_system.cpp").find("\n    2, 3,\n") != std::string::npos);
+  // sign(q1_dot) of Phi as the difference of two comparisons.
+  CHECK(controller.find("((q_dot[0] > 0) - (q_dot[0] < 0))") != std::string::npos);
+  for (const std::string& line : lines_of(controller)) CHECK(line.size() <= 100);
+}

@@ -47,7 +47,7 @@ std::string indented_block_after(const std::string& doc, const std::string& intr
 std::vector<std::pair<std::string, std::string>> documented_keys(const std::string& doc) {
   std::vector<std::pair<std::string, std::string>> keys;
   std::vector<std::string> tables;
-  const std::regex header(R"(\[\[?[a-z]+\]\]?)");
+  const std::regex header(R"(\[\[?[a-z_]+\]\]?)");
   for (const std::string& line : lines_of(doc)) {
     if (starts_with(line, "## ")) {
       tables.clear();
@@ -148,12 +148,15 @@ TEST_CASE("the documented limits of names and spec files are the loader's", "[do
 }
 
 TEST_CASE("every documented key is one the loader accepts there", "[docs]") {
-  const std::string reference = read_file(reference_spec_path());
+  // The reference spec with the one table it does not use.
+  const std::string reference = read_file(reference_spec_path()) +
+                                "\n[[design_constants]]\nname = \"a\"\nvalue = 1\n";
   const auto keys = documented_keys(read_file(kDoc));
   std::set<std::string> tables;
   for (const auto& [table, key] : keys) tables.insert(table);
   // Every table of the format has its own list.
   CHECK(tables == std::set<std::string>{"", "[[coordinates]]", "[[parameters]]", "[[gains]]",
+                                        "[[design_constants]]",
                                         "[[inputs]]", "[model]", "[design]", "[uncertainty]",
                                         "[[scenarios]]"});
   CHECK(keys.size() > 40);
@@ -180,11 +183,12 @@ namespace {
 /// allowed kinds, in the loader's words ("coordinates", "momenta", ...).
 std::map<std::string, std::set<std::string>> documented_symbol_rules(const std::string& doc) {
   const std::vector<std::string> kinds = {"coordinates", "velocities", "accelerations",
-                                          "momenta",     "parameters", "gains"};
+                                          "momenta",     "parameters", "gains",
+                                          "design_constants"};
   std::map<std::string, std::set<std::string>> rules;
   bool in_table = false;
   for (const std::string& line : lines_of(doc)) {
-    if (starts_with(line, "| Field | q | q_dot | q_ddot | p | parameters | gains |")) {
+    if (starts_with(line, "| Field | q | q_dot | q_ddot | p | parameters | gains | design constants |")) {
       in_table = true;
       continue;
     }
@@ -195,7 +199,7 @@ std::map<std::string, std::set<std::string>> documented_symbol_rules(const std::
     std::size_t at = 1;
     for (std::size_t bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1)
       cells.push_back(line.substr(at, bar - at));
-    REQUIRE(cells.size() == 7);
+    REQUIRE(cells.size() == 8);
     std::set<std::string> allowed;
     for (std::size_t i = 0; i < kinds.size(); ++i)
       if (cells[i + 1].find("yes") != std::string::npos) allowed.insert(kinds[i]);
@@ -228,14 +232,18 @@ TEST_CASE("the table of which names each field may use is the loader's", "[docs]
   };
   const std::vector<std::pair<std::string, std::string>> names_by_kind = {
       {"coordinates", "q1"}, {"velocities", "q1_dot"}, {"accelerations", "q1_ddot"},
-      {"momenta", "p1"},     {"parameters", "L"},      {"gains", "kv"}};
+      {"momenta", "p1"},     {"parameters", "L"},      {"gains", "kv"},
+      {"design_constants", "a"}};
   std::set<std::string> documented;
   for (const auto& [field, allowed] : rules) documented.insert(field);
   std::set<std::string> tested;
   for (const auto& [field, where] : fields) tested.insert(field);
   REQUIRE(documented == tested);
 
-  const std::string reference = read_file(reference_spec_path());
+  // The reference spec with a design constant 'a' declared (it has none).
+  std::string reference = read_file(reference_spec_path());
+  reference.replace(reference.find("[[inputs]]"), 0,
+                    "[[design_constants]]\nname = \"a\"\nvalue = 1\n\n");
   for (const auto& [field, where] : fields) {
     const auto& [from, to, message_name] = where;
     const std::set<std::string>& allowed = rules.at(field);
@@ -264,9 +272,11 @@ TEST_CASE("the table of which names each field may use is the loader's", "[docs]
     // "<field> may depend on coordinates, parameters and gains only; ..."
     const std::string prefix = message_name + " may depend on ";
     REQUIRE(starts_with(message, prefix));
-    const std::string list = message.substr(prefix.size(), message.find(" only") - prefix.size());
+    std::string list = message.substr(prefix.size(), message.find(" only") - prefix.size());
+    for (std::size_t d; (d = list.find("design constants")) != std::string::npos;)
+      list.replace(d, 16, "design_constants");
     std::set<std::string> loader;
-    const std::regex word("[a-z]+");
+    const std::regex word("[a-z_]+");
     for (std::sregex_iterator it(list.begin(), list.end(), word), end; it != end; ++it)
       if (it->str() != "and") loader.insert(it->str());
     CHECK(loader == allowed);

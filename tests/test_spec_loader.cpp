@@ -334,13 +334,13 @@ TEST_CASE("a symbol the field may not use says what it is") {
   SECTION("a velocity in V_d") {
     const Failure f = failure_of(edit(kBase, R"~("q1^2 + q2^2")~", R"~("q1^2 + q2_dot^2")~"));
     CHECK(f.headline ==
-          "t.toml:31:15: error: V_d may depend on coordinates, parameters and gains only; "
+          "t.toml:31:15: error: V_d may depend on coordinates, parameters, gains and design constants only; "
           "'q2_dot' is a velocity");
   }
   SECTION("a coordinate in q_star") {
     const Failure f = failure_of(edit(kBase, R"~(q_star = ["0", "0"])~", R"~(q_star = ["0", "2*q1"])~"));
     CHECK(f.headline ==
-          "t.toml:34:19: error: q_star may depend on parameters only; 'q1' is a coordinate");
+          "t.toml:34:19: error: q_star may depend on parameters and design constants only; 'q1' is a coordinate");
   }
   SECTION("a gain in Phi") {
     const Failure f = failure_of(edit(kBase, R"~("q1_dot", "q2_ddot")~", R"~("kv*q1_dot", "q2_ddot")~"));
@@ -605,7 +605,7 @@ TEST_CASE("unknown keys get a did-you-mean hint") {
   CHECK(failure_of(edit(kBase, "name = \"s1\"", "name = \"s1\"\nzzz = 1")).headline ==
         "t.toml:43:1: error: unknown key 'zzz' in [[scenarios]]");
   CHECK(failure_of(edit(kBase, "set = { kv = 3, L = 2 }", "set = { kw = 3, L = 2 }")).headline ==
-        "t.toml:45:9: error: 'kw' in 'set' is not a declared parameter or gain; did you mean 'kv'?");
+        "t.toml:45:9: error: 'kw' in 'set' is not a declared parameter, gain or design constant; did you mean 'kv'?");
 }
 
 TEST_CASE("names must be valid, unreserved and unique") {

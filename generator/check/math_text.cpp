@@ -53,6 +53,85 @@ GiNaC::ex expand_factors(const GiNaC::ex& e) {
 
 }  // namespace
 
+namespace {
+
+/// b^e -> s^(e/a) wherever e/a is an integer, for a pattern b^a that s
+/// names (GiNaC's algebraic subs misses b^(-3/2) for b^(1/2)).
+struct FoldPower : GiNaC::map_function {
+  GiNaC::ex base, exponent, symbol;
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    if (GiNaC::is_exactly_a<GiNaC::power>(e) && e.op(0).is_equal(base)) {
+      const GiNaC::ex ratio = e.op(1) / exponent;
+      if (GiNaC::is_a<GiNaC::numeric>(ratio) && GiNaC::ex_to<GiNaC::numeric>(ratio).is_integer())
+        return GiNaC::pow(symbol, ratio);
+    }
+    return e.map(*this);
+  }
+};
+
+}  // namespace
+
+GiNaC::ex fold_definitions(const GiNaC::ex& e, const std::vector<Definition>& definitions) {
+  // In file order, each value itself folded by those above it: once r2
+  // stands for L^2 + q1^2, r = sqrt(L^2 + q1^2) is found as sqrt(r2).
+  GiNaC::ex out = e;
+  GiNaC::exmap above;
+  for (const Definition& d : definitions) {
+    GiNaC::ex pattern;
+    try {
+      pattern = d.value.subs(above, GiNaC::subs_options::algebraic);
+    } catch (const std::exception&) {
+      pattern = d.value;
+    }
+    if (GiNaC::is_a<GiNaC::numeric>(pattern)) continue;  // 2 -> c everywhere would mislead
+    try {
+      // GiNaC matches whole positive powers of a pattern: 1/r^3 needs 1/r.
+      const GiNaC::exmap both{{pattern, d.symbol}, {GiNaC::pow(pattern, -1), GiNaC::pow(d.symbol, -1)}};
+      out = out.subs(both, GiNaC::subs_options::algebraic);
+      if (GiNaC::is_exactly_a<GiNaC::power>(pattern)) {
+        FoldPower fold;
+        fold.base = pattern.op(0);
+        fold.exponent = pattern.op(1);
+        fold.symbol = d.symbol;
+        out = fold(out);
+      }
+      above[pattern] = d.symbol;
+    } catch (const std::exception&) {
+      // GiNaC may refuse a pattern it cannot match: leave that one out.
+    }
+  }
+  return out;
+}
+
+GiNaC::ex readable(const GiNaC::ex& input, const std::vector<Definition>& definitions) {
+  if (definitions.empty()) return readable(input);
+  if (!within_budget(input, kSimplifyBudget)) return fold_definitions(input, definitions);
+  std::vector<GiNaC::ex> forms{input, readable(input)};
+  // The forms readable() compares, each folded: a factored one may show a
+  // definition that the shortest unfolded form has expanded away.
+  try {
+    forms.push_back(expand_factors(GiNaC::factor(GiNaC::normal(input))));
+  } catch (const std::exception&) {
+  }
+  try {
+    forms.push_back(GiNaC::collect_common_factors(input));
+  } catch (const std::exception&) {
+  }
+  GiNaC::ex best;
+  std::string best_text;
+  for (const GiNaC::ex& form : forms) {
+    if (!within_budget(form, kSimplifyBudget)) continue;
+    const GiNaC::ex folded = fold_definitions(form, definitions);
+    const std::string text = math_text(folded);
+    if (best_text.empty() || text.size() < best_text.size() ||
+        (text.size() == best_text.size() && text < best_text)) {
+      best = folded;
+      best_text = text;
+    }
+  }
+  return best_text.empty() ? input : best;
+}
+
 GiNaC::ex readable(const GiNaC::ex& input) {
   // factor() and normal() can grow without bound on large expressions.
   if (!within_budget(input, kSimplifyBudget)) return input;

@@ -9,6 +9,9 @@
 #include <ginac/ginac.h>
 
 #include <string>
+#include <vector>
+
+#include "spec/spec.hpp"
 
 namespace idapbc {
 
@@ -19,6 +22,17 @@ std::string math_text(const GiNaC::ex& e);
 /// factors collected (L^2 sqrt(b) + q1^2 sqrt(b) -> b^(3/2) for b = L^2 + q1^2),
 /// as one fraction with collected numerator and denominator, factored.
 GiNaC::ex readable(const GiNaC::ex& e);
+
+/// `e` with the value of each definition replaced by its name (in file
+/// order, each value folded by those above it), where the value occurs
+/// as a subexpression (a product or power of it included: r2^(3/2) for
+/// (L^2 + q1^2)^(3/2)). A definition that is a number is left alone. For
+/// display only: the names are symbols no later stage knows.
+GiNaC::ex fold_definitions(const GiNaC::ex& e, const std::vector<Definition>& definitions);
+
+/// readable(), measured and returned with the definitions folded in: the
+/// shortest of its forms once the names stand for their values.
+GiNaC::ex readable(const GiNaC::ex& e, const std::vector<Definition>& definitions);
 
 /// `a` as [a11, a12; a21, a22], each entry through math_text().
 std::string math_text(const GiNaC::matrix& a);

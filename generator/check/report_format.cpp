@@ -70,6 +70,11 @@ std::string location_prefix(const SourceLoc& loc) {
 
 std::string format_report_text(const CheckReport& report, bool with_timing) {
   std::string out = fmt::format("{} ({})\n", report.title, report.spec_path);
+  // The figures below use the spec's definitions: say what they stand for.
+  std::string definitions;
+  for (const auto& [name, text] : report.definitions)
+    definitions += fmt::format("{}{} = {}", definitions.empty() ? "" : "; ", name, text);
+  if (!definitions.empty()) out += wrapped("where ", definitions, 6);
   std::size_t width = 0;
   for (const CheckResult& r : report.results) width = std::max(width, r.title.size());
   int pass = 0, fail = 0, info = 0;
@@ -107,6 +112,8 @@ std::string format_report_json(const CheckReport& report) {
   j["spec"] = report.spec_path;
   j["passed"] = report.passed();
   j["seconds"] = report.seconds;
+  j["definitions"] = nlohmann::ordered_json::object();
+  for (const auto& [name, text] : report.definitions) j["definitions"][name] = text;
   j["checks"] = nlohmann::ordered_json::array();
   for (const CheckResult& r : report.results) {
     nlohmann::ordered_json c;

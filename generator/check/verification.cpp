@@ -97,6 +97,7 @@ class Checker {
       stage("preparing --show");
       show(out.design);
     }
+    for (const Definition& d : spec_.definitions) report_.definitions.emplace_back(d.name, d.text);
     report_.system = spec_.name;
     report_.title = spec_.title;
     report_.spec_path = spec_.path;
@@ -261,7 +262,7 @@ class Checker {
     for (std::size_t i = 0; i < model_.n; ++i)
       for (std::size_t j = i + 1; j < model_.n; ++j)
         entries += fmt::format("{}J2({},{}) = {}", entries.empty() ? "" : "; ", i + 1, j + 1,
-                               str(readable(sol.J2(i, j))));
+                               str(shown(sol.J2(i, j))));
     r.figure = entries;
     for (const std::string& f : sol.free_unknowns)
       r.details.push_back("free unknown set to zero (for another member of the family, give all of J2 "
@@ -436,29 +437,40 @@ class Checker {
       r.status = chosen ? CheckStatus::Pass : CheckStatus::Info;
       r.figure = vanishes.is_zero
                      ? "= -y_d^T Kv y_d exactly (remainder vanishes)"
-                     : "= -y_d^T Kv y_d + " + str(readable(d.law(law).remainder)) + "  (not sign-definite)";
+                     : "= -y_d^T Kv y_d + " + str(shown(d.law(law).remainder)) + "  (not sign-definite)";
     }
   }
 
+  /// `e` as people read it: its shortest form, the spec's definitions folded in.
+  ex shown(const ex& e) const { return readable(e, spec_.definitions); }
+
   void show(const ControlDesign& d) {
+    // The definitions first, each in terms of those above it: the names the
+    // quantities below are written with.
+    for (std::size_t i = 0; i < spec_.definitions.size(); ++i) {
+      const std::vector<Definition> above(spec_.definitions.begin(),
+                                          spec_.definitions.begin() + static_cast<long>(i));
+      report_.shown.push_back({spec_.definitions[i].name,
+                               fold_definitions(spec_.definitions[i].value, above)});
+    }
     auto put = [&](const std::string& name, const matrix& a) {
       for (unsigned i = 0; i < a.rows(); ++i)
         for (unsigned j = 0; j < a.cols(); ++j)
           report_.shown.push_back({a.rows() * a.cols() == 1 ? name
                                    : a.cols() == 1 ? fmt::format("{}[{}]", name, i + 1)
                                                    : fmt::format("{}[{},{}]", name, i + 1, j + 1),
-                                   readable(a(i, j))});
+                                   shown(a(i, j))});
     };
     for (std::size_t i = 0; i < model_.n; ++i)
       for (std::size_t j = i + 1; j < model_.n; ++j)
-        report_.shown.push_back({fmt::format("J2[{},{}]", i + 1, j + 1), readable(model_.J2(i, j))});
+        report_.shown.push_back({fmt::format("J2[{},{}]", i + 1, j + 1), shown(model_.J2(i, j))});
     put("u_es", d.u_es);
     put("u_di", d.u_di);
     if (model_.k > 0) {
       put("u_di_star", d.u_di_star);
       const auto& law = d.law(spec_.law);
       put("beta_hat_dot", law.beta_hat_dot);
-      report_.shown.push_back({"dHd_star_dt + y_d^T Kv y_d", readable(law.remainder)});
+      report_.shown.push_back({"dHd_star_dt + y_d^T Kv y_d", shown(law.remainder)});
     }
   }
 

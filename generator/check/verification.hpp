@@ -43,6 +43,8 @@ struct CheckReport {
   std::string system, title, spec_path;
   std::vector<CheckResult> results;
   std::vector<ShownExpression> shown;
+  /// The spec's [definitions] as written (name, text): the figures use them.
+  std::vector<std::pair<std::string, std::string>> definitions;
   double seconds = 0;
   bool passed() const;
 };

@@ -95,13 +95,21 @@ mustache::data common_data(const Spec& spec, Precision precision) {
   d.set("title_literal", c_string_literal(spec.title));
   d.set("version", IDAPBC_VERSION);
   d.set("spec_hash", spec_hash(spec.text));
+  // The spec's [definitions]: the code writes their values out, the comment
+  // keeps the names.
+  std::string definitions;
+  for (const Definition& def : spec.definitions)
+    definitions += (definitions.empty() ? "" : "\n") +
+                   wrap_at_spaces("//   " + comment_text(def.name + " = " + def.text), 0, "//     ");
+  d.set("has_definitions", !spec.definitions.empty());
+  d.set("definitions", definitions);
   d.set("n", std::to_string(spec.n()));
   d.set("m", std::to_string(spec.m()));
   d.set("k", std::to_string(spec.k()));
 
   mustache::list params;
   std::size_t index = 0;
-  for (const auto* group : {&spec.parameters, &spec.gains})
+  for (const auto* group : {&spec.parameters, &spec.gains, &spec.design_constants})
     for (const Constant& c : *group) {
       mustache::data p;
       p.set("name", c.name);
@@ -160,10 +168,11 @@ mustache::data struct_data(const RenderedStruct& s) {
   return d;
 }
 
-/// The flat parameter vector [parameters, gains, gamma] of a scenario.
+/// The flat parameter vector [parameters, gains, design constants, gamma] of
+/// a scenario.
 std::vector<double> scenario_prm(const Spec& spec, const Scenario& sc) {
   std::vector<double> prm;
-  for (const auto* group : {&spec.parameters, &spec.gains})
+  for (const auto* group : {&spec.parameters, &spec.gains, &spec.design_constants})
     for (const Constant& c : *group) {
       const auto it = sc.overrides.find(c.name);
       prm.push_back(it == sc.overrides.end() ? c.value : it->second);
@@ -184,7 +193,7 @@ void add_system_data(mustache::data& d, const Spec& spec, const Verification& v)
   }
   for (const Input& u : spec.inputs) inputs.push_back(named(u.name, u.label, u.unit));
   for (const UncertainParameter& b : spec.uncertain) uncertain.push_back(named(b.name, b.label, ""));
-  for (const auto* group : {&spec.parameters, &spec.gains})
+  for (const auto* group : {&spec.parameters, &spec.gains, &spec.design_constants})
     for (const Constant& c : *group) {
       prm_info.push_back(named(c.name, c.label, c.unit));
       prm_default.push_back(c.value);
@@ -206,7 +215,9 @@ void add_system_data(mustache::data& d, const Spec& spec, const Verification& v)
   d.set("q_star", join_doubles(q_star));
   d.set("n_prm", std::to_string(prm_default.size()));
   d.set("n_parameters", std::to_string(spec.parameters.size()));
-  d.set("n_gains", std::to_string(spec.gains.size()));
+  // The design constants are counted with the gains: prm's layout
+  // [n_parameters, n_gains, k gamma] and the ABI are unchanged.
+  d.set("n_gains", std::to_string(spec.gains.size() + spec.design_constants.size()));
   d.set("needs_acceleration", v.design.needs_acceleration ? "1" : "0");
   d.set("default_law", spec.law == AdaptiveLaw::Matched ? "IDAPBC_LAW_MATCHED" : "IDAPBC_LAW_PAPER");
 

@@ -107,6 +107,7 @@ NameTable name_table(const SymbolicModel& s, Target target) {
   const char* member = target == Target::C ? "prm->" : "prm.";
   for (const Constant& c : s.spec->parameters) names[c.symbol] = member + c.name;
   for (const Constant& c : s.spec->gains) names[c.symbol] = member + c.name;
+  for (const Constant& c : s.spec->design_constants) names[c.symbol] = member + c.name;
   for (std::size_t i = 0; i < s.gamma.size(); ++i)
     names[s.gamma[i]] = fmt::format("{}gamma[{}]", member, i);
   // The structured derivation's inverses: locals filled by inverse_prelude().

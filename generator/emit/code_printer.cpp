@@ -385,6 +385,13 @@ Code CodePrinter::integer_power(const ex& base, long n) {
 
 Code CodePrinter::render_call(const ex& e) {
   const std::string name = ex_to<GiNaC::function>(e).get_name();
+  // The spec's sign(x) (GiNaC's csgn, allowed in Phi only): -1, 0 or 1, as
+  // the difference of two comparisons in C and C++, which have no sign().
+  if (name == "csgn" && e.nops() == 1) {
+    const Code x = operand(e.op(0));
+    if (language_ == Language::Math) return call("sign", {x});
+    return {"((" + x.text + " > 0) - (" + x.text + " < 0))", Binding::Atom};
+  }
   const MathFunction* f = find_math_function(name);
   if (f == nullptr && language_ != Language::Math)
     throw CodegenError("cannot print " + describe(e) + ": the function '" + name + "' has no " +

@@ -102,6 +102,7 @@ SymbolicModel build_model(const Spec& spec, Derivation derivation) {
   }
   for (const Constant& c : spec.parameters) s.parameters.push_back(c.symbol);
   for (const Constant& c : spec.gains) s.gains.push_back(c.symbol);
+  for (const Constant& c : spec.design_constants) s.gains.push_back(c.symbol);
 
   s.M = spec.M.value;
   s.V = spec.V.value;
@@ -221,6 +222,7 @@ GiNaC::exmap SymbolicModel::nominal() const {
   GiNaC::exmap v;
   for (const Constant& c : spec->parameters) v[c.symbol] = c.value;
   for (const Constant& c : spec->gains) v[c.symbol] = c.value;
+  for (const Constant& c : spec->design_constants) v[c.symbol] = c.value;
   for (std::size_t i = 0; i < k; ++i)
     v[gamma[i]] = i < spec->gamma.size() ? spec->gamma[i] : 1.0;
   return v;
@@ -244,6 +246,8 @@ std::vector<SampleBox> SymbolicModel::sample_boxes(Boxes which) const {
     boxes.push_back({q[i], spec->coordinates[i].lo, spec->coordinates[i].hi});
   for (const Constant& c : spec->parameters) boxes.push_back({c.symbol, lower_of(c), upper_of(c)});
   for (const Constant& c : spec->gains) boxes.push_back({c.symbol, lower_of(c), upper_of(c)});
+  for (const Constant& c : spec->design_constants)
+    boxes.push_back({c.symbol, lower_of(c), upper_of(c)});
   for (std::size_t i = 0; i < k; ++i) boxes.push_back({gamma[i], 0.1, 2.0});
   auto add_all = [&](const Symbols& syms, double lo, double hi) {
     for (const ex& s : syms) boxes.push_back({s, lo, hi});

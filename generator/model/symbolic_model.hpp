@@ -26,7 +26,9 @@ struct SymbolicModel {
 
   Symbols q, q_dot, q_ddot, p;   ///< size n each
   Symbols beta, beta_hat, gamma; ///< size k each (gamma_i are positive)
-  Symbols parameters, gains;     ///< physical parameters, controller gains
+  /// Physical parameters; controller gains, then design constants (both the
+  /// controller's, tunable: the prm block after the parameters).
+  Symbols parameters, gains;
 
   /// Whether M_inv and M_d_inv are symbols (InverseSymbols) rather than
   /// closed forms; differentiate through diff_q() so that both work.

@@ -53,10 +53,11 @@ void declare_momenta(LoadContext& ctx) {
   }
 }
 
-/// Parameters and gains: declared here, values read in read_constant_values.
+/// Parameters, gains and design constants: declared here, values read in
+/// read_values.
 void declare_constants(LoadContext& ctx, const std::string& key, std::vector<Constant>& out,
                        SymbolKind kind, bool positive_by_default) {
-  const std::string owner = kind == SymbolKind::Gain ? "a gain" : "a parameter";
+  const std::string owner = describe(kind);
   for (const toml::table* table : table_array(ctx, key, false)) {
     const TableReader t(ctx.spec, *table, "[[" + key + "]]", kConstantKeys);
     Constant c;
@@ -144,6 +145,7 @@ void read_values(LoadContext& ctx) {
   };
   read_constants("parameters", spec.parameters, "parameter");
   read_constants("gains", spec.gains, "gain");
+  read_constants("design_constants", spec.design_constants, "design constant");
 }
 
 }  // namespace
@@ -165,6 +167,9 @@ void load_declarations(LoadContext& ctx) {
   declare_momenta(ctx);
   declare_constants(ctx, "parameters", spec.parameters, SymbolKind::Parameter, false);
   declare_constants(ctx, "gains", spec.gains, SymbolKind::Gain, true);
+  // Not positive unless declared so: a design constant may have either sign
+  // (an off-diagonal entry of M_d).
+  declare_constants(ctx, "design_constants", spec.design_constants, SymbolKind::Design, false);
   declare_inputs(ctx);
   declare_uncertain(ctx);
   read_values(ctx);

@@ -1,4 +1,4 @@
-// Step 2 of loading: the expressions of [model], [design] and [uncertainty],
+// Step 3 of loading: the expressions of [model], [design] and [uncertainty],
 // each parsed against the symbols its field may use (docs/mathematics.md §2-§4),
 // then the matrix checks.
 #include <fmt/format.h>
@@ -16,15 +16,17 @@ namespace {
 
 using K = SymbolKind;
 
-// Which symbols each field may use.
-const ExpressionField kM{"M", {K::Coordinate, K::Parameter}};
-const ExpressionField kV{"V", {K::Coordinate, K::Parameter}};
-const ExpressionField kG{"G", {K::Coordinate, K::Parameter}};
-const ExpressionField kMd{"M_d", {K::Coordinate, K::Parameter}};
-const ExpressionField kVd{"V_d", {K::Coordinate, K::Parameter, K::Gain}};
-const ExpressionField kJ2{"J2", {K::Coordinate, K::Momentum, K::Parameter, K::Gain}};
-const ExpressionField kKv{"Kv", {K::Coordinate, K::Parameter, K::Gain}};
-const ExpressionField kQStar{"q_star", {K::Parameter}};
+// Which symbols each field may use, and whether the checks differentiate it
+// (then sign() is refused). Design constants are the controller's: never in
+// the plant (M, V, G, Phi).
+const ExpressionField kM{"M", {K::Coordinate, K::Parameter}, true};
+const ExpressionField kV{"V", {K::Coordinate, K::Parameter}, true};
+const ExpressionField kG{"G", {K::Coordinate, K::Parameter}, true};
+const ExpressionField kMd{"M_d", {K::Coordinate, K::Parameter, K::Design}, true};
+const ExpressionField kVd{"V_d", {K::Coordinate, K::Parameter, K::Gain, K::Design}, true};
+const ExpressionField kJ2{"J2", {K::Coordinate, K::Momentum, K::Parameter, K::Gain, K::Design}, true};
+const ExpressionField kKv{"Kv", {K::Coordinate, K::Parameter, K::Gain, K::Design}, true};
+const ExpressionField kQStar{"q_star", {K::Parameter, K::Design}};
 const ExpressionField kPhi{"Phi", {K::Coordinate, K::Velocity, K::Acceleration, K::Parameter}};
 
 /// The number of checking points: the 1e-12 comparisons need few, the rank

@@ -33,9 +33,11 @@ std::string plural(SymbolKind kind) {
     case SymbolKind::Momentum: return "momenta";
     case SymbolKind::Parameter: return "parameters";
     case SymbolKind::Gain: return "gains";
+    case SymbolKind::Design: return "design constants";
     case SymbolKind::Uncertain: return "uncertain parameters";
     case SymbolKind::Estimate: return "estimates";
     case SymbolKind::Input: return "inputs";
+    case SymbolKind::Definition: return "definitions";
   }
   return {};
 }
@@ -50,6 +52,18 @@ std::string allowed_clause(const ExpressionField& field) {
     list += plural(field.allowed[i]);
   }
   return field.name + " may depend on " + list + " only";
+}
+
+/// Said when a plant field names a design constant.
+constexpr const char* kDesignConstantHint =
+    " (design constants are the controller's: the plant's M, V, G and Phi may not use them)";
+
+/// Why a function that is not differentiable everywhere is refused in a
+/// field the checks differentiate.
+std::string not_differentiable_message(const std::string& field, const std::string& what) {
+  return fmt::format("{} not differentiable at 0, and {} is differentiated (the matching "
+                     "PDEs, the equilibrium and the linearization): sign() may appear in Phi "
+                     "only", what, field);
 }
 
 // ---------------------------------------------------------------- tokens
@@ -153,6 +167,9 @@ class Scanner {
   /// placeholder(i), which GiNaC can read without computing anything.
   const std::string& shape() const { return shape_; }
   const std::vector<Number>& numbers() const { return numbers_; }
+  const ExpressionUses& uses() const { return uses_; }
+  /// The definitions the text names, each once per use.
+  const std::vector<std::string>& used_definitions() const { return used_definitions_; }
   // User names cannot contain "__" (identifiers.hpp), so this is no name of theirs.
   static std::string placeholder(std::size_t i) { return "number__" + std::to_string(i); }
 
@@ -203,8 +220,16 @@ class Scanner {
         throw ExpressionError(t.offset, fmt::format("unknown function '{}'{}", t.text,
                                                     did_you_mean(t.text, function_names())));
       }
+      if (t.text == "sign") {
+        // Not differentiable at 0: refused where the field is differentiated.
+        if (field_.differentiated)
+          throw ExpressionError(t.offset, not_differentiable_message(field_.name, "sign() is"));
+        uses_.not_differentiable = "sign";
+      }
       const std::string_view reciprocal = reciprocal_function(t.text);
-      emit(reciprocal.empty() ? std::string(t.text) : "(1/" + std::string(reciprocal));
+      emit(t.text == "sign" ? std::string("csgn")
+           : reciprocal.empty() ? std::string(t.text)
+                                : "(1/" + std::string(reciprocal));
       open(tokens_[++pos_], true, std::string(t.text));
       return;
     }
@@ -216,10 +241,16 @@ class Scanner {
     operand_done();
   }
 
-  void check_symbol(const Token& t) const {
+  void check_symbol(const Token& t) {
     const SymbolTable::Entry* entry = symbols_.find(t.text);
+    if (entry && entry->kind == SymbolKind::Definition) {
+      check_definition(t, *entry);
+      return;
+    }
     if (!entry) {
       std::vector<std::string> candidates = symbols_.names_of(field_.allowed);
+      for (const std::string& d : symbols_.names_of({SymbolKind::Definition}))
+        if (symbols_.find(d)->defined) candidates.push_back(d);  // those it may use
       candidates.push_back("pi");
       const auto functions = function_names();
       candidates.insert(candidates.end(), functions.begin(), functions.end());
@@ -228,8 +259,46 @@ class Scanner {
     }
     if (std::find(field_.allowed.begin(), field_.allowed.end(), entry->kind) ==
         field_.allowed.end())
-      throw ExpressionError(t.offset, fmt::format("{}; '{}' is {}", allowed_clause(field_),
-                                                  t.text, describe(entry->kind)));
+      throw ExpressionError(t.offset, fmt::format("{}; '{}' is {}{}", allowed_clause(field_),
+                                                  t.text, describe(entry->kind),
+                                                  entry->kind == SymbolKind::Design
+                                                      ? kDesignConstantHint : ""));
+    record(entry->kind, std::string(t.text));
+  }
+
+  /// A definition may stand where every name it uses may.
+  void check_definition(const Token& t, const SymbolTable::Entry& entry) {
+    if (!entry.defined)
+      throw ExpressionError(
+          t.offset, field_.definition == t.text
+                        ? fmt::format("definition '{}' uses itself", t.text)
+                        : fmt::format("'{}' is defined later in [definitions] (line {}); a "
+                                      "definition may only use those above it, so none can "
+                                      "depend on itself",
+                                      t.text, entry.line));
+    for (const auto& [kind, name] : entry.uses.kinds) {
+      if (std::find(field_.allowed.begin(), field_.allowed.end(), kind) == field_.allowed.end())
+        throw ExpressionError(t.offset, fmt::format("{}; '{}' is a definition that uses '{}', {}{}",
+                                                    allowed_clause(field_), t.text, name,
+                                                    describe(kind),
+                                                    kind == SymbolKind::Design
+                                                        ? kDesignConstantHint : ""));
+      record(kind, name);
+    }
+    if (!entry.uses.not_differentiable.empty()) {
+      if (field_.differentiated)
+        throw ExpressionError(t.offset, not_differentiable_message(
+                                            field_.name, fmt::format("'{}' calls {}(), which is", t.text,
+                                                                     entry.uses.not_differentiable)));
+      uses_.not_differentiable = entry.uses.not_differentiable;
+    }
+    used_definitions_.emplace_back(t.text);
+  }
+
+  void record(SymbolKind kind, const std::string& name) {
+    for (const auto& [k, n] : uses_.kinds)
+      if (k == kind) return;
+    uses_.kinds.emplace_back(kind, name);
   }
 
   void op(const Token& t) {
@@ -330,6 +399,8 @@ class Scanner {
   bool expect_operand_ = true;
   std::string out_, shape_;
   std::vector<Number> numbers_;
+  ExpressionUses uses_;
+  std::vector<std::string> used_definitions_;
 };
 
 /// Estimates, on the expression GiNaC read from Scanner::shape() (numbers as
@@ -340,22 +411,17 @@ class Scanner {
 class CostEstimate {
  public:
   CostEstimate(const std::vector<Scanner::Number>& numbers, const GiNaC::exmap& placeholders,
+               std::map<GiNaC::ex, ExpressionCost, GiNaC::ex_is_less> definitions,
                const std::string& field)
-      : numbers_(numbers), field_(field) {
+      : numbers_(numbers), field_(field), definitions_(std::move(definitions)) {
     for (const auto& [symbol, index] : placeholders)
       index_[symbol] = static_cast<std::size_t>(GiNaC::ex_to<GiNaC::numeric>(index).to_int());
   }
 
-  void check(const GiNaC::ex& shape) { visit(shape); }
+  ExpressionCost check(const GiNaC::ex& shape) { return visit(shape); }
 
  private:
-  struct Info {
-    bool constant = true;
-    double value = 0;        ///< when constant (may be inf)
-    double digits = 0;       ///< when constant: about log10 |value|
-    double degree = 0;       ///< polynomial degree if expanded
-    double terms = 1;        ///< number of terms if expanded
-    int exponentials = 0;    ///< nesting of exp, sinh, cosh and x^y
+  struct Info : ExpressionCost {
     std::size_t offset = kNowhere;  ///< of its first number
     std::size_t at = kNowhere;      ///< where to point when it is too much, if not there
   };
@@ -380,6 +446,10 @@ class CostEstimate {
     if (info.exponentials > limits::kExponentialNesting)
       fail(info, fmt::format("{} nests exponentials (exp, sinh, cosh, x^y) {} deep; the limit "
                              "is {}", field_, info.exponentials, limits::kExponentialNesting));
+    if (info.nodes > limits::kWrittenOutNodes)
+      fail(info, fmt::format("{} would have about {:.6g} nodes with its definitions written "
+                             "out; the limit is {:.0f}", field_, info.nodes,
+                             limits::kWrittenOutNodes));
     return info;
   }
 
@@ -402,6 +472,16 @@ class CostEstimate {
   }
 
   Info node(const GiNaC::ex& e) {
+    Info info = node_of_tree(e);
+    if (!GiNaC::is_a<GiNaC::symbol>(e) && !GiNaC::is_a<GiNaC::numeric>(e)) {
+      info.nodes = 1;
+      for (const auto& child : e) info.nodes += nodes_.at(child);
+    }
+    nodes_[e] = info.nodes;
+    return info;
+  }
+
+  Info node_of_tree(const GiNaC::ex& e) {
     Info info;
     if (GiNaC::is_a<GiNaC::numeric>(e)) {
       const auto& x = GiNaC::ex_to<GiNaC::numeric>(e);  // GiNaC's own: 1/2 of sqrt, -1
@@ -410,6 +490,10 @@ class CostEstimate {
       return info;
     }
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      if (const auto it = definitions_.find(e); it != definitions_.end()) {
+        static_cast<ExpressionCost&>(info) = it->second;
+        return info;
+      }
       if (const auto it = index_.find(e); it != index_.end()) {
         const Scanner::Number& n = numbers_.at(it->second);
         info.digits = digits_of(n.value);
@@ -502,6 +586,10 @@ class CostEstimate {
   const std::vector<Scanner::Number>& numbers_;
   const std::string& field_;
   std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> index_;
+  /// The definitions' placeholders and what each costs written out.
+  std::map<GiNaC::ex, ExpressionCost, GiNaC::ex_is_less> definitions_;
+  /// Tree nodes of each subexpression visited (its children are visited first).
+  std::map<GiNaC::ex, double, GiNaC::ex_is_less> nodes_;
 };
 
 /// GiNaC's message without its "parse error at line 0, column 0" prefix,
@@ -532,15 +620,38 @@ std::string describe(SymbolKind kind) {
     case SymbolKind::Momentum: return "a momentum";
     case SymbolKind::Parameter: return "a parameter";
     case SymbolKind::Gain: return "a gain";
+    case SymbolKind::Design: return "a design constant";
     case SymbolKind::Uncertain: return "an uncertain parameter";
     case SymbolKind::Estimate: return "the estimate of an uncertain parameter";
     case SymbolKind::Input: return "an input";
+    case SymbolKind::Definition: return "a definition";
   }
   return {};
 }
 
 void SymbolTable::add(const std::string& name, const GiNaC::ex& symbol, SymbolKind kind) {
-  entries_.push_back({name, Entry{symbol, kind}});
+  Entry entry;
+  entry.symbol = symbol;
+  entry.kind = kind;
+  entries_.emplace_back(name, entry);
+}
+
+void SymbolTable::declare_definition(const std::string& name, int line) {
+  Entry entry;
+  entry.kind = SymbolKind::Definition;
+  entry.line = line;
+  entries_.emplace_back(name, entry);
+}
+
+void SymbolTable::define(const std::string& name, const GiNaC::ex& value,
+                         const ExpressionUses& uses, const ExpressionCost& cost) {
+  for (auto& [entry_name, entry] : entries_)
+    if (entry_name == name) {
+      entry.symbol = value;
+      entry.uses = uses;
+      entry.cost = cost;
+      entry.defined = true;
+    }
 }
 
 const SymbolTable::Entry* SymbolTable::find(std::string_view name) const {
@@ -561,14 +672,15 @@ const std::map<std::string, int, std::less<>>& expression_functions() {
       {"sin", 1},   {"cos", 1},   {"tan", 1},   {"asin", 1},  {"acos", 1},  {"atan", 1},
       {"sinh", 1},  {"cosh", 1},  {"tanh", 1},  {"asinh", 1}, {"acosh", 1}, {"atanh", 1},
       {"exp", 1},   {"log", 1},   {"sqrt", 1},  {"abs", 1},   {"pow", 2},
-      {"sec", 1},   {"csc", 1},   {"cot", 1}};
+      {"sec", 1},   {"csc", 1},   {"cot", 1},   {"sign", 1}};
   return functions;
 }
 
 
 
 GiNaC::ex parse_expression(std::string_view text, const ExpressionField& field,
-                           const SymbolTable& symbols) {
+                           const SymbolTable& symbols, ExpressionUses* uses,
+                           ExpressionCost* cost) {
   if (text.size() > limits::kExpressionBytes)
     throw ExpressionError(0, fmt::format("{} is {} bytes long; the limit is {} (64 KiB)",
                                          field.name, text.size(), limits::kExpressionBytes));
@@ -580,9 +692,19 @@ GiNaC::ex parse_expression(std::string_view text, const ExpressionField& field,
     table[name] = symbols.find(name)->symbol;
   table["pi"] = GiNaC::Pi;
 
-  // First the shape, numbers as symbols: what would the real thing cost?
+  // First the shape, numbers and definitions as symbols: what would the real
+  // thing cost?
   {
     GiNaC::symtab shape_table = table;
+    std::map<GiNaC::ex, ExpressionCost, GiNaC::ex_is_less> definitions;
+    for (const std::string& name : scanner.used_definitions()) {
+      if (shape_table.count(name)) continue;
+      const SymbolTable::Entry& entry = *symbols.find(name);
+      const GiNaC::symbol placeholder("definition__" + name);
+      shape_table[name] = placeholder;
+      definitions[placeholder] = entry.cost;
+      table[name] = entry.symbol;  // the real expression: its value written out
+    }
     GiNaC::exmap placeholders;
     for (std::size_t i = 0; i < scanner.numbers().size(); ++i) {
       const GiNaC::symbol placeholder(Scanner::placeholder(i));
@@ -596,8 +718,12 @@ GiNaC::ex parse_expression(std::string_view text, const ExpressionField& field,
     } catch (const std::exception& e) {
       throw ExpressionError(0, "invalid expression: " + clean_ginac_message(e.what()));
     }
-    CostEstimate(scanner.numbers(), placeholders, field.name).check(shape);
+    const ExpressionCost estimate =
+        CostEstimate(scanner.numbers(), placeholders, std::move(definitions), field.name)
+            .check(shape);
+    if (cost) *cost = estimate;
   }
+  if (uses) *uses = scanner.uses();
 
   GiNaC::parser reader(table, /*strict=*/true);
   // The scan above leaves GiNaC only evaluation errors: poles (1/0, log(0))

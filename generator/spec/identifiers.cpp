@@ -41,6 +41,7 @@ constexpr std::string_view kGeneratedCodeNames[] = {
 // literals (read as constants before the symbol table is consulted) and pi.
 constexpr std::string_view kGiNaCNames[] = {
     "sec", "csc", "cot",  // read by our parser as 1/cos, 1/sin, cos/sin
+    "sign",               // read by our parser as csgn
     "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
     "asinh", "acosh", "atanh", "exp", "log", "sqrt", "pow", "power", "abs", "csgn",
     "step", "conjugate", "real_part", "imag_part", "factorial", "binomial",

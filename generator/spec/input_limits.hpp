@@ -30,5 +30,9 @@ constexpr double kConstantDigits = 10000;
 /// exponent (x^y). exp(exp(q1)) overflows any float for q1 > 7, exp(exp(exp(q1)))
 /// makes the high-precision numeric checks allocate without bound.
 constexpr int kExponentialNesting = 2;
+/// The nodes of an expression's tree with its [definitions] written out: a
+/// chain of definitions each using the one before twice doubles the size per
+/// line; the largest expression a 64 KiB string can hold has fewer.
+constexpr double kWrittenOutNodes = 1 << 16;
 
 }  // namespace idapbc::limits

@@ -49,11 +49,15 @@ void check_adaptation_gains(const Spec& spec, const toml::node& node,
 /// uncertain parameters, with their symbols, domains and nominal values.
 void load_declarations(LoadContext& ctx);
 
-/// Step 2: [model], [design] and [uncertainty] expressions, with the matrix
+/// Step 2: [definitions], in file order, each checked against the names
+/// declared and the definitions above it.
+void load_definitions(LoadContext& ctx);
+
+/// Step 3: [model], [design] and [uncertainty] expressions, with the matrix
 /// checks.
 void load_equations(LoadContext& ctx);
 
-/// Step 3: [[scenarios]], every value resolved to numbers.
+/// Step 4: [[scenarios]], every value resolved to numbers.
 void load_scenarios(LoadContext& ctx);
 
 }  // namespace idapbc

@@ -44,8 +44,7 @@ NumericProbe::NumericProbe(const Spec& spec, std::size_t count, std::uint64_t se
       description += fmt::format("{}{} = {:.6g}", description.empty() ? "" : ", ", c.name, q);
     }
     for (const auto& p : spec.momenta) point[p] = GiNaC::numeric(random.uniform(spec.p_lo, spec.p_hi));
-    for (const auto* constants : {&spec.parameters, &spec.gains})
-      for (const auto& c : *constants) point[c.symbol] = GiNaC::numeric(c.value);
+    for (const Constant* c : spec.prm_constants()) point[c->symbol] = GiNaC::numeric(c->value);
     points_.push_back(std::move(point));
     descriptions_.push_back(std::move(description));
   }

@@ -1,4 +1,4 @@
-// Step 3 of loading: [[scenarios]], with every value resolved to a number
+// Step 4 of loading: [[scenarios]], with every value resolved to a number
 // and q_dot0 = M(q0)^-1 p0 computed with the scenario's parameter values.
 #include <Eigen/LU>
 #include <fmt/format.h>
@@ -43,7 +43,8 @@ std::vector<std::pair<std::string, std::vector<double>>> read_hardware(const Spe
   return out;
 }
 
-/// `set = { kv = 20, L = 0.5 }`: values for declared parameters and gains.
+/// `set = { kv = 20, L = 0.5 }`: values for declared parameters, gains and
+/// design constants.
 std::map<std::string, double> read_overrides(const LoadContext& ctx, const ValueReader& values,
                                              const toml::node& node) {
   const Spec& spec = ctx.spec;
@@ -58,7 +59,7 @@ std::map<std::string, double> read_overrides(const LoadContext& ctx, const Value
     if (!constant) {
       const auto& begin = key.source().begin;
       spec.fail({spec.path, static_cast<int>(begin.line), static_cast<int>(begin.column)},
-                "'" + name + "' in 'set' is not a declared parameter or gain" +
+                "'" + name + "' in 'set' is not a declared parameter, gain or design constant" +
                     did_you_mean(name, declared));
     }
     const double v = values.constant(value, "set." + name);
@@ -75,11 +76,10 @@ std::vector<double> velocities_from_momenta(const Spec& spec, const Scenario& s,
                                             const toml::node& p0_node) {
   GiNaC::exmap at;
   for (std::size_t i = 0; i < spec.n(); ++i) at[spec.coordinates[i].q] = GiNaC::numeric(s.q0[i]);
-  for (const auto* constants : {&spec.parameters, &spec.gains})
-    for (const auto& c : *constants) {
-      const auto it = s.overrides.find(c.name);
-      at[c.symbol] = GiNaC::numeric(it == s.overrides.end() ? c.value : it->second);
-    }
+  for (const Constant* c : spec.prm_constants()) {
+    const auto it = s.overrides.find(c->name);
+    at[c->symbol] = GiNaC::numeric(it == s.overrides.end() ? c->value : it->second);
+  }
 
   const auto n = static_cast<Eigen::Index>(spec.n());
   Eigen::MatrixXd M(n, n);

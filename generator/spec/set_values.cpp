@@ -7,16 +7,14 @@
 namespace idapbc {
 
 const Constant* find_constant(const Spec& spec, std::string_view name) {
-  for (const auto* constants : {&spec.parameters, &spec.gains})
-    for (const auto& c : *constants)
-      if (c.name == name) return &c;
+  for (const Constant* c : spec.prm_constants())
+    if (c->name == name) return c;
   return nullptr;
 }
 
 std::vector<std::string> constant_names(const Spec& spec) {
   std::vector<std::string> names;
-  for (const auto* constants : {&spec.parameters, &spec.gains})
-    for (const auto& c : *constants) names.push_back(c.name);
+  for (const Constant* c : spec.prm_constants()) names.push_back(c->name);
   return names;
 }
 

@@ -16,6 +16,13 @@ std::string Spec::line_text(int line) const {
   return text.substr(begin, end - begin);
 }
 
+std::vector<const Constant*> Spec::prm_constants() const {
+  std::vector<const Constant*> out;
+  for (const auto* group : {&parameters, &gains, &design_constants})
+    for (const Constant& c : *group) out.push_back(&c);
+  return out;
+}
+
 void Spec::fail(const SourceLoc& loc, const std::string& message) const {
   throw InputError(loc, message, line_text(loc.line));
 }

@@ -25,7 +25,8 @@ struct Coordinate {
   SourceLoc loc;
 };
 
-/// A named constant: a physical parameter or a controller gain.
+/// A named constant: a physical parameter, a controller gain or a design
+/// constant.
 struct Constant {
   std::string name;
   std::string label;
@@ -50,6 +51,17 @@ struct UncertainParameter {
   std::string label;
   GiNaC::realsymbol beta, beta_hat;
   SourceLoc loc;
+};
+
+/// A named subexpression of [definitions] (docs/spec-format.md): every field
+/// that uses it gets its value written out, so later stages never see the
+/// name; --show folds the value back into it (check/math_text.hpp).
+struct Definition {
+  std::string name;
+  std::string text;          ///< as written by the user
+  GiNaC::ex value;           ///< with the definitions it uses written out
+  GiNaC::realsymbol symbol;  ///< a symbol named `name`, for display only
+  SourceLoc loc;             ///< of its key
 };
 
 /// A parsed matrix with the location of its TOML value.
@@ -98,6 +110,10 @@ struct Spec {
   std::vector<std::string> momentum_names;
   std::vector<Constant> parameters;           ///< physical parameters
   std::vector<Constant> gains;                ///< controller gains (kp, kv, ...)
+  /// Constants of the design that M_d may use too (and V_d, J2, Kv): the
+  /// controller's, never the plant's; tunable like gains.
+  std::vector<Constant> design_constants;
+  std::vector<Definition> definitions;        ///< [definitions], in file order
   std::vector<Input> inputs;                  ///< size m
   std::vector<UncertainParameter> uncertain;  ///< size k (may be 0)
 
@@ -128,6 +144,10 @@ struct Spec {
   std::size_t n() const { return coordinates.size(); }
   std::size_t m() const { return inputs.size(); }
   std::size_t k() const { return uncertain.size(); }
+
+  /// The constants in the order of the generated code's prm vector:
+  /// parameters, gains, design constants (runtime/system_abi.h).
+  std::vector<const Constant*> prm_constants() const;
 
   /// The text of line `line` (1-based) of the spec, for diagnostics.
   std::string line_text(int line) const;

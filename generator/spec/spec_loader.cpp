@@ -104,9 +104,11 @@ Spec load_spec_text(const std::string& text, const std::string& path) {
 
   const TableReader top(spec, root, "",
                         {"name", "title", "description", "momenta", "coordinates", "parameters",
-                         "gains", "inputs", "model", "design", "uncertainty", "scenarios"});
+                         "gains", "design_constants", "inputs", "definitions", "model",
+                         "design", "uncertainty", "scenarios"});
   LoadContext ctx{spec, top, {}, {}};
   load_declarations(ctx);
+  load_definitions(ctx);
   load_equations(ctx);
   load_scenarios(ctx);
   return spec;
