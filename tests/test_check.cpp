@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <type_traits>
 #include <sstream>
 
 #include "check/math_text.hpp"
@@ -11,6 +12,20 @@
 #include "spec/spec_loader.hpp"
 
 using namespace idapbc;
+
+namespace {
+
+// verify() of a temporary spec does not compile: the model would point at it
+// after it is freed (issue 10).
+template <typename T, typename = void>
+struct can_verify : std::false_type {};
+template <typename T>
+struct can_verify<T, std::void_t<decltype(verify(std::declval<T>()))>> : std::true_type {};
+static_assert(!can_verify<Spec>::value, "verify(Spec&&) must stay deleted");
+static_assert(can_verify<const Spec&>::value, "verify(const Spec&) must exist");
+static_assert(can_verify<Spec&>::value, "verify(Spec&) must exist");
+
+}  // namespace
 
 namespace {
 

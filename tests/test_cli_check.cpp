@@ -415,10 +415,16 @@ const std::vector<std::string> kShown = {
     "J2[1,2]", "u_es", "u_di", "u_di_star", "beta_hat_dot[1]", "beta_hat_dot[2]",
     "beta_hat_dot[3]", "beta_hat_dot[4]", "dHd_star_dt + y_d^T Kv y_d"};
 
-/// The text after "<name><separator>" on the line that starts so.
+/// The text after "<name><separator>" on the line that starts so, with the
+/// lines it continues on (indented by 4) joined by a space.
 std::string shown(const std::string& out, const std::string& name, const std::string& separator) {
-  for (const std::string& line : lines_of(out))
-    if (starts_with(line, name + separator)) return line.substr(name.size() + separator.size());
+  const std::vector<std::string> lines = lines_of(out);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (!starts_with(lines[i], name + separator)) continue;
+    std::string text = lines[i].substr(name.size() + separator.size());
+    while (i + 1 < lines.size() && starts_with(lines[i + 1], "    ")) text += " " + lines[++i].substr(4);
+    return text;
+  }
   FAIL("no line '" << name << separator << "...' in\n" << out);
   return {};
 }
@@ -453,6 +459,35 @@ TEST_CASE("--show prints J2, u_es, u_di, u_di*, the law and the remainder", "[cl
     CHECK(value(printed_j) == Approx(value(j)).epsilon(1e-12));
     CHECK(value(printed_u_di) == Approx(value(u_di)).epsilon(1e-12));
   }
+}
+
+TEST_CASE("--show wraps each quantity at 100 columns before a + or -, with no '+ -'",
+          "[cli][check][show]") {
+  for (const std::string system : {"cart_pole", "pvtol"}) {
+    const Run r = run_idapbc({"check", "--show", std::string(IDAPBC_SOURCE_DIR) + "/systems/" +
+                                                     system + ".toml"});
+    INFO(system << "\n" << r.out);
+    REQUIRE(r.exit_code == 0);
+    std::size_t continued = 0;
+    const std::string show = r.out.substr(r.out.find("\n\n") + 2);  // after the report
+    for (const std::string& line : lines_of(show)) {
+      CHECK(line.size() <= 100);
+      CHECK(line.find("+ -") == std::string::npos);
+      CHECK(line.find("- -") == std::string::npos);
+      if (starts_with(line, "      ")) continue;  // the legend's second line
+      if (starts_with(line, "    ")) {
+        ++continued;
+        CHECK((starts_with(line, "    + ") || starts_with(line, "    - ")));
+      }
+    }
+    CHECK(continued > 0);  // both have quantities longer than a line
+  }
+  // PVTOL (n = 3) is derived with M_d^-1 as symbols: a legend says so.
+  const Run pvtol = run_idapbc({"check", "--show", std::string(IDAPBC_SOURCE_DIR) + "/systems/pvtol.toml"});
+  CHECK(lines_of(pvtol.out)[1] ==
+        "where Mdinv_i_j is entry (i, j) of M_d^-1 (symbols of the structured derivation: the "
+        "generated code");
+  CHECK(pvtol.out.find("\n\nwhere Mdinv_i_j is entry (i, j) of M_d^-1") != std::string::npos);
 }
 
 TEST_CASE("--latex prints the same expressions in LaTeX", "[cli][check][show]") {

@@ -75,6 +75,7 @@ std::string format_report_text(const CheckReport& report, bool with_timing) {
   for (const auto& [name, text] : report.definitions)
     definitions += fmt::format("{}{} = {}", definitions.empty() ? "" : "; ", name, text);
   if (!definitions.empty()) out += wrapped("where ", definitions, 6);
+  if (!report.legend.empty()) out += wrapped("where ", report.legend, 6);
   std::size_t width = 0;
   for (const CheckResult& r : report.results) width = std::max(width, r.title.size());
   int pass = 0, fail = 0, info = 0;
@@ -112,6 +113,7 @@ std::string format_report_json(const CheckReport& report) {
   j["spec"] = report.spec_path;
   j["passed"] = report.passed();
   j["seconds"] = report.seconds;
+  j["legend"] = report.legend;
   j["definitions"] = nlohmann::ordered_json::object();
   for (const auto& [name, text] : report.definitions) j["definitions"][name] = text;
   j["checks"] = nlohmann::ordered_json::array();
@@ -138,13 +140,62 @@ std::string format_report_json(const CheckReport& report) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+/// "name = text" broken into lines of at most kReportWidth columns, the
+/// further ones indented by 4: each break is before a ' + ' or ' - ' of the
+/// least parenthesis depth that fits (the terms of the outermost sum first),
+/// else before any such operator, else at a ', '. A term too long for any
+/// line stays whole.
+std::string wrapped_equation(const std::string& name, const std::string& text) {
+  constexpr std::size_t kIndent = 4;
+  struct Break {
+    std::size_t at;  ///< the space before the operator (or after the comma)
+    int depth;
+  };
+  std::vector<Break> breaks;
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '(' || c == '[') ++depth;
+    if (c == ')' || c == ']') --depth;
+    if (c == ' ' && i + 2 < text.size() && (text[i + 1] == '+' || text[i + 1] == '-') &&
+        text[i + 2] == ' ')
+      breaks.push_back({i, depth});
+    if (c == ',' && i + 1 < text.size() && text[i + 1] == ' ') breaks.push_back({i + 1, depth + 1});
+  }
+  std::string out = name + " = ";
+  std::size_t column = out.size(), at = 0;
+  while (text.size() - at > kReportWidth - column) {
+    const std::size_t limit = at + (kReportWidth - column);  // the last character that fits
+    // Among the breaks that fit, the shallowest; among those, the last.
+    const Break* best = nullptr;
+    for (const Break& b : breaks)
+      if (b.at > at && b.at <= limit && (!best || b.depth <= best->depth)) best = &b;
+    if (!best)  // nothing fits: the first break after the limit
+      for (const Break& b : breaks)
+        if (b.at > at) {
+          best = &b;
+          break;
+        }
+    if (!best) break;
+    out += text.substr(at, best->at - at) + "\n" + std::string(kIndent, ' ');
+    column = kIndent;
+    at = best->at + 1;  // the operator starts the next line
+  }
+  return out + text.substr(at) + "\n";
+}
+
+}  // namespace
+
 std::string format_shown(const CheckReport& report, bool latex) {
   std::ostringstream out;
+  if (!report.legend.empty()) out << wrapped("where ", report.legend, 6);
   for (const ShownExpression& s : report.shown) {
     if (latex)
       out << s.name << ": $" << GiNaC::latex << s.value << GiNaC::dflt << "$\n";
     else
-      out << s.name << " = " << math_text(s.value) << "\n";
+      out << wrapped_equation(s.name, math_text(s.value));
   }
   return out.str();
 }

@@ -63,6 +63,11 @@ void describe_zero(CheckResult& r, const ZeroVerdict& v, const std::string& what
   }
 }
 
+/// "+ text" after another term, or "- rest" when text is "-rest": no "+ -".
+std::string plus(const std::string& text) {
+  return !text.empty() && text[0] == '-' ? "- " + text.substr(1) : "+ " + text;
+}
+
 class Checker {
  public:
   Checker(const Spec& spec, const CheckOptions& options)
@@ -98,6 +103,7 @@ class Checker {
       show(out.design);
     }
     for (const Definition& d : spec_.definitions) report_.definitions.emplace_back(d.name, d.text);
+    report_.legend = inverse_legend();
     report_.system = spec_.name;
     report_.title = spec_.title;
     report_.spec_path = spec_.path;
@@ -437,8 +443,25 @@ class Checker {
       r.status = chosen ? CheckStatus::Pass : CheckStatus::Info;
       r.figure = vanishes.is_zero
                      ? "= -y_d^T Kv y_d exactly (remainder vanishes)"
-                     : "= -y_d^T Kv y_d + " + str(shown(d.law(law).remainder)) + "  (not sign-definite)";
+                     : "= -y_d^T Kv y_d " + plus(str(shown(d.law(law).remainder))) +
+                           "  (not sign-definite)";
     }
+  }
+
+  /// The structured derivation writes M^-1 and M_d^-1 as symbols (n >= 3,
+  /// docs/codegen.md): say which.
+  std::string inverse_legend() const {
+    std::string legend;
+    for (const InverseSymbols& inv : model_.inverses) {
+      const std::string base = GiNaC::ex_to<GiNaC::symbol>(inv.symbols().front()).get_name();
+      const std::string prefix = base.substr(0, base.find('_'));
+      const bool of_M = inv.symbols().front().is_equal(model_.M_inv(0, 0));
+      legend += fmt::format("{}{}_i_j is entry (i, j) of {}", legend.empty() ? "" : "; ", prefix,
+                            of_M ? (model_.M_d_is_M ? "M^-1 = M_d^-1" : "M^-1") : "M_d^-1");
+    }
+    if (!legend.empty())
+      legend += " (symbols of the structured derivation: the generated code solves for them)";
+    return legend;
   }
 
   /// `e` as people read it: its shortest form, the spec's definitions folded in.

@@ -45,6 +45,9 @@ struct CheckReport {
   std::vector<ShownExpression> shown;
   /// The spec's [definitions] as written (name, text): the figures use them.
   std::vector<std::pair<std::string, std::string>> definitions;
+  /// What the symbols of the structured derivation stand for ("Minv_i_j:
+  /// entry (i, j) of M^-1 ..."), or "" when it has none.
+  std::string legend;
   double seconds = 0;
   bool passed() const;
 };
@@ -67,7 +70,11 @@ struct Verification {
   bool design_derived = false;
 };
 
-/// Runs every check on the spec (docs/mathematics.md §11).
+/// Runs every check on the spec (docs/mathematics.md §11). The result's
+/// model points at `spec`, which must outlive it.
 Verification verify(const Spec& spec, const CheckOptions& options = {});
+/// A temporary spec would leave the model pointing at freed memory
+/// (`verify(load_spec(path))`): keep the spec in a variable.
+Verification verify(Spec&& spec, const CheckOptions& options = {}) = delete;
 
 }  // namespace idapbc

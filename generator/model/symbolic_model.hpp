@@ -82,6 +82,8 @@ struct SymbolicModel {
 /// Builds the symbolic model (G_perp included). J2 is the spec's, or zero
 /// when the spec says "solve" (solve_J2 fills it in).
 SymbolicModel build_model(const Spec& spec, Derivation derivation = Derivation::Auto);
+/// The model points at its spec: a temporary would be freed under it.
+SymbolicModel build_model(Spec&& spec, Derivation derivation = Derivation::Auto) = delete;
 
 /// A full-rank left annihilator of G: G_perp G = 0, rank G_perp = n - m.
 /// Constant G: [-C B^-1 | I] from an invertible m x m block B (exact). G
