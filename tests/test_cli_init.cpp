@@ -10,10 +10,13 @@ using namespace cli_test;
 
 namespace {
 
-/// The report line of the check titled `title`, or "".
+/// The report line of the check titled `title` without the file:line:col a
+/// FAIL line starts with, or "".
 std::string report_line(const std::string& report, const std::string& title) {
-  for (const std::string& line : lines_of(report))
+  for (std::string line : lines_of(report)) {
+    if (const auto at = line.find(": FAIL  "); at != std::string::npos) line.erase(0, at + 2);
     if (line.size() > 6 && line.compare(6, title.size(), title) == 0) return line;
+  }
   return {};
 }
 

@@ -233,3 +233,8 @@ TEST_CASE("sign() is -1, 0, 1 in Phi and refused where the checks differentiate"
   CHECK_THAT(headline(edited("r2 = \"L^2 + q1^2\"", "sign = \"q1\"\nr2 = \"L^2 + q1^2\"")),
              Catch::Contains("invalid name 'sign' for a definition: 'sign' is a GiNaC function"));
 }
+
+TEST_CASE("a definition's name with a control character stays on one line", "[definitions]") {
+  const std::string h = headline(edited("r2 = \"L^2 + q1^2\"", "\"a\\nb\" = \"q1\"\nr2 = \"L^2 + q1^2\""));
+  CHECK_THAT(h, Catch::Contains("invalid name 'a\\nb' for a definition"));
+}

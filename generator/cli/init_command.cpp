@@ -196,6 +196,17 @@ std::string spec_skeleton(const std::string& name, int dof, int inputs) {
        "label = \"damping injection gain\"\n"
        "value = 1\n"
        "\n"
+       "# Design constants: numbers of the controller that M_d may use too (the\n"
+       "# plant M, V, G, Phi may not); tunable with `set` and `--set`.\n"
+       "# [[design_constants]]\n"
+       "# name = \"a\"\n"
+       "# value = 1\n"
+       "\n"
+       "# Named subexpressions, in order, each using what is declared and the ones\n"
+       "# above it; any field may use them (docs/spec-format.md, Definitions).\n"
+       "# [definitions]\n"
+       "# r2 = \"q1^2 + 1\"\n"
+       "\n"
        "# The control inputs, one per column of G.\n";
   for (std::size_t j = 0; j < m; ++j)
     s += fmt::format(

@@ -50,10 +50,7 @@ void load_definitions(LoadContext& ctx) {
   for (const auto& [key, value] : entries) {
     const std::string name(key->str());
     const SourceLoc at = key_loc(spec, *key);
-    if (const std::string problem = name_problem(name); !problem.empty())
-      spec.fail(at, "invalid name '" + name + "' for a definition: " + problem);
-    if (const auto previous = ctx.names.claim(name, "a definition"))
-      spec.fail(at, "name '" + name + "' of a definition is already used by " + *previous);
+    claim_name_at(ctx, at, name, "a definition");
     ctx.symbols.declare_definition(name, at.line);
   }
 

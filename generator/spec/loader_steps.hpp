@@ -27,6 +27,9 @@ struct LoadContext {
 /// 'q1'"): fails at `node` if the name is invalid or already taken.
 void claim_name(LoadContext& ctx, const toml::node& node, const std::string& name,
                 const std::string& owner, NameUse use = NameUse::Symbol);
+/// The same, failing at `at` (a TOML key: a definition's name).
+void claim_name_at(LoadContext& ctx, const SourceLoc& at, const std::string& name,
+                   const std::string& owner, NameUse use = NameUse::Symbol);
 
 /// The table under `key`: nullptr when absent and optional; fails when it is
 /// missing and required ("missing section [model]") or not a table.

@@ -38,12 +38,15 @@ std::string printable(const std::string& name) {
 
 void claim_name(LoadContext& ctx, const toml::node& node, const std::string& name,
                 const std::string& owner, NameUse use) {
+  claim_name_at(ctx, loc_of(ctx.spec, node), name, owner, use);
+}
+
+void claim_name_at(LoadContext& ctx, const SourceLoc& at, const std::string& name,
+                   const std::string& owner, NameUse use) {
   if (const std::string problem = name_problem(name, use); !problem.empty())
-    ctx.spec.fail(loc_of(ctx.spec, node),
-                  "invalid name '" + printable(name) + "' for " + owner + ": " + problem);
+    ctx.spec.fail(at, "invalid name '" + printable(name) + "' for " + owner + ": " + problem);
   if (const auto previous = ctx.names.claim(name, owner))
-    ctx.spec.fail(loc_of(ctx.spec, node),
-                  "name '" + name + "' of " + owner + " is already used by " + *previous);
+    ctx.spec.fail(at, "name '" + name + "' of " + owner + " is already used by " + *previous);
 }
 
 const toml::table* section(const LoadContext& ctx, const std::string& key, bool required) {
