@@ -3,13 +3,29 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <type_traits>
 #include <sstream>
 
+#include "check/math_text.hpp"
 #include "check/report_format.hpp"
 #include "check/verification.hpp"
 #include "spec/spec_loader.hpp"
 
 using namespace idapbc;
+
+namespace {
+
+// verify() of a temporary spec does not compile: the model would point at it
+// after it is freed (issue 10).
+template <typename T, typename = void>
+struct can_verify : std::false_type {};
+template <typename T>
+struct can_verify<T, std::void_t<decltype(verify(std::declval<T>()))>> : std::true_type {};
+static_assert(!can_verify<Spec>::value, "verify(Spec&&) must stay deleted");
+static_assert(can_verify<const Spec&>::value, "verify(const Spec&) must exist");
+static_assert(can_verify<Spec&>::value, "verify(Spec&) must exist");
+
+}  // namespace
 
 namespace {
 
@@ -124,6 +140,69 @@ TEST_CASE("V_d = -g(1 - cos q2) + ... fails the Hessian check", "[check][mistake
   CHECK(result(v.report, "equilibrium.gradient").status == CheckStatus::Pass);
 }
 
+namespace {
+
+/// The 1-based line of the first line of `spec` starting with `key = `.
+int line_of_key(const Spec& spec, const std::string& key) {
+  std::istringstream in(spec.text);
+  std::string line;
+  for (int i = 1; std::getline(in, line); ++i)
+    if (line.rfind(key + " = ", 0) == 0) return i;
+  FAIL("no key " << key);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("each check names the fields it concerns, where they are written", "[check][location]") {
+  SECTION("kinetic PDE: M_d (a given J2 second); potential PDE: V_d, then M_d") {
+    const Spec spec = ball_and_beam_with("[[\"sqrt(2)*sqrt(L^2 + q1^2)\"",
+                                         "[[\"1.1*sqrt(2)*sqrt(L^2 + q1^2)\"");
+    const Verification v = verify(spec);
+    const CheckResult& kinetic = result(v.report, "pde.kinetic");
+    REQUIRE(kinetic.locations.size() == 1);  // J2 is solved: M_d alone decides
+    CHECK(kinetic.locations[0].field == "design.M_d");
+    CHECK(kinetic.locations[0].loc.file == "mutated_ball_and_beam.toml");
+    CHECK(kinetic.locations[0].loc.line == line_of_key(spec, "M_d"));
+    CHECK(kinetic.locations[0].loc.column == 7);  // the value's '['
+    const CheckResult& potential = result(v.report, "pde.potential");
+    REQUIRE(potential.locations.size() == 2);
+    CHECK(potential.locations[0].loc.line == line_of_key(spec, "V_d"));
+    CHECK(potential.locations[1].field == "design.M_d");
+    // The text report: the FAIL line starts as a compiler's error does.
+    const std::string text = format_report_text(v.report);
+    CHECK(text.find("\nmutated_ball_and_beam.toml:" + std::to_string(line_of_key(spec, "M_d")) +
+                    ":7: FAIL  kinetic matching PDE") != std::string::npos);
+  }
+  SECTION("an explicit J2 is the kinetic PDE's second field") {
+    const Spec spec = ball_and_beam_with(
+        "J2 = \"solve\"", "J2 = [[\"0\", \"q1*p1\"], [\"-q1*p1\", \"0\"]]");
+    const Verification v = verify(spec);
+    const CheckResult& kinetic = result(v.report, "pde.kinetic");
+    CHECK(kinetic.status == CheckStatus::Fail);
+    REQUIRE(kinetic.locations.size() == 2);
+    CHECK(kinetic.locations[0].field == "design.M_d");
+    CHECK(kinetic.locations[1].field == "design.J2");
+    CHECK(kinetic.locations[1].loc.line == line_of_key(spec, "J2"));
+  }
+  SECTION("Hess V_d: V_d, then q_star") {
+    const Spec spec = ball_and_beam_with("g*(1 - cos(q2))", "-g*(1 - cos(q2))");
+    const Verification v = verify(spec);
+    const CheckResult& hessian = result(v.report, "equilibrium.hessian");
+    REQUIRE(hessian.locations.size() == 2);
+    CHECK(hessian.locations[0].field == "design.V_d");
+    CHECK(hessian.locations[0].loc.line == line_of_key(spec, "V_d"));
+    CHECK(hessian.locations[1].field == "design.q_star");
+    CHECK(hessian.locations[1].loc.line == line_of_key(spec, "q_star"));
+    const std::string text = format_report_text(v.report);
+    CHECK(text.find("\nmutated_ball_and_beam.toml:" + std::to_string(line_of_key(spec, "q_star")) +
+                    ":10: note: Hess V_d(q*) > 0 also depends on design.q_star\n") !=
+          std::string::npos);
+    // A PASS line has no location in front.
+    CHECK(text.find("\nPASS  grad V_d(q*) = 0") != std::string::npos);
+  }
+}
+
 TEST_CASE("synthetic n = 3, m = 2 system with G(q) passes", "[check]") {
   const Spec spec = load_spec(std::string(IDAPBC_TEST_DATA) + "/synthetic_3dof.toml");
   const Verification v = verify(spec);
@@ -197,4 +276,27 @@ TEST_CASE("a singular M_d is a FAIL line of the report, not an exception", "[che
     CHECK(md.status == CheckStatus::Fail);
     if (d == Derivation::Symbolic) CHECK_THAT(md.figure, Catch::Contains("M_d is singular"));
   }
+}
+
+TEST_CASE("a design with definitions, a design constant and sign() in Phi passes", "[check][definitions]") {
+  const Spec spec = load_spec(std::string(IDAPBC_TEST_DATA) + "/spec_language.toml");
+  const Verification v = verify(spec);
+  INFO(format_report_text(v.report));
+  REQUIRE(v.report.passed());
+  // The report says what the names stand for, and writes the figures with them.
+  const std::string text = format_report_text(v.report);
+  CHECK(text.find("\nwhere r2 = L^2 + q1^2; r = sqrt(r2); theta = q2 - asinh(q1/L)/sqrt(2)\n") !=
+        std::string::npos);
+  CHECK(result(v.report, "design.J2").figure == "J2(1,2) = a*(p1*r - sqrt(2)*p2)*q1/r");
+  // --show: the definitions first, then every quantity folded.
+  REQUIRE(v.report.shown.size() > 3);
+  CHECK(v.report.shown[0].name == "r2");
+  CHECK(v.report.shown[1].name == "r");
+  CHECK(math_text(v.report.shown[1].value) == "sqrt(r2)");
+  const std::string shown = format_shown(v.report, false);
+  CHECK(shown.find("u_di = kv*(p1*r - sqrt(2)*p2)/(a*r^3)\n") != std::string::npos);
+  // Folding is for display: the model itself has no definition's symbol.
+  for (const Definition& d : spec.definitions) CHECK_FALSE(v.model.V_d.has(d.symbol));
+  // sign(q1_dot) of Phi reaches the adaptive law.
+  CHECK(shown.find("sign(q1_dot)") != std::string::npos);
 }

@@ -237,10 +237,32 @@ fs::path mutated_spec(const ScratchDir& dir, const std::string& from, const std:
   return spec;
 }
 
-/// The report line of the check titled `title`, or "" when there is none.
+/// The report line of the check titled `title` without the location a FAIL
+/// line starts with, or "" when there is none.
 std::string report_line(const std::string& report, const std::string& title) {
-  for (const std::string& line : lines_of(report))
+  for (std::string line : lines_of(report)) {
+    if (const auto at = line.find(": FAIL  "); at != std::string::npos) line.erase(0, at + 2);
     if (line.size() > 6 && line.compare(6, title.size(), title) == 0) return line;
+  }
+  return {};
+}
+
+/// "spec:LINE:COL: " of the first occurrence of `key = ` in the file: where
+/// its value starts.
+std::string field_location(const fs::path& spec, const std::string& key) {
+  const std::vector<std::string> lines = lines_of(read_file(spec));
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (starts_with(lines[i], key + " = "))
+      return spec.string() + ":" + std::to_string(i + 1) + ":" + std::to_string(key.size() + 4) +
+             ": ";
+  FAIL("no line '" << key << " = ' in " << spec);
+  return {};
+}
+
+/// The line of the report that starts with `prefix`, or "".
+std::string line_starting(const std::string& report, const std::string& prefix) {
+  for (const std::string& line : lines_of(report))
+    if (starts_with(line, prefix)) return line;
   return {};
 }
 
@@ -301,6 +323,53 @@ TEST_CASE("check exits 1 on a failing design and says which check failed", "[cli
   }
 }
 
+TEST_CASE("a FAIL line starts with file:line:col of the field to change", "[cli][check]") {
+  const ScratchDir dir;
+  SECTION("a wrong M_d: the kinetic PDE points at M_d, the potential PDE at V_d") {
+    const fs::path spec = mutated_spec(dir, R"~("sqrt(2)*sqrt(L^2 + q1^2)", "L^2)~",
+                                       R"~("1.1*sqrt(2)*sqrt(L^2 + q1^2)", "L^2)~");
+    const Run r = run_idapbc({"check", spec.string()});
+    INFO(r.out);
+    CHECK(r.exit_code == 1);
+    CHECK(starts_with(line_starting(r.out, field_location(spec, "M_d") + "FAIL  kinetic matching PDE"),
+                      field_location(spec, "M_d") + "FAIL  kinetic matching PDE  residual != 0"));
+    CHECK_FALSE(line_starting(r.out, field_location(spec, "V_d") + "FAIL  potential matching PDE").empty());
+    // The other field the potential PDE depends on, as a compiler's note.
+    CHECK(line_starting(r.out, field_location(spec, "M_d") + "note: potential matching PDE") ==
+          field_location(spec, "M_d") + "note: potential matching PDE also depends on design.M_d");
+    // PASS lines keep their column.
+    CHECK(starts_with(line_starting(r.out, "PASS  M symmetric"), "PASS  M symmetric"));
+  }
+  SECTION("a wrong V_d: the Hessian points at V_d, with q_star as a note") {
+    const fs::path spec = mutated_spec(dir, "V_d = \"g*(1 - cos(q2))", "V_d = \"-g*(1 - cos(q2))");
+    const Run text = run_idapbc({"check", spec.string()});
+    INFO(text.out);
+    CHECK(text.exit_code == 1);
+    CHECK_FALSE(line_starting(text.out, field_location(spec, "V_d") + "FAIL  Hess V_d(q*) > 0").empty());
+    CHECK_FALSE(line_starting(text.out, field_location(spec, "q_star") +
+                                            "note: Hess V_d(q*) > 0 also depends on design.q_star")
+                    .empty());
+    CHECK(text.out.find(field_location(spec, "M_d") + "FAIL") == std::string::npos);
+    // --json has the same locations, the field to change first.
+    const Run json = run_idapbc({"check", "--json", spec.string()});
+    const nlohmann::json j = nlohmann::json::parse(json.out);
+    bool seen = false;
+    for (const auto& c : j.at("checks")) {
+      if (c.at("id") != "equilibrium.hessian") continue;
+      seen = true;
+      const auto& where = c.at("locations");
+      REQUIRE(where.size() == 2);
+      CHECK(where[0].at("field") == "design.V_d");
+      CHECK(where[0].at("file") == spec.string());
+      CHECK(field_location(spec, "V_d") ==
+            spec.string() + ":" + std::to_string(where[0].at("line").get<int>()) + ":" +
+                std::to_string(where[0].at("column").get<int>()) + ": ");
+      CHECK(where[1].at("field") == "design.q_star");
+    }
+    CHECK(seen);
+  }
+}
+
 TEST_CASE("--json is valid JSON naming every check of the text report", "[cli][check][json]") {
   const Run text = run_idapbc({"check", reference_spec_path()});
   const Run json = run_idapbc({"check", "--json", reference_spec_path()});
@@ -346,10 +415,16 @@ const std::vector<std::string> kShown = {
     "J2[1,2]", "u_es", "u_di", "u_di_star", "beta_hat_dot[1]", "beta_hat_dot[2]",
     "beta_hat_dot[3]", "beta_hat_dot[4]", "dHd_star_dt + y_d^T Kv y_d"};
 
-/// The text after "<name><separator>" on the line that starts so.
+/// The text after "<name><separator>" on the line that starts so, with the
+/// lines it continues on (indented by 4) joined by a space.
 std::string shown(const std::string& out, const std::string& name, const std::string& separator) {
-  for (const std::string& line : lines_of(out))
-    if (starts_with(line, name + separator)) return line.substr(name.size() + separator.size());
+  const std::vector<std::string> lines = lines_of(out);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (!starts_with(lines[i], name + separator)) continue;
+    std::string text = lines[i].substr(name.size() + separator.size());
+    while (i + 1 < lines.size() && starts_with(lines[i + 1], "    ")) text += " " + lines[++i].substr(4);
+    return text;
+  }
   FAIL("no line '" << name << separator << "...' in\n" << out);
   return {};
 }
@@ -386,6 +461,35 @@ TEST_CASE("--show prints J2, u_es, u_di, u_di*, the law and the remainder", "[cl
   }
 }
 
+TEST_CASE("--show wraps each quantity at 100 columns before a + or -, with no '+ -'",
+          "[cli][check][show]") {
+  for (const std::string system : {"cart_pole", "pvtol"}) {
+    const Run r = run_idapbc({"check", "--show", std::string(IDAPBC_SOURCE_DIR) + "/systems/" +
+                                                     system + ".toml"});
+    INFO(system << "\n" << r.out);
+    REQUIRE(r.exit_code == 0);
+    std::size_t continued = 0;
+    const std::string show = r.out.substr(r.out.find("\n\n") + 2);  // after the report
+    for (const std::string& line : lines_of(show)) {
+      CHECK(line.size() <= 100);
+      CHECK(line.find("+ -") == std::string::npos);
+      CHECK(line.find("- -") == std::string::npos);
+      if (starts_with(line, "      ")) continue;  // the legend's second line
+      if (starts_with(line, "    ")) {
+        ++continued;
+        CHECK((starts_with(line, "    + ") || starts_with(line, "    - ")));
+      }
+    }
+    CHECK(continued > 0);  // both have quantities longer than a line
+  }
+  // PVTOL (n = 3) is derived with M_d^-1 as symbols: a legend says so.
+  const Run pvtol = run_idapbc({"check", "--show", std::string(IDAPBC_SOURCE_DIR) + "/systems/pvtol.toml"});
+  CHECK(lines_of(pvtol.out)[1] ==
+        "where Mdinv_i_j is entry (i, j) of M_d^-1 (symbols of the structured derivation: the "
+        "generated code");
+  CHECK(pvtol.out.find("\n\nwhere Mdinv_i_j is entry (i, j) of M_d^-1") != std::string::npos);
+}
+
 TEST_CASE("--latex prints the same expressions in LaTeX", "[cli][check][show]") {
   const Run r = run_idapbc({"check", "--latex", reference_spec_path()});
   INFO(r.out);
@@ -399,4 +503,30 @@ TEST_CASE("--latex prints the same expressions in LaTeX", "[cli][check][show]") 
   }
   // sqrt(L^2 + q1^2) in J2, as LaTeX does it.
   CHECK(shown(r.out, "J2[1,2]", ": ").find("\\sqrt{") != std::string::npos);
+}
+
+TEST_CASE("definitions and design constants reach --show and the generated code", "[cli][definitions]") {
+  const std::string spec = std::string(IDAPBC_TEST_DATA) + "/spec_language.toml";
+  const Run show = run_idapbc({"check", "--show", spec});
+  INFO(show.out << show.err);
+  REQUIRE(show.exit_code == 0);
+  CHECK(show.out.find("\nwhere r2 = L^2 + q1^2; r = sqrt(r2); theta = q2 - asinh(q1/L)/sqrt(2)\n") !=
+        std::string::npos);
+  CHECK(show.out.find("\nr = sqrt(r2)\n") != std::string::npos);
+  CHECK(show.out.find("\nu_di = kv*(p1*r - sqrt(2)*p2)/(a*r^3)\n") != std::string::npos);
+
+  const ScratchDir dir;
+  const Run gen = run_idapbc({"generate", spec, "-o", (dir / "out").string()});
+  INFO(gen.err);
+  REQUIRE(gen.exit_code == 0);
+  const std::string controller = read_file(dir / "out/ball_and_beam_defs_controller.hpp");
+  CHECK(controller.find("// The spec's definitions, written out in the expressions below:\n"
+                        "//   r2 = L^2 + q1^2\n//   r = sqrt(r2)\n") != std::string::npos);
+  // The design constant is a member of Params, counted with the gains in prm.
+  CHECK(controller.find("  double a = 2.0;  ///< scale of M_d\n") != std::string::npos);
+  CHECK(controller.find("prm.a") != std::string::npos);
+  CHECK(read_file(dir / "out/ball_and_beam_defs_system.cpp").find("\n    2, 3,\n") != std::string::npos);
+  // sign(q1_dot) of Phi as the difference of two comparisons.
+  CHECK(controller.find("((q_dot[0] > 0) - (q_dot[0] < 0))") != std::string::npos);
+  for (const std::string& line : lines_of(controller)) CHECK(line.size() <= 100);
 }

@@ -9,10 +9,17 @@
 
 #include "model/control_laws.hpp"
 #include "model/matching.hpp"
+#include "spec/diagnostics.hpp"
 
 namespace idapbc {
 
 enum class CheckStatus { Pass, Fail, Info };
+
+/// A field of the spec a check concerns, and where it is written.
+struct FieldLocation {
+  std::string field;  ///< the spec key, e.g. "design.M_d"
+  SourceLoc loc;
+};
 
 struct CheckResult {
   std::string id;      ///< stable machine name, e.g. "pde.kinetic"
@@ -21,6 +28,9 @@ struct CheckResult {
   std::string figure;  ///< the number or object that decided, e.g. "min eigenvalue 0.25"
   std::string method;  ///< how it was decided, e.g. "symbolic"
   std::vector<std::string> details;  ///< further lines (residuals, counterexamples, eigenvalues)
+  /// The fields it concerns, the one to change first: a FAIL line starts with
+  /// the first one's file:line:col, as a compiler's error does.
+  std::vector<FieldLocation> locations;
 };
 
 /// A derived expression for --show / --latex.
@@ -33,6 +43,11 @@ struct CheckReport {
   std::string system, title, spec_path;
   std::vector<CheckResult> results;
   std::vector<ShownExpression> shown;
+  /// The spec's [definitions] as written (name, text): the figures use them.
+  std::vector<std::pair<std::string, std::string>> definitions;
+  /// What the symbols of the structured derivation stand for ("Minv_i_j:
+  /// entry (i, j) of M^-1 ..."), or "" when it has none.
+  std::string legend;
   double seconds = 0;
   bool passed() const;
 };
@@ -55,7 +70,11 @@ struct Verification {
   bool design_derived = false;
 };
 
-/// Runs every check on the spec (docs/mathematics.md §11).
+/// Runs every check on the spec (docs/mathematics.md §11). The result's
+/// model points at `spec`, which must outlive it.
 Verification verify(const Spec& spec, const CheckOptions& options = {});
+/// A temporary spec would leave the model pointing at freed memory
+/// (`verify(load_spec(path))`): keep the spec in a variable.
+Verification verify(Spec&& spec, const CheckOptions& options = {}) = delete;
 
 }  // namespace idapbc

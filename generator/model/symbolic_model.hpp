@@ -26,7 +26,9 @@ struct SymbolicModel {
 
   Symbols q, q_dot, q_ddot, p;   ///< size n each
   Symbols beta, beta_hat, gamma; ///< size k each (gamma_i are positive)
-  Symbols parameters, gains;     ///< physical parameters, controller gains
+  /// Physical parameters; controller gains, then design constants (both the
+  /// controller's, tunable: the prm block after the parameters).
+  Symbols parameters, gains;
 
   /// Whether M_inv and M_d_inv are symbols (InverseSymbols) rather than
   /// closed forms; differentiate through diff_q() so that both work.
@@ -80,6 +82,8 @@ struct SymbolicModel {
 /// Builds the symbolic model (G_perp included). J2 is the spec's, or zero
 /// when the spec says "solve" (solve_J2 fills it in).
 SymbolicModel build_model(const Spec& spec, Derivation derivation = Derivation::Auto);
+/// The model points at its spec: a temporary would be freed under it.
+SymbolicModel build_model(Spec&& spec, Derivation derivation = Derivation::Auto) = delete;
 
 /// A full-rank left annihilator of G: G_perp G = 0, rank G_perp = n - m.
 /// Constant G: [-C B^-1 | I] from an invertible m x m block B (exact). G

@@ -27,6 +27,9 @@ struct LoadContext {
 /// 'q1'"): fails at `node` if the name is invalid or already taken.
 void claim_name(LoadContext& ctx, const toml::node& node, const std::string& name,
                 const std::string& owner, NameUse use = NameUse::Symbol);
+/// The same, failing at `at` (a TOML key: a definition's name).
+void claim_name_at(LoadContext& ctx, const SourceLoc& at, const std::string& name,
+                   const std::string& owner, NameUse use = NameUse::Symbol);
 
 /// The table under `key`: nullptr when absent and optional; fails when it is
 /// missing and required ("missing section [model]") or not a table.
@@ -49,11 +52,15 @@ void check_adaptation_gains(const Spec& spec, const toml::node& node,
 /// uncertain parameters, with their symbols, domains and nominal values.
 void load_declarations(LoadContext& ctx);
 
-/// Step 2: [model], [design] and [uncertainty] expressions, with the matrix
+/// Step 2: [definitions], in file order, each checked against the names
+/// declared and the definitions above it.
+void load_definitions(LoadContext& ctx);
+
+/// Step 3: [model], [design] and [uncertainty] expressions, with the matrix
 /// checks.
 void load_equations(LoadContext& ctx);
 
-/// Step 3: [[scenarios]], every value resolved to numbers.
+/// Step 4: [[scenarios]], every value resolved to numbers.
 void load_scenarios(LoadContext& ctx);
 
 }  // namespace idapbc

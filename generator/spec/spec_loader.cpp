@@ -38,12 +38,15 @@ std::string printable(const std::string& name) {
 
 void claim_name(LoadContext& ctx, const toml::node& node, const std::string& name,
                 const std::string& owner, NameUse use) {
+  claim_name_at(ctx, loc_of(ctx.spec, node), name, owner, use);
+}
+
+void claim_name_at(LoadContext& ctx, const SourceLoc& at, const std::string& name,
+                   const std::string& owner, NameUse use) {
   if (const std::string problem = name_problem(name, use); !problem.empty())
-    ctx.spec.fail(loc_of(ctx.spec, node),
-                  "invalid name '" + printable(name) + "' for " + owner + ": " + problem);
+    ctx.spec.fail(at, "invalid name '" + printable(name) + "' for " + owner + ": " + problem);
   if (const auto previous = ctx.names.claim(name, owner))
-    ctx.spec.fail(loc_of(ctx.spec, node),
-                  "name '" + name + "' of " + owner + " is already used by " + *previous);
+    ctx.spec.fail(at, "name '" + name + "' of " + owner + " is already used by " + *previous);
 }
 
 const toml::table* section(const LoadContext& ctx, const std::string& key, bool required) {
@@ -104,9 +107,11 @@ Spec load_spec_text(const std::string& text, const std::string& path) {
 
   const TableReader top(spec, root, "",
                         {"name", "title", "description", "momenta", "coordinates", "parameters",
-                         "gains", "inputs", "model", "design", "uncertainty", "scenarios"});
+                         "gains", "design_constants", "inputs", "definitions", "model",
+                         "design", "uncertainty", "scenarios"});
   LoadContext ctx{spec, top, {}, {}};
   load_declarations(ctx);
+  load_definitions(ctx);
   load_equations(ctx);
   load_scenarios(ctx);
   return spec;
