@@ -70,3 +70,20 @@ TEST_CASE("titles ending in ?\?/ are not trigraphs in the generated comments", "
   CHECK(compile(source, "-Wall -Werror -Werror=trigraphs") == 0);
   CHECK(compile(source, "-trigraphs -Wall -Werror") == 0);
 }
+
+TEST_CASE("sign() in Phi generates code that compiles: its derivative is 0 in the Jacobian",
+          "[cli][generate][sign]") {
+  // The stiff integrators' Jacobian differentiates Phi by q_dot; GiNaC leaves
+  // D[0](csgn), which has no code, and generate stopped with an internal error.
+  const ScratchDir dir;
+  const Run r = run_idapbc({"generate", std::string(IDAPBC_TEST_DATA) + "/spec_language.toml",
+                            "-o", (dir / "out").string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  for (const auto& entry : fs::directory_iterator(dir / "out")) {
+    INFO(entry.path());
+    CHECK_THAT(read_file(entry.path()), !Catch::Contains("csgn"));
+  }
+  // The system source includes the controller, plant and Jacobian headers.
+  CHECK(compile(dir / "out" / "ball_and_beam_defs_system.cpp", "-Wall -Wextra -Werror") == 0);
+}

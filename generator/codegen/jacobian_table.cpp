@@ -9,13 +9,38 @@ using GiNaC::matrix;
 
 namespace {
 
+/// sign() (GiNaC's csgn) may appear in Phi, e.g. Coulomb friction sign(q_dot).
+/// Its derivative is 0 away from the switching surface, which is what a stiff
+/// integrator's Newton iteration needs; GiNaC leaves it as D[0](csgn)(x).
+struct DropSignDerivatives : GiNaC::map_function {
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::fderivative>(e) &&
+        GiNaC::ex_to<GiNaC::fderivative>(e).get_serial() == GiNaC::csgn_SERIAL::serial)
+      return 0;
+    return e.map(*this);
+  }
+};
+
+matrix without_sign_derivatives(const matrix& j) {
+  DropSignDerivatives drop;
+  matrix out(j.rows(), j.cols());
+  for (unsigned r = 0; r < j.rows(); ++r)
+    for (unsigned c = 0; c < j.cols(); ++c) out(r, c) = drop(j(r, c));
+  return out;
+}
+
 /// d f / d x of a column f by the symbols x (no inverse symbols depend on them).
 matrix jacobian_by(const matrix& f, const Symbols& x) {
   matrix j(f.rows(), x.size());
   for (unsigned r = 0; r < f.rows(); ++r)
     for (std::size_t c = 0; c < x.size(); ++c)
       j(r, c) = f(r, 0).diff(GiNaC::ex_to<GiNaC::symbol>(x[c]));
-  return j;
+  return without_sign_derivatives(j);
+}
+
+/// s.jacobian_q(f), with sign()'s derivative 0 as in jacobian_by.
+matrix jacobian_q(const SymbolicModel& s, const matrix& f) {
+  return without_sign_derivatives(s.jacobian_q(f));
 }
 
 /// [dG/dq_1 | ... | dG/dq_n], n x (m n), by diff_q.
@@ -52,7 +77,7 @@ std::vector<FunctionSpec> jacobian_table(const Verification& v) {
                "r = G u + force - mass q_ddot: r_q = d(force - mass q_ddot)/dq, r_q_dot likewise, "
                "G_q = [dG/dq_1 ... dG/dq_n] (docs/mathematics.md §13)",
                {A::Q, A::QDot, A::QDdot, A::Beta},
-               {{"r_q", "nn", s.jacobian_q(residual)},
+               {{"r_q", "nn", jacobian_q(s, residual)},
                 {"r_q_dot", "nn", jacobian_by(residual, s.q_dot)},
                 {"G_q", "nmn", input_matrix_derivatives(s)}},
                "PlantJacobian", true});
@@ -67,7 +92,7 @@ std::vector<FunctionSpec> jacobian_table(const Verification& v) {
                "u = u_es + u_di with p = M(q) q_dot: u_q = du/dq, u_q_dot = du/dq_dot "
                "(docs/mathematics.md §13)",
                {A::Q, A::QDot},
-               {{"u_q", "mn", s.jacobian_q(u)}, {"u_q_dot", "mn", jacobian_by(u, s.q_dot)}},
+               {{"u_q", "mn", jacobian_q(s, u)}, {"u_q_dot", "mn", jacobian_by(u, s.q_dot)}},
                "StandardJacobian", false});
   const matrix u_star = subs(d.u_star, p_from_q_dot);
   for (const auto& [name, law] : {std::pair<std::string, const AdaptiveLawDesign*>{"paper", &d.paper},
@@ -79,10 +104,10 @@ std::vector<FunctionSpec> jacobian_table(const Verification& v) {
                  "u* and beta_hat_dot with p = M(q) q_dot, by q, q_dot and beta_hat "
                  "(the q_ddot derivatives are U1 and B1) (docs/mathematics.md §13)",
                  {A::Q, A::QDot, A::QDdot, A::BetaHat},
-                 {{"u_q", "mn", s.jacobian_q(u_star)},
+                 {{"u_q", "mn", jacobian_q(s, u_star)},
                   {"u_q_dot", "mn", jacobian_by(u_star, s.q_dot)},
                   {"u_beta_hat", "mk", jacobian_by(u_star, s.beta_hat)},
-                  {"b_q", "kn", s.jacobian_q(rate)},
+                  {"b_q", "kn", jacobian_q(s, rate)},
                   {"b_q_dot", "kn", jacobian_by(rate, s.q_dot)},
                   {"b_beta_hat", "kk", jacobian_by(rate, s.beta_hat)}},
                  "AdaptiveJacobian", false});
