@@ -41,6 +41,30 @@ TEST_CASE("a system name at the 64-character limit generates its files", "[cli][
   CHECK(fs::file_size(dir / "out" / (name + "_system.cpp")) > 1000);
 }
 
+TEST_CASE("a long name, title and file name still give lines of at most 100 columns",
+          "[cli][generate]") {
+  const ScratchDir dir;
+  const std::string name(64, 'b');
+  const std::string title = "Ball and beam, " + std::string(40, 'x') +
+                            " with a title that goes on and on and on and on and on and on";
+  const fs::path spec = dir / (std::string(70, 's') + ".toml");
+  write_file(spec, edited({{"name = \"ball_and_beam\"", "name = \"" + name + "\""},
+                           {"title = \"Ball and beam\"", "title = \"" + title + "\""}}));
+  for (const char* target : {"cpp", "c"}) {
+    const fs::path out = dir / target;
+    const Run r = run_idapbc({"generate", spec.string(), "-o", out.string(), "--target", target});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    for (const auto& entry : fs::directory_iterator(out)) {
+      std::size_t longest = 0;
+      for (const std::string& line : lines_of(read_file(entry.path())))
+        longest = std::max(longest, line.size());
+      INFO(entry.path());
+      CHECK(longest <= 100);
+    }
+  }
+}
+
 TEST_CASE("titles ending in ?\?/ are not trigraphs in the generated comments", "[cli][generate]") {
   // "?\?/" without the backslash is the trigraph of a backslash: at the end of a // comment it
   // spliced the next line into the comment (-trigraphs), and -Wtrigraphs

@@ -234,7 +234,10 @@ const idapbc_system table = {
 }  // namespace
 
 /// The system table of pvtol (linked into the idapbc runtime).
-extern "C" const idapbc_system* idapbc_system_pvtol(void) { return &table; }
+extern "C" const idapbc_system*
+idapbc_system_pvtol(void) {
+  return &table;
+}
 
 #ifdef IDAPBC_SHARED_ENTRY
 /// Entry point when this file is compiled into a shared object and dlopen'ed.

@@ -69,7 +69,7 @@ std::string location_prefix(const SourceLoc& loc) {
 }  // namespace
 
 std::string format_report_text(const CheckReport& report, bool with_timing) {
-  std::string out = fmt::format("{} ({})\n", report.title, report.spec_path);
+  std::string out = wrapped("", fmt::format("{} ({})", report.title, report.spec_path), 2);
   // The figures below use the spec's definitions: say what they stand for.
   std::string definitions;
   for (const auto& [name, text] : report.definitions)

@@ -93,7 +93,7 @@ mustache::data common_data(const Spec& spec, Precision precision) {
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   d.set("guard", guard);
   d.set("title", comment_text(spec.title));  // the first comment line of every file
-  d.set("title_literal", c_string_literal(spec.title));
+  d.set("title_literal", wrapped_string_literal(spec.title));
   d.set("version", IDAPBC_VERSION);
   d.set("spec_hash", spec_hash(spec.text));
   // The spec's [definitions]: the code writes their values out, the comment
@@ -248,8 +248,33 @@ void add_system_data(mustache::data& d, const Spec& spec, const Verification& v)
   d.set("has_scenarios", !spec.scenarios.empty());
 }
 
+/// `text` with every `//` or `///` comment line over 100 columns broken at spaces:
+/// a template's banner holds the spec's file name and title, which may be long.
+std::string wrap_long_comments(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(begin, end - begin);
+    const std::size_t indent = line.find_first_not_of(' ');
+    const std::size_t slashes =
+        indent == std::string::npos ? 0 : line.find_first_not_of('/', indent) - indent;
+    if (line.size() > 100 && slashes >= 2 && line.compare(indent + slashes, 1, " ") == 0) {
+      const std::string prefix = line.substr(0, indent + slashes + 1);
+      out += prefix + wrap_at_spaces(line.substr(prefix.size()), prefix.size(), prefix);
+    } else {
+      out += line;
+    }
+    if (end < text.size()) out += '\n';
+    begin = end + 1;
+  }
+  return out;
+}
+
 std::string render(const std::string& name, const mustache::data& data) {
-  return render_template(name, template_text(name), data);
+  return wrap_long_comments(render_template(name, template_text(name), data));
 }
 
 }  // namespace

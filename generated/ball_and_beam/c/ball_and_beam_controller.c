@@ -7,7 +7,8 @@
 
 #include <math.h>
 
-ball_and_beam_params ball_and_beam_default_params(void) {
+ball_and_beam_params
+ball_and_beam_default_params(void) {
   ball_and_beam_params prm;
   prm.L = 0.5;
   prm.g = 9.81;

@@ -42,7 +42,8 @@ typedef struct ball_and_beam_params {
 } ball_and_beam_params;
 
 /* The spec's defaults. */
-ball_and_beam_params ball_and_beam_default_params(void);
+ball_and_beam_params
+ball_and_beam_default_params(void);
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (docs/mathematics.md §1). */

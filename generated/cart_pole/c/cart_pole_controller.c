@@ -7,7 +7,8 @@
 
 #include <math.h>
 
-cart_pole_params cart_pole_default_params(void) {
+cart_pole_params
+cart_pole_default_params(void) {
   cart_pole_params prm;
   prm.mc = 1.0;
   prm.mp = 0.1;

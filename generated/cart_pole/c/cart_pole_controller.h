@@ -47,7 +47,8 @@ typedef struct cart_pole_params {
 } cart_pole_params;
 
 /* The spec's defaults. */
-cart_pole_params cart_pole_default_params(void);
+cart_pole_params
+cart_pole_default_params(void);
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (docs/mathematics.md §1). */

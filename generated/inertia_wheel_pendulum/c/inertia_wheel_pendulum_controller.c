@@ -7,7 +7,8 @@
 
 #include <math.h>
 
-inertia_wheel_pendulum_params inertia_wheel_pendulum_default_params(void) {
+inertia_wheel_pendulum_params
+inertia_wheel_pendulum_default_params(void) {
   inertia_wheel_pendulum_params prm;
   prm.I1 = 0.04975;
   prm.I2 = 0.00425;

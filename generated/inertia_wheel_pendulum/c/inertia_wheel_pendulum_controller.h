@@ -46,7 +46,8 @@ typedef struct inertia_wheel_pendulum_params {
 } inertia_wheel_pendulum_params;
 
 /* The spec's defaults. */
-inertia_wheel_pendulum_params inertia_wheel_pendulum_default_params(void);
+inertia_wheel_pendulum_params
+inertia_wheel_pendulum_default_params(void);
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (docs/mathematics.md §1). */

@@ -40,7 +40,8 @@ static void pvtol_spd_inverse(const double a[3 * 3],
   }
 }
 
-pvtol_params pvtol_default_params(void) {
+pvtol_params
+pvtol_default_params(void) {
   pvtol_params prm;
   prm.eps = 0.1;
   prm.g = 1.0;

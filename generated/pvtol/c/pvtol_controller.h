@@ -47,7 +47,8 @@ typedef struct pvtol_params {
 } pvtol_params;
 
 /* The spec's defaults. */
-pvtol_params pvtol_default_params(void);
+pvtol_params
+pvtol_default_params(void);
 
 /* Momentum of the nominal model.
  * Implements p = M(q) q_dot (docs/mathematics.md §1). */
