@@ -12,10 +12,12 @@ option(IDAPBC_WERROR "Treat warnings as errors" OFF)
 option(IDAPBC_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(IDAPBC_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(IDAPBC_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
-option(IDAPBC_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+option(IDAPBC_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang; implies IDAPBC_SANITIZE)" OFF)
 
-if(IDAPBC_SANITIZE AND IDAPBC_FUZZ)
-  message(FATAL_ERROR "IDAPBC_SANITIZE and IDAPBC_FUZZ are separate builds")
+if(IDAPBC_FUZZ)
+  # The harnesses live in the sanitizer build: one clang build serves the
+  # sanitized tests and the fuzzers (scripts/sanitize.sh, scripts/fuzz.sh).
+  set(IDAPBC_SANITIZE ON CACHE BOOL "" FORCE)
 endif()
 if(IDAPBC_SANITIZE)
   # Directory-wide, so the generated-code tests are covered too; but not in
@@ -26,15 +28,8 @@ if(IDAPBC_SANITIZE)
   # once ASan instruments them (false positives of its own headers); with
   # -Werror they would stop the build, so that one warning is off here.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -Wno-maybe-uninitialized)
+                      -fno-omit-frame-pointer $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
-endif()
-if(IDAPBC_FUZZ)
-  # Everything instrumented for coverage and the sanitizers; the harnesses in
-  # tests/fuzz add libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(PkgConfig REQUIRED)

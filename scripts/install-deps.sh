@@ -20,6 +20,8 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi  # the Cortex-M4F build check (scripts/cortex-m.sh)
   help2man                         # the idapbc.1 man page, from --help
   dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)
+  clang libclang-rt-14-dev         # the sanitizer build and libFuzzer (scripts/sanitize.sh, fuzz.sh)
+  llvm                             # llvm-symbolizer: sanitizer reports, and tests/lsan.supp matches by name
 )
 
 missing=()

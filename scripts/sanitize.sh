@@ -1,21 +1,28 @@
 #!/usr/bin/env bash
-# Builds everything with AddressSanitizer and UBSan (-DIDAPBC_SANITIZE=ON,
-# undefined behaviour fails the test) in build-sanitize/ and runs the unit and
-# end-to-end tests; the golden tests (regenerating every shipped system) and
-# the doc and downstream tests are left out: they exercise the same code as the
-# end-to-end tests and take most of the time.
+# Builds idapbc and the unit and end-to-end tests with AddressSanitizer and
+# UBSan (undefined behaviour fails the test) in build-sanitize/
+# (scripts/sanitize-build.sh) and runs those two tiers. The golden tier
+# (regenerating and compiling every shipped system) stays in the normal
+# build: it exercises the same code as the end-to-end tests and would double
+# the build.
 #   scripts/sanitize.sh [extra ctest arguments, e.g. -R test_spec]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-$(nproc)}
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIDAPBC_SANITIZE=ON \
-      -DIDAPBC_BUILD_BENCH=OFF -DIDAPBC_WERROR=ON >/dev/null
-cmake --build build-sanitize -j "$jobs"
-# LeakSanitizer suppressions, each with its reason: tests/lsan.supp.
+tiers='^(unit|e2e)$'
+# Set before the build, which runs idapbc too (help2man). LeakSanitizer
+# suppressions, each with its reason: tests/lsan.supp.
 # Slow unwinding, 10 frames: the suppressions match by a frame inside libcln,
 # which has no frame pointers.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:fast_unwind_on_malloc=0:malloc_context_size=10}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir build-sanitize --output-on-failure -j "$jobs" \
-      -E '^(golden_|doc_|downstream$)' "$@"
+# Configure first, so that ctest can list the tiers' tests; every Catch2
+# test is a target of its own name, the other tests run idapbc.
+./scripts/sanitize-build.sh
+mapfile -t tests < <(ctest --test-dir build-sanitize -N -L "$tiers" |
+                     sed -n 's/^ *Test *#[0-9]*: \(test_[A-Za-z0-9_]*\)$/\1/p')
+extra=()
+command -v help2man >/dev/null && extra+=(idapbc_man)  # install_scratch installs the man page
+./scripts/sanitize-build.sh idapbc "${extra[@]}" "${tests[@]}"
+ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "$tiers" "$@"

@@ -69,6 +69,8 @@ idapbc_test(test_spec_limits TIER unit LIBS idapbc_spec)
 # It asks the build's compilers which macros they predefine.
 target_compile_definitions(test_spec_limits PRIVATE IDAPBC_C_COMPILER="${CMAKE_C_COMPILER}"
                            IDAPBC_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+# The fuzzers' seeds and past findings through the harnesses' code (tests/fuzz).
+idapbc_test(test_fuzz_corpus TIER unit LIBS idapbc_spec)
 idapbc_test(test_zero TIER unit LIBS idapbc_zero)
 idapbc_test(test_printer TIER unit LIBS idapbc_emit)
 idapbc_test(test_cse TIER unit LIBS idapbc_emit)
