@@ -14,9 +14,9 @@ runs=${RUNS:-200000}
 ./scripts/sanitize-build.sh fuzz_spec_loader fuzz_expression
 work=build-sanitize/fuzz
 mkdir -p "$work/artifacts"
-# Slow unwinding, 10 frames: the suppressions of tests/lsan.supp match by a
-# frame inside libcln, which has no frame pointers.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-fast_unwind_on_malloc=0:malloc_context_size=10}
+# Leaks are checked (LeakSanitizer, per input), with the suppressions of
+# tests/lsan.supp.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
 status=0

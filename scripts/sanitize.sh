@@ -11,10 +11,9 @@ cd "$(dirname "$0")/.."
 jobs=${JOBS:-$(nproc)}
 tiers='^(unit|e2e)$'
 # Set before the build, which runs idapbc too (help2man). LeakSanitizer
-# suppressions, each with its reason: tests/lsan.supp.
-# Slow unwinding, 10 frames: the suppressions match by a frame inside libcln,
-# which has no frame pointers.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:fast_unwind_on_malloc=0:malloc_context_size=10}
+# suppressions, each with its reason: tests/lsan.supp (by module, so ASan's
+# fast unwinding, its default, is enough).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # Configure first, so that ctest can list the tiers' tests; every Catch2

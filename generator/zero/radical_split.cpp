@@ -103,7 +103,13 @@ SplitPolynomial split_positive_factors(const ex& polynomial) {
 ex split_power(const ex& base, const numeric& r) {
   if (has_radical(base)) return pow(base, r);
   const ex fraction = normal(base).numer_denom();
-  if (fraction.op(0).is_zero()) return pow(0, r);  // a base that only looked nonzero
+  if (fraction.op(0).is_zero()) {  // a base that only looked nonzero
+    // 0^r is 0 for r > 0 and a pole otherwise. The pole is thrown here, not
+    // by pow(0, r): GiNaC does not free the power it built when its
+    // evaluation throws (a leak under LeakSanitizer).
+    if (r.is_positive()) return 0;
+    throw GiNaC::pole_error("split_power: a zero base with a negative exponent", 0);
+  }
   const SplitPolynomial numerator = split_positive_factors(fraction.op(0));
   const SplitPolynomial denominator = split_positive_factors(fraction.op(1));
   ex result = pow(numerator.rest / denominator.rest, r);
