@@ -24,4 +24,8 @@ mapfile -t tests < <(ctest --test-dir build-sanitize -N -L "$tiers" |
 extra=()
 command -v help2man >/dev/null && extra+=(idapbc_man)  # install_scratch installs the man page
 ./scripts/sanitize-build.sh idapbc "${extra[@]}" "${tests[@]}"
-ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "$tiers" "$@"
+# cortex_m4_build is left out: its subject is the ARM cross compiler (it
+# passed its 600 s timeout in a sanitizer run on a loaded machine);
+# `idapbc generate` runs under the sanitizers in test_cli_generate and
+# cli_generate_exit_codes.
+ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L "$tiers" -E '^cortex_m4_build$' "$@"
