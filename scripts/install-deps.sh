@@ -21,7 +21,7 @@ packages=(
   help2man                         # the idapbc.1 man page, from --help
   dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)
   clang libclang-rt-14-dev         # the sanitizer build and libFuzzer (scripts/sanitize.sh, fuzz.sh)
-  llvm                             # llvm-symbolizer: sanitizer reports, and tests/lsan.supp matches by name
+  llvm                             # llvm-symbolizer: function names and file:line in sanitizer reports
 )
 
 missing=()
