@@ -164,6 +164,11 @@ TEST_CASE("toml guard: non-ASCII where toml++ 3.3 asks whether it is whitespace"
       {"a = 1\n\xC5\n", 6, "invalid UTF-8 (byte 0xc5)"},
       {"a = \"\xC0\xAF\"\n", 5, "invalid UTF-8 (byte 0xc0)"},     // overlong '/'
       {"a = \"\xED\xA0\x80\"\n", 5, "invalid UTF-8 (byte 0xed)"},  // a surrogate
+      // A quote right after a bare value is not a string to toml++ (found by
+      // tests/fuzz: toml++ reached its unreachable on U+FEBF).
+      {"cme2met =9\"\xEF\xBA\xBFosc", 11,
+       "non-ASCII character U+FEBF outside a string or comment"},
+      {"a = true'\xC5\xAE'\n", 9, outside},
   };
   for (const Case& c : refused) {
     INFO(c.text);
@@ -177,7 +182,8 @@ TEST_CASE("toml guard: non-ASCII where toml++ 3.3 asks whether it is whitespace"
        {"title = \"\xC5\xAE \xE3\x80\x81\"\n", "# \xC5\xAE comment\nx = 1 # \xC5\xAE\n",
         "\"\xC5\xAE\" = 1\n", "a = '\xC5\xAE\\'\n", "a = \"\"\"\n\xC5\xAE \"\" \xC5\xAE\"\"\"\n",
         "a = '''\xC5\xAE''' # \xC5\xAE\n", "a = \"\"\"x\\\n  y\xC5\xAE\"\"\"\n",
-        "\xEF\xBB\xBFx = 1\n"}) {
+        "\xEF\xBB\xBFx = 1\n", "a.\"\xC5\xAE\" = 1\n", "a = [\"\xC5\xAE\",\"\xC5\xAE\"]\n",
+        "a = {b=\"\xC5\xAE\"}\n", "[\"\xC5\xAE\"]\n"}) {
     INFO(ok);
     CHECK_FALSE(toml_text_problem(ok));
   }

@@ -40,6 +40,19 @@ std::size_t run_of(std::string_view s, std::size_t i, char c) {
 
 bool is_blank_or_break(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
+/// Whether the quote at `i` follows a bare key or value character directly
+/// (`x = 9"...`). toml++ does not start a string there: it reads on as part
+/// of the bare value, asking of each character whether it is whitespace, so
+/// the text after such a quote is checked as outside a string (found by
+/// tests/fuzz: `x =9"` followed by U+FEBF). A quote after '.' starts a
+/// quoted part of a dotted key.
+bool inside_bare_token(std::string_view s, std::size_t i) {
+  if (i == 0) return false;
+  const char before = s[i - 1];
+  return !(is_blank_or_break(before) || before == '=' || before == '[' || before == ',' ||
+           before == '{' || before == '.');
+}
+
 std::string code_point_name(char32_t c) { return fmt::format("U+{:04X}", static_cast<unsigned>(c)); }
 
 }  // namespace
@@ -62,7 +75,7 @@ std::optional<TextProblem> toml_text_problem(std::string_view s) {
                                     " outside a string or comment"};
         if (c == '#') {
           state = State::Comment;
-        } else if (c == '"' || c == '\'') {
+        } else if ((c == '"' || c == '\'') && !inside_bare_token(s, i)) {
           const bool multi = run_of(s, i, c) >= 3;
           state = c == '"' ? (multi ? State::MultiBasic : State::Basic)
                            : (multi ? State::MultiLiteral : State::Literal);
