@@ -169,6 +169,9 @@ TEST_CASE("toml guard: non-ASCII where toml++ 3.3 asks whether it is whitespace"
       {"cme2met =9\"\xEF\xBA\xBFosc", 11,
        "non-ASCII character U+FEBF outside a string or comment"},
       {"a = true'\xC5\xAE'\n", 9, outside},
+      {"nm=0'\x7f['\xEF\xB3\xBF\n", 8, "non-ASCII character U+FCFF outside a string or comment"},
+      // Stricter than TOML: a quoted part after a bare one in a dotted key.
+      {"a.\"\xC5\xAE\" = 1\n", 3, outside},
   };
   for (const Case& c : refused) {
     INFO(c.text);
@@ -182,7 +185,7 @@ TEST_CASE("toml guard: non-ASCII where toml++ 3.3 asks whether it is whitespace"
        {"title = \"\xC5\xAE \xE3\x80\x81\"\n", "# \xC5\xAE comment\nx = 1 # \xC5\xAE\n",
         "\"\xC5\xAE\" = 1\n", "a = '\xC5\xAE\\'\n", "a = \"\"\"\n\xC5\xAE \"\" \xC5\xAE\"\"\"\n",
         "a = '''\xC5\xAE''' # \xC5\xAE\n", "a = \"\"\"x\\\n  y\xC5\xAE\"\"\"\n",
-        "\xEF\xBB\xBFx = 1\n", "a.\"\xC5\xAE\" = 1\n", "a = [\"\xC5\xAE\",\"\xC5\xAE\"]\n",
+        "\xEF\xBB\xBFx = 1\n", "\"a\".\"\xC5\xAE\" = 1\n", "a=\"\xC5\xAE\"\n", "a = [\"\xC5\xAE\",\"\xC5\xAE\"]\n",
         "a = {b=\"\xC5\xAE\"}\n", "[\"\xC5\xAE\"]\n"}) {
     INFO(ok);
     CHECK_FALSE(toml_text_problem(ok));

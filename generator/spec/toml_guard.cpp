@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <vector>
+
 namespace idapbc {
 namespace {
 
@@ -40,17 +42,9 @@ std::size_t run_of(std::string_view s, std::size_t i, char c) {
 
 bool is_blank_or_break(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
-/// Whether the quote at `i` follows a bare key or value character directly
-/// (`x = 9"...`). toml++ does not start a string there: it reads on as part
-/// of the bare value, asking of each character whether it is whitespace, so
-/// the text after such a quote is checked as outside a string (found by
-/// tests/fuzz: `x =9"` followed by U+FEBF). A quote after '.' starts a
-/// quoted part of a dotted key.
-bool inside_bare_token(std::string_view s, std::size_t i) {
-  if (i == 0) return false;
-  const char before = s[i - 1];
-  return !(is_blank_or_break(before) || before == '=' || before == '[' || before == ',' ||
-           before == '{' || before == '.');
+/// Where toml++ ends a bare value (is_value_terminator in its unicode.h).
+bool ends_bare_value(char c) {
+  return is_blank_or_break(c) || c == ',' || c == ']' || c == '}' || c == '#';
 }
 
 std::string code_point_name(char32_t c) { return fmt::format("U+{:04X}", static_cast<unsigned>(c)); }
@@ -60,6 +54,9 @@ std::string code_point_name(char32_t c) { return fmt::format("U+{:04X}", static_
 std::optional<TextProblem> toml_text_problem(std::string_view s) {
   enum class State { Outside, Comment, Basic, Literal, MultiBasic, MultiLiteral };
   State state = State::Outside;
+  bool bare = false;      // inside a bare key or value
+  bool in_value = false;  // after a key's '=' (a '=' there does not end a bare value)
+  std::vector<char> nest;  // the open arrays ('[') and inline tables ('{') of a value
   // A UTF-8 byte order mark may start the file (toml++ skips it).
   std::size_t i = s.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   while (i < s.size()) {
@@ -73,18 +70,41 @@ std::optional<TextProblem> toml_text_problem(std::string_view s) {
         if (cp.value >= 0x80)
           return TextProblem{i, "non-ASCII character " + code_point_name(cp.value) +
                                     " outside a string or comment"};
+        if (c == '\n') in_value = !nest.empty() && nest.back() == '[';  // arrays span lines
+        if (bare) {
+          // Inside a bare key or value toml++ reads on to the value's end,
+          // asking of each character whether it is whitespace, so a quote
+          // there starts no string (found by tests/fuzz: `x =9"` and
+          // `nm=0'\x7f['` followed by non-ASCII). A key also ends at '='.
+          if (!ends_bare_value(c) && (in_value || c != '=')) break;
+          bare = false;
+        }
         if (c == '#') {
           state = State::Comment;
-        } else if ((c == '"' || c == '\'') && !inside_bare_token(s, i)) {
+        } else if (c == '"' || c == '\'') {
           const bool multi = run_of(s, i, c) >= 3;
           state = c == '"' ? (multi ? State::MultiBasic : State::Basic)
                            : (multi ? State::MultiLiteral : State::Literal);
           i += multi ? 3 : 1;
           continue;
+        } else if (c == '=') {
+          in_value = true;
+        } else if (c == '{') {  // an inline table's keys
+          nest.push_back('{');
+          in_value = false;
+        } else if (c == '[') {
+          if (in_value) nest.push_back('[');  // an array (not a table header)
+        } else if (c == ']' || c == '}') {
+          if (!nest.empty()) nest.pop_back();
+          if (c == '}') in_value = true;
+        } else if (c == ',') {
+          in_value = nest.empty() || nest.back() == '[';
+        } else if (!is_blank_or_break(c) && std::string_view("[]{},.").find(c) == std::string_view::npos) {
+          bare = true;
         }
         break;
       case State::Comment:
-        if (c == '\n') state = State::Outside;
+        if (c == '\n') state = State::Outside, in_value = !nest.empty() && nest.back() == '[';
         break;
       case State::Basic:
         if (c == '\\' && i + 1 < s.size() && s[i + 1] != '\n') {
