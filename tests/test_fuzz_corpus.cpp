@@ -43,7 +43,8 @@ std::vector<fs::path> files_of(const fs::path& dir) {
 
 TEST_CASE("spec harness: seeds, past findings and bad specs end in a load or an InputError") {
   int seeds = 0;
-  for (const fs::path& dir : {kSource / "tests/fuzz/corpus/spec", kSource / "tests/fuzz/regressions/spec"})
+  for (const fs::path& dir :
+       {kSource / "tests/fuzz/corpus/spec", kSource / "tests/fuzz/regressions/spec"})
     for (const fs::path& file : files_of(dir)) {
       INFO(file.string());
       CHECK_NOTHROW(idapbc::fuzz::load_spec_input(read_bytes(file)));
@@ -63,7 +64,7 @@ TEST_CASE("spec harness: seeds, past findings and bad specs end in a load or an 
   }
 }
 
-TEST_CASE("expression harness: seeds and past findings end in an expression or an ExpressionError") {
+TEST_CASE("expression harness: seeds and past findings parse or end in an ExpressionError") {
   int seeds = 0;
   for (const fs::path& dir :
        {kSource / "tests/fuzz/corpus/expression", kSource / "tests/fuzz/regressions/expression"})

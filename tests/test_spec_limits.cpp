@@ -185,7 +185,8 @@ TEST_CASE("toml guard: non-ASCII where toml++ 3.3 asks whether it is whitespace"
        {"title = \"\xC5\xAE \xE3\x80\x81\"\n", "# \xC5\xAE comment\nx = 1 # \xC5\xAE\n",
         "\"\xC5\xAE\" = 1\n", "a = '\xC5\xAE\\'\n", "a = \"\"\"\n\xC5\xAE \"\" \xC5\xAE\"\"\"\n",
         "a = '''\xC5\xAE''' # \xC5\xAE\n", "a = \"\"\"x\\\n  y\xC5\xAE\"\"\"\n",
-        "\xEF\xBB\xBFx = 1\n", "\"a\".\"\xC5\xAE\" = 1\n", "a=\"\xC5\xAE\"\n", "a = [\"\xC5\xAE\",\"\xC5\xAE\"]\n",
+        "\xEF\xBB\xBFx = 1\n", "\"a\".\"\xC5\xAE\" = 1\n", "a=\"\xC5\xAE\"\n",
+        "a = [\"\xC5\xAE\",\"\xC5\xAE\"]\n",
         "a = {b=\"\xC5\xAE\"}\n", "[\"\xC5\xAE\"]\n"}) {
     INFO(ok);
     CHECK_FALSE(toml_text_problem(ok));

@@ -99,7 +99,7 @@ std::optional<TextProblem> toml_text_problem(std::string_view s) {
           if (c == '}') in_value = true;
         } else if (c == ',') {
           in_value = nest.empty() || nest.back() == '[';
-        } else if (!is_blank_or_break(c) && std::string_view("[]{},.").find(c) == std::string_view::npos) {
+        } else if (!is_blank_or_break(c) && c != '.') {  // '.' joins the parts of a dotted key
           bare = true;
         }
         break;
