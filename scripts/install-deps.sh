@@ -24,6 +24,8 @@ packages=(
   valgrind                         # instruction counts of the step (bench/callgrind_step.sh)
   help2man                         # the idapbc.1 man page, from --help
   dpkg-dev file                    # cpack -G DEB (dpkg-shlibdeps)
+  clang libclang-rt-14-dev         # the sanitizer build and libFuzzer (scripts/sanitize.sh, fuzz.sh)
+  llvm                             # llvm-symbolizer: function names and file:line in sanitizer reports
 )
 
 missing=()

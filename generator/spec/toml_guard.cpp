@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <vector>
+
 namespace idapbc {
 namespace {
 
@@ -40,6 +42,11 @@ std::size_t run_of(std::string_view s, std::size_t i, char c) {
 
 bool is_blank_or_break(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
+/// Where toml++ ends a bare value (is_value_terminator in its unicode.h).
+bool ends_bare_value(char c) {
+  return is_blank_or_break(c) || c == ',' || c == ']' || c == '}' || c == '#';
+}
+
 std::string code_point_name(char32_t c) { return fmt::format("U+{:04X}", static_cast<unsigned>(c)); }
 
 }  // namespace
@@ -47,6 +54,9 @@ std::string code_point_name(char32_t c) { return fmt::format("U+{:04X}", static_
 std::optional<TextProblem> toml_text_problem(std::string_view s) {
   enum class State { Outside, Comment, Basic, Literal, MultiBasic, MultiLiteral };
   State state = State::Outside;
+  bool bare = false;      // inside a bare key or value
+  bool in_value = false;  // after a key's '=' (a '=' there does not end a bare value)
+  std::vector<char> nest;  // the open arrays ('[') and inline tables ('{') of a value
   // A UTF-8 byte order mark may start the file (toml++ skips it).
   std::size_t i = s.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   while (i < s.size()) {
@@ -60,6 +70,15 @@ std::optional<TextProblem> toml_text_problem(std::string_view s) {
         if (cp.value >= 0x80)
           return TextProblem{i, "non-ASCII character " + code_point_name(cp.value) +
                                     " outside a string or comment"};
+        if (c == '\n') in_value = !nest.empty() && nest.back() == '[';  // arrays span lines
+        if (bare) {
+          // Inside a bare key or value toml++ reads on to the value's end,
+          // asking of each character whether it is whitespace, so a quote
+          // there starts no string (found by tests/fuzz: `x =9"` and
+          // `nm=0'\x7f['` followed by non-ASCII). A key also ends at '='.
+          if (!ends_bare_value(c) && (in_value || c != '=')) break;
+          bare = false;
+        }
         if (c == '#') {
           state = State::Comment;
         } else if (c == '"' || c == '\'') {
@@ -68,10 +87,24 @@ std::optional<TextProblem> toml_text_problem(std::string_view s) {
                            : (multi ? State::MultiLiteral : State::Literal);
           i += multi ? 3 : 1;
           continue;
+        } else if (c == '=') {
+          in_value = true;
+        } else if (c == '{') {  // an inline table's keys
+          nest.push_back('{');
+          in_value = false;
+        } else if (c == '[') {
+          if (in_value) nest.push_back('[');  // an array (not a table header)
+        } else if (c == ']' || c == '}') {
+          if (!nest.empty()) nest.pop_back();
+          if (c == '}') in_value = true;
+        } else if (c == ',') {
+          in_value = nest.empty() || nest.back() == '[';
+        } else if (!is_blank_or_break(c) && c != '.') {  // '.' joins the parts of a dotted key
+          bare = true;
         }
         break;
       case State::Comment:
-        if (c == '\n') state = State::Outside;
+        if (c == '\n') state = State::Outside, in_value = !nest.empty() && nest.back() == '[';
         break;
       case State::Basic:
         if (c == '\\' && i + 1 < s.size() && s[i + 1] != '\n') {
