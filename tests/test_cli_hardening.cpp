@@ -57,6 +57,9 @@ TEST_CASE("the issue's inputs get these messages, at these places", "[cli][harde
       {"deep_parentheses.toml",
        ":28:106: error: parentheses and function calls nested deeper than 100 levels"},
       {"deep_sin.toml", ":28:409: error: parentheses and function calls nested deeper than 100 levels"},
+      {"subnormal_gamma.toml",
+       ":138:16: error: 'gamma' = 5e-324 is subnormal: give 0 or at least "
+       "2.2250738585072014e-308 in magnitude"},
       {"huge_exponent.toml",
        ":28:9: error: the exponent of a power in V must be at most 100 in magnitude, got 1e+10"},
       {"expanded_power.toml",
@@ -148,4 +151,17 @@ TEST_CASE("names a compiler predefines as macros are refused in every role", "[c
     CHECK(starts_with(line, spec + ":"));
     CHECK(line.substr(line.find(": error: ") + 9) == c.message);
   }
+}
+
+TEST_CASE("a cube root around an M_d entry is decided, not simplified for minutes",
+          "[cli][hardening]") {
+  // Seed 1301 of scripts/mutate-check.sh: solve_J2 ran simplify_radicals on
+  // J2 entries of any size and sat in GiNaC's normal(); the test's timeout
+  // catches a return of that.
+  const std::string spec = std::string(IDAPBC_TEST_DATA) + "/cube_root_md.toml";
+  const Run check = run_idapbc({"check", spec});
+  INFO(check.err);
+  CHECK(check.exit_code == 1);
+  CHECK_THAT(check.out, Catch::Contains(spec + ":121:"));
+  CHECK_THAT(check.out, Catch::Contains("FAIL"));
 }

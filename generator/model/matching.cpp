@@ -5,12 +5,20 @@
 #include <Eigen/Dense>
 #include <sstream>
 
+#include "zero/expression_size.hpp"
+
 namespace idapbc {
 
 using GiNaC::ex;
 using GiNaC::matrix;
 
 namespace {
+
+/// simplify_radicals(e) while e is small enough for it (as j2_structured and
+/// control_laws do); the zero tester decides the rest.
+ex simplified_within_budget(const ex& e) {
+  return within_budget(e, kSimplifyBudget) ? simplify_radicals(e) : e;
+}
 
 std::string str(const ex& e) {
   std::ostringstream s;
@@ -122,14 +130,14 @@ J2Solution solve_J2(const SymbolicModel& s, const ZeroTester& tester) {
       }
       const matrix x = A_pivot.solve(vars, bs);
       for (std::size_t i = 0; i < rank; ++i)
-        solution[unknowns[pivot_cols[i]].sym] = simplify_radicals(x(i, 0));
+        solution[unknowns[pivot_cols[i]].sym] = simplified_within_budget(x(i, 0));
     }
   }
 
   // Consistency: every equation must hold with the solution substituted.
   // J2 is returned either way, so that the kinetic check can show where the
   // residual of the best candidate does not vanish.
-  out.J2 = map_entries(subs(J2, solution), [](const ex& e) { return simplify_radicals(e); });
+  out.J2 = map_entries(subs(J2, solution), [](const ex& e) { return simplified_within_budget(e); });
   for (const Equation& eq : equations) {
     const ex residual = eq.lhs.subs(solution);
     const ZeroVerdict v = tester.test(residual);

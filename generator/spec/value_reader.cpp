@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -129,6 +130,18 @@ std::vector<GiNaC::ex> ValueReader::vector(const toml::node& node, const Express
 }
 
 double ValueReader::constant(const toml::node& node, std::string_view what) const {
+  const double x = any_constant(node, what);
+  // The checks compute with a spec's values in CLN's double floats, which
+  // raise "floating point underflow" on a subnormal (--set, which only the
+  // runtime reads, still takes them).
+  if (x != 0 && std::fabs(x) < std::numeric_limits<double>::min())
+    spec_.fail(loc_of(spec_, node),
+               fmt::format("{} = {} is subnormal: give 0 or at least {} in magnitude",
+                           in_quotes(what), x, std::numeric_limits<double>::min()));
+  return x;
+}
+
+double ValueReader::any_constant(const toml::node& node, std::string_view what) const {
   if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
   if (const auto* f = node.as_floating_point()) {
     if (!std::isfinite(f->get())) spec_.fail(loc_of(spec_, node), in_quotes(what) + " must be finite");

@@ -55,7 +55,7 @@ class ValueReader {
                                 std::size_t size, std::string_view size_name) const;
 
   /// A number, or a string holding a constant expression ("91.7*pi/180"),
-  /// as a finite double. `what` names the value in messages.
+  /// as a finite double that is 0 or normal. `what` names the value in messages.
   double constant(const toml::node& node, std::string_view what) const;
 
   /// An array of `size` constants.
@@ -66,6 +66,9 @@ class ValueReader {
   std::pair<double, double> interval(const toml::node& node, std::string_view what) const;
 
  private:
+  /// constant() without the subnormal check.
+  double any_constant(const toml::node& node, std::string_view what) const;
+
   const Spec& spec_;
   const SymbolTable& symbols_;
 };
