@@ -27,6 +27,16 @@ sweep(threads2)
 # (or fewer) need --oversubscribe.
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+# In the sanitizer build (scripts/sanitize.sh), the ranks run without leak
+# checks: Open MPI does not free what its components allocate (MPI_Finalize
+# unloads them), and those stacks end in an unloaded module, which no
+# suppression can name. The one-process runs above keep their leak checks.
+# (A build without ASan ignores the variable.)
+if(DEFINED ENV{ASAN_OPTIONS} AND NOT "$ENV{ASAN_OPTIONS}" STREQUAL "")
+  set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:detect_leaks=0")
+else()
+  set(ENV{ASAN_OPTIONS} "detect_leaks=0")
+endif()
 sweep(mpi2 ${MPIEXEC} -n 2 --oversubscribe)
 
 foreach(run threads2 mpi2)
