@@ -71,6 +71,15 @@ runtime::IntegrationOptions integration_options(const SimulateArgs& args) {
 
 }  // namespace
 
+void add_integrator_option(CLI::App& cmd, std::string& method) {
+  // Checked by runtime::parse_integrator (exit 2), the one list of methods.
+  cmd.add_option("--integrator", method,
+                 fmt::format("Integration method: {} (default {}; docs/codegen.md, "
+                             "\"Integrators\")",
+                             runtime::integrator_names(),
+                             runtime::integrator_name(runtime::kDefaultIntegrator)));
+}
+
 CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Simulate the closed loop on the true plant: adaptive and standard IDA-PBC, "
@@ -100,12 +109,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
       ->check(kDecimal);
   cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)")
       ->check(kDecimal);
-  cmd->add_option("--integrator", args.integrator,
-                  fmt::format("Integration method: {} (default {}; docs/codegen.md, "
-                              "\"Integrators\")",
-                              runtime::integrator_names(),
-                              runtime::integrator_name(runtime::kDefaultIntegrator)))
-      ->check(CLI::IsMember({"dopri5", "rosenbrock4", "cvode"}));
+  add_integrator_option(*cmd, args.integrator);
   cmd->add_option("--out", args.out_dir,
                   "Output directory (default results/<system>/<scenario>; with --all "
                   "results/<system>)");

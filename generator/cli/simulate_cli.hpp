@@ -41,6 +41,10 @@ struct SimulateArgs {
 /// Registers the `simulate` subcommand on `app`, filling `args`.
 CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args);
 
+/// `--integrator METHOD` into `method`, for simulate and sweep; the name is
+/// checked where it is used (runtime::parse_integrator: exit 2).
+void add_integrator_option(CLI::App& cmd, std::string& method);
+
 /// The system table a spec runs on, and the library holding it if it was
 /// loaded from the cache.
 struct ResolvedSystem {

@@ -290,11 +290,7 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& args, CLI::App*& merge) {
       ->check(kDecimal);
   cmd->add_option("--rate", args.rate_hz, "Sampled-data controller at HZ (default: continuous)")
       ->check(kDecimal);
-  cmd->add_option("--integrator", args.integrator,
-                  fmt::format("Integration method: {} (default {}; docs/codegen.md, "
-                              "\"Integrators\")",
-                              runtime::integrator_names(),
-                              runtime::integrator_name(runtime::kDefaultIntegrator)));
+  add_integrator_option(*cmd, args.integrator);
   cmd->add_option("--out", args.out_dir,
                   "Result folder (default results/<system>/sweep-<plan hash>)");
   cmd->add_option("--threads", args.threads, "Threads (default: every core)");
