@@ -13,6 +13,7 @@ option(IDAPBC_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(IDAPBC_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(IDAPBC_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
 option(IDAPBC_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang; implies IDAPBC_SANITIZE)" OFF)
+option(IDAPBC_UNITY_BUILD "Compile each library's sources in batches (the CI builds: scripts/test.sh)" OFF)
 
 if(IDAPBC_FUZZ)
   # The harnesses live in the sanitizer build: one clang build serves the
@@ -60,6 +61,18 @@ target_compile_options(idapbc_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${IDAPBC_WERROR}>:-Werror>)
 
 include(cmake/IdapbcGenerate.cmake)
+
+# idapbc_unity(<target>): with IDAPBC_UNITY_BUILD, the target's sources are
+# compiled eight to a translation unit. A library's files then share the
+# parsing and the inline instantiations of GiNaC, Eigen, fmt and JSON: about
+# 45% less compile time for the runtime, which is most of what CI waits for.
+# The price is that two files of one library may not define the same name
+# with internal linkage; shared helpers go in a header of their own.
+function(idapbc_unity target)
+  if(IDAPBC_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
 
 add_subdirectory(generator)
 add_subdirectory(runtime)

@@ -12,6 +12,12 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE benchmark::benchmark idapbc_core idapbc_runtime
                         idapbc_builtin_systems idapbc_warnings)
 endforeach()
+# Every benchmark, so that CI compiles them (scripts/test.sh) without running them.
+add_custom_target(idapbc_benchmarks)
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name ${source} NAME_WE)
+  add_dependencies(idapbc_benchmarks ${name})
+endforeach()
 
 if(NOT TARGET bench_controller)
   return()

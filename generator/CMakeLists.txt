@@ -16,6 +16,7 @@ function(idapbc_stage name)
   target_link_libraries(idapbc_${name} PUBLIC PkgConfig::GINAC ${S_DEPS}
                         PRIVATE idapbc_warnings)
   set_target_properties(idapbc_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  idapbc_unity(idapbc_${name})
 endfunction()
 
 idapbc_stage(spec DEPS tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)

@@ -10,6 +10,7 @@ target_link_libraries(idapbc_runtime
   PRIVATE idapbc_warnings SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_link_libraries(idapbc_runtime PRIVATE TBB::tbb)
+idapbc_unity(idapbc_runtime)
 if(MPI_C_FOUND)
   target_link_libraries(idapbc_runtime PRIVATE MPI::MPI_C)
   # The C interface only: the C++ bindings would need libmpi_cxx.

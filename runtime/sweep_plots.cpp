@@ -39,7 +39,8 @@ const char* outcome_color(Outcome o) {
   return "#000000";
 }
 
-std::string num(double x) { return std::isfinite(x) ? fmt::format("{}", x) : "NaN"; }
+// A number in a gnuplot script or data file (gnuplot reads NaN as missing).
+std::string gnuplot_number(double x) { return std::isfinite(x) ? fmt::format("{}", x) : "NaN"; }
 double number(const nlohmann::json& j) { return std::stod(j.get<std::string>()); }
 
 std::string axis_text(const nlohmann::json& axis) {
@@ -120,7 +121,7 @@ std::string contour_commands(const std::string& name, double c) {
       "set contour base\nset cntrparam levels discrete {}\nunset surface\nset view map\n"
       "set table {}\nsplot \"certificate_map.dat\" using 1:2:3 with lines notitle\n"
       "unset table\nunset contour\nset surface\n",
-      num(c), gnuplot_string(name + "_contour.dat"));
+      gnuplot_number(c), gnuplot_string(name + "_contour.dat"));
 }
 
 std::string certificate_map_data(const nlohmann::json& map) {
@@ -130,8 +131,8 @@ std::string certificate_map_data(const nlohmann::json& map) {
   std::string text = "# x y H_d (p = M(q) q_dot0 of the base setup)\n";
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i)
-      text += fmt::format("{} {} {}\n", num(x0 + (x1 - x0) * i / (n - 1)),
-                          num(y0 + (y1 - y0) * j / (n - 1)),
+      text += fmt::format("{} {} {}\n", gnuplot_number(x0 + (x1 - x0) * i / (n - 1)),
+                          gnuplot_number(y0 + (y1 - y0) * j / (n - 1)),
                           map.at("H_d")[static_cast<std::size_t>(j * n + i)].get<std::string>());
     text += "\n";
   }
@@ -151,19 +152,19 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
   const std::string note = others_note(meta, plane);
   const std::vector<std::string> controllers = meta.json.at("controllers");
   const std::string boxes =
-      fmt::format("using 1:2:({}):({})", num(plane.dx / 2), num(plane.dy / 2));
+      fmt::format("using 1:2:({}):({})", gnuplot_number(plane.dx / 2), gnuplot_number(plane.dy / 2));
   // The plot ends at the outer boxes' edges.
   const auto ends = [&](std::size_t a, double half) {
     const double first = number(axes[a].at("first")), last = number(axes[a].at("last"));
-    return fmt::format("[{}:{}]", num(std::min(first, last) - half),
-                       num(std::max(first, last) + half));
+    return fmt::format("[{}:{}]", gnuplot_number(std::min(first, last) - half),
+                       gnuplot_number(std::max(first, last) + half));
   };
   const std::string range = fmt::format("set xrange {}\nset yrange {}\n",
                                         ends(plane.x, plane.dx / 2), ends(plane.y, plane.dy / 2));
   // The boxes of the points whose 4th column is `code`.
   const auto only = [&](int code) {
-    return fmt::format("using ($4 == {} ? $1 : 1/0):2:({}):({})", code, num(plane.dx / 2),
-                       num(plane.dy / 2));
+    return fmt::format("using ($4 == {} ? $1 : 1/0):2:({}):({})", code, gnuplot_number(plane.dx / 2),
+                       gnuplot_number(plane.dy / 2));
   };
 
   std::map<std::string, std::map<std::pair<double, double>, const RunRecord*>> by_controller;
@@ -176,11 +177,11 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
     std::string data = "# x y settling_time outcome_code\n";
     std::map<Outcome, bool> present;
     for (const auto& [xy, r] : by_controller[c]) {
-      data += fmt::format("{} {} {} {}\n", num(xy.first), num(xy.second),
+      data += fmt::format("{} {} {} {}\n", gnuplot_number(xy.first), gnuplot_number(xy.second),
                           // t_outcome: the settling time, or t_end for a run that
                           // converged without entering its 2% band (one that
                           // starts next to q*)
-                          num(r->outcome == Outcome::Converged ? r->t_outcome : NAN),
+                          gnuplot_number(r->outcome == Outcome::Converged ? r->t_outcome : NAN),
                           static_cast<int>(r->outcome));
       present[r->outcome] = true;
     }
@@ -236,7 +237,7 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
       const bool a = rest(r), b = rest(s->second);
       const double d = a && b ? r->settling_time - s->second->settling_time : NAN;
       if (std::isfinite(d)) largest = std::max(largest, std::abs(d));
-      data += fmt::format("{} {} {} {}\n", num(xy.first), num(xy.second), num(d),
+      data += fmt::format("{} {} {} {}\n", gnuplot_number(xy.first), gnuplot_number(xy.second), gnuplot_number(d),
                           a && b ? 0
                           : a    ? 1
                           : b    ? 2
@@ -252,7 +253,7 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
     script += fmt::format(
         "set cblabel \"difference [s]\"\nset palette defined (-1 \"#2166ac\", 0 \"#f7f7f7\", 1 "
         "\"#b2182b\")\nset cbrange [{}:{}]\nunset grid\n{}",
-        num(-std::max(largest, 1e-9)), num(std::max(largest, 1e-9)), range);
+        gnuplot_number(-std::max(largest, 1e-9)), gnuplot_number(std::max(largest, 1e-9)), range);
     const std::string file = gnuplot_string(name + ".dat");
     script += fmt::format(
         "plot {0} {1}:($4 == 0 ? $3 : 1/0) with boxxyerror fs solid 1.0 noborder lc palette "
@@ -299,7 +300,7 @@ void add_histogram(const SweepMeta& meta, const std::vector<RunRecord>& records,
               [static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>((x - lo) / width)))];
   }
   for (int b = 0; b < kBins; ++b) {
-    data += num(lo + (b + 0.5) * width);
+    data += gnuplot_number(lo + (b + 0.5) * width);
     for (const std::string& c : controllers) data += fmt::format(" {}", counts[c][b]);
     data += "\n";
   }
@@ -308,7 +309,7 @@ void add_histogram(const SweepMeta& meta, const std::vector<RunRecord>& records,
   script += fmt::format(
       "set grid\nset style fill transparent solid 0.45 noborder\n"
       "set boxwidth {} absolute\n",
-      num(width));
+      gnuplot_number(width));
   std::string plot = "plot ";
   for (std::size_t c = 0; c < controllers.size(); ++c)
     plot += fmt::format(

@@ -20,7 +20,8 @@ namespace {
 constexpr const char* kFormat = "idapbc sweep 1";
 constexpr int kMapPoints = 81;  // per side of the certified-set map drawn on basin figures
 
-std::string num(double x) { return fmt::format("{}", x); }
+// The shortest text that reads back as x (the sweep's JSON keeps numbers as text).
+std::string round_trip_text(double x) { return fmt::format("{}", x); }
 
 nlohmann::json named(const idapbc_named& x) {
   return {{"name", x.name}, {"label", x.label}, {"unit", x.unit}};
@@ -57,8 +58,8 @@ nlohmann::json axis_json(const idapbc_system& system, const Axis& axis) {
       {"name", axis.name}, {"kind", axis_kind_name(axis.kind)}, {"label", label}, {"unit", unit}};
   if (!axis.sampled()) {
     j["size"] = axis.size();
-    j["first"] = num(axis.value(0));
-    j["last"] = num(axis.value(axis.size() - 1));
+    j["first"] = round_trip_text(axis.value(0));
+    j["last"] = round_trip_text(axis.value(axis.size() - 1));
   }
   return j;
 }
@@ -89,10 +90,10 @@ nlohmann::json certificate_map(const SweepContext& context) {
     for (int i = 0; i < kMapPoints; ++i) {
       setup.q0[coordinate[0]] = x0 + (x1 - x0) * i / (kMapPoints - 1);
       setup.q0[coordinate[1]] = y0 + (y1 - y0) * j / (kMapPoints - 1);
-      values.push_back(num(initial_energy(system, setup)));
+      values.push_back(round_trip_text(initial_energy(system, setup)));
     }
   return {{"x_axis", plane[0]},      {"y_axis", plane[1]},      {"points", kMapPoints},
-          {"x", {num(x0), num(x1)}}, {"y", {num(y0), num(y1)}}, {"H_d", values}};
+          {"x", {round_trip_text(x0), round_trip_text(x1)}}, {"y", {round_trip_text(y0), round_trip_text(y1)}}, {"H_d", values}};
 }
 
 }  // namespace
@@ -119,7 +120,7 @@ nlohmann::json sweep_meta(const SweepContext& context) {
           {"coordinates", coordinates},
           {"inputs", inputs},
           {"controllers", controllers},
-          {"tolerance", num(context.plan().tolerance)},
+          {"tolerance", round_trip_text(context.plan().tolerance)},
           {"certificate", certificate_json(context.certificate())},
           {"certificate_map", certificate_map(context)}};
 }

@@ -12,6 +12,6 @@ flags="-O1 -gline-tables-only -DNDEBUG"
 CC=${SANITIZE_CC:-clang} CXX=${SANITIZE_CXX:-clang++} \
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" \
-        -DIDAPBC_FUZZ=ON -DIDAPBC_BUILD_BENCH=OFF -DIDAPBC_WERROR=ON \
+        -DIDAPBC_FUZZ=ON -DIDAPBC_BUILD_BENCH=OFF -DIDAPBC_WERROR=ON -DIDAPBC_UNITY_BUILD=ON \
         >/dev/null
 [ $# -eq 0 ] || cmake --build build-sanitize -j "${JOBS:-$(nproc)}" --target "$@"

@@ -3,6 +3,9 @@
 find_package(Catch2 2 REQUIRED)
 
 add_library(idapbc_catch_main STATIC catch_main.cpp)
+# Catch2's runner is the costliest file of the build to optimize (36 s at -O3)
+# and runs for microseconds per test: compiled unoptimized.
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(idapbc_catch_main PUBLIC Catch2::Catch2)
 
 # Paths the tests need, known at configure time.
@@ -185,7 +188,9 @@ find_program(ARM_GCC arm-none-eabi-gcc)
 if(ARM_GCC)
   add_test(NAME cortex_m4_build
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cortex-m.sh $<TARGET_FILE:idapbc>)
-  idapbc_test_properties(cortex_m4_build e2e)
+  # Golden: its subject is the generated C99 controllers, built by a cross
+  # compiler (so it runs in the Release build, not under the sanitizers).
+  idapbc_test_properties(cortex_m4_build golden)
 endif()
 
 # Golden: regenerating every shipped spec (systems/<s>.toml with a

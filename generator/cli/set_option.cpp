@@ -4,22 +4,13 @@
 
 #include <stdexcept>
 
+#include "cli/option_text.hpp"
 #include "spec/expression_parser.hpp"
 #include "spec/set_values.hpp"
 #include "spec/value_reader.hpp"
 #include "user_error.hpp"
 
 namespace idapbc::cli {
-
-namespace {
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-}
-
-}  // namespace
 
 std::vector<std::string> checked_set_values(const Spec& spec,
                                             const std::vector<std::string>& assignments) {
@@ -31,7 +22,7 @@ std::vector<std::string> checked_set_values(const Spec& spec,
     };
     const std::size_t equals = assignment.find('=');
     if (equals == std::string::npos) fail("expected NAME=VALUE");
-    const std::string name = trim(assignment.substr(0, equals));
+    const std::string name = trim_blanks(assignment.substr(0, equals));
     const std::string values = assignment.substr(equals + 1);
     const Constant* constant = find_constant(spec, name);
 
@@ -40,7 +31,7 @@ std::vector<std::string> checked_set_values(const Spec& spec,
     std::size_t start = 0;
     while (true) {
       const std::size_t comma = values.find(',', start);
-      const std::string text = trim(values.substr(start, comma - start));
+      const std::string text = trim_blanks(values.substr(start, comma - start));
       double x = 0;
       try {
         x = constant_from_text(text, name, no_symbols);

@@ -12,6 +12,7 @@
 
 #include "builtin_systems.hpp"
 #include "check/report_format.hpp"
+#include "cli/option_text.hpp"
 #include "cli/set_option.hpp"
 #include "codegen/generate.hpp"
 #include "emit/atomic_files.hpp"
@@ -46,19 +47,6 @@ std::unique_ptr<runtime::LoadedSystem> try_cached(const fs::path& so, const Spec
   problem = "is not the build of this spec";
   return nullptr;
 }
-
-// --rate, --rtol, --atol: a plain decimal, the number syntax of a spec (CLI11
-// alone would take "inf", "nan" and "0x10").
-const CLI::Validator kDecimal(
-    [](std::string& text) -> std::string {
-      try {
-        exact_decimal(text);
-        return {};
-      } catch (const std::invalid_argument&) {
-        return "'" + text + "' is not a decimal number";
-      }
-    },
-    "DECIMAL");
 
 runtime::IntegrationOptions integration_options(const SimulateArgs& args) {
   runtime::IntegrationOptions o;
@@ -104,11 +92,11 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateArgs& args) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--rate", args.rate_hz,
                   "Sampled-data controller at HZ with zero-order hold (default: continuous)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   add_integrator_option(*cmd, args.integrator);
   cmd->add_option("--out", args.out_dir,
                   "Output directory (default results/<system>/<scenario>; with --all "

@@ -9,6 +9,7 @@
 #include <memory>
 #include <set>
 
+#include "cli/option_text.hpp"
 #include "cli/set_option.hpp"
 #include "cli/simulate_cli.hpp"
 #include "object_cache.hpp"
@@ -28,18 +29,12 @@ using runtime::UserError;
 
 namespace {
 
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-}
-
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (true) {
     const std::size_t at = text.find(separator, start);
-    parts.push_back(trim(text.substr(start, at - start)));
+    parts.push_back(trim_blanks(text.substr(start, at - start)));
     if (at == std::string::npos) return parts;
     start = at + 1;
   }
@@ -75,8 +70,8 @@ runtime::Axis parse_axis(const std::string& text) {
         "NAME=normal:MEAN:SD",
         where));
   runtime::Axis axis;
-  axis.name = trim(text.substr(0, equals));
-  const std::string kind = trim(text.substr(equals + 1, colon - equals - 1));
+  axis.name = trim_blanks(text.substr(0, equals));
+  const std::string kind = trim_blanks(text.substr(equals + 1, colon - equals - 1));
   const std::string rest = text.substr(colon + 1);
   const auto fields = [&](std::size_t expected) {
     std::vector<std::string> f = split(rest, ':');
@@ -241,19 +236,6 @@ void check_axis_values(const Spec& spec, const runtime::Axis& axis) {
       throw UserError(fmt::format("axis '{}': {}", axis.name, problem));
 }
 
-// --tolerance, --rtol, ...: a plain decimal, the number syntax of a spec
-// (CLI11 alone would take "inf", "nan" and "0x10"), as simulate's options.
-const CLI::Validator kDecimal(
-    [](std::string& text) -> std::string {
-      try {
-        exact_decimal(text);
-        return {};
-      } catch (const std::invalid_argument&) {
-        return "'" + text + "' is not a decimal number";
-      }
-    },
-    "DECIMAL");
-
 }  // namespace
 
 CLI::App* add_sweep_command(CLI::App& app, SweepArgs& args, CLI::App*& merge) {
@@ -281,15 +263,15 @@ CLI::App* add_sweep_command(CLI::App& app, SweepArgs& args, CLI::App*& merge) {
   cmd->add_option("--seed", args.seed, "Seed of the draws (default 1)");
   cmd->add_option("--tolerance", args.tolerance,
                   "Converged: |q(t_end) - q*| at most this (default 1e-3)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   cmd->add_option("--rtol", args.rtol, "Relative tolerance of the integrator (default 1e-9)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   cmd->add_option("--atol", args.atol, "Absolute tolerance of the integrator (default 1e-12)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   cmd->add_option("--dt", args.dt, "Output step the metrics are computed on (default 0.01 s)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   cmd->add_option("--rate", args.rate_hz, "Sampled-data controller at HZ (default: continuous)")
-      ->check(kDecimal);
+      ->check(decimal_validator());
   add_integrator_option(*cmd, args.integrator);
   cmd->add_option("--out", args.out_dir,
                   "Result folder (default results/<system>/sweep-<plan hash>)");

@@ -6,12 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "spec/ascii.hpp"
+
 namespace idapbc {
-namespace {
-
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-}  // namespace
 
 GiNaC::numeric exact_decimal(std::string_view literal) {
   const auto bad = [&] {
@@ -20,10 +17,10 @@ GiNaC::numeric exact_decimal(std::string_view literal) {
   std::size_t i = 0;
   std::string digits;  // the mantissa without its point
   long exponent = 0;   // value = digits * 10^exponent
-  while (i < literal.size() && is_digit(literal[i])) digits += literal[i++];
+  while (i < literal.size() && is_ascii_digit(literal[i])) digits += literal[i++];
   if (i < literal.size() && literal[i] == '.') {
     ++i;
-    while (i < literal.size() && is_digit(literal[i])) {
+    while (i < literal.size() && is_ascii_digit(literal[i])) {
       digits += literal[i++];
       --exponent;
     }
@@ -35,7 +32,7 @@ GiNaC::numeric exact_decimal(std::string_view literal) {
     if (i < literal.size() && (literal[i] == '-' || literal[i] == '+')) ++i;
     if (i == literal.size()) throw bad();
     long e = 0;
-    for (; i < literal.size() && is_digit(literal[i]); ++i) {
+    for (; i < literal.size() && is_ascii_digit(literal[i]); ++i) {
       e = e * 10 + (literal[i] - '0');
       if (e > 1000)
         throw std::invalid_argument("the exponent of '" + std::string(literal) +

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "spec/ascii.hpp"
 #include "spec/exact_number.hpp"
 #include "spec/input_limits.hpp"
 #include "spec/suggestion.hpp"
@@ -76,21 +77,22 @@ struct Token {
   std::size_t offset;
 };
 
-bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+// A name starts with a letter or an underscore (identifiers.cpp decides which
+// names a spec may declare).
+bool is_name_start(char c) { return is_ascii_letter(c) || c == '_'; }
 
 std::size_t number_end(std::string_view s, std::size_t i) {
-  while (i < s.size() && is_digit(s[i])) ++i;
+  while (i < s.size() && is_ascii_digit(s[i])) ++i;
   if (i < s.size() && s[i] == '.') {
     ++i;
-    while (i < s.size() && is_digit(s[i])) ++i;
+    while (i < s.size() && is_ascii_digit(s[i])) ++i;
   }
   // An exponent only when digits follow: "2e" is 2 then the name e.
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
     std::size_t j = i + 1;
     if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
-    if (j < s.size() && is_digit(s[j])) {
-      while (j < s.size() && is_digit(s[j])) ++j;
+    if (j < s.size() && is_ascii_digit(s[j])) {
+      while (j < s.size() && is_ascii_digit(s[j])) ++j;
       i = j;
     }
   }
@@ -104,12 +106,12 @@ std::vector<Token> tokenize(std::string_view s) {
     const char c = s[i];
     if (c == ' ' || c == '\t') {
       ++i;
-    } else if (is_letter(c)) {
+    } else if (is_name_start(c)) {
       std::size_t j = i;
-      while (j < s.size() && (is_letter(s[j]) || is_digit(s[j]))) ++j;
+      while (j < s.size() && (is_name_start(s[j]) || is_ascii_digit(s[j]))) ++j;
       tokens.push_back({Tok::Identifier, s.substr(i, j - i), i});
       i = j;
-    } else if (is_digit(c) || (c == '.' && i + 1 < s.size() && is_digit(s[i + 1]))) {
+    } else if (is_ascii_digit(c) || (c == '.' && i + 1 < s.size() && is_ascii_digit(s[i + 1]))) {
       const std::size_t j = number_end(s, i);
       tokens.push_back({Tok::Number, s.substr(i, j - i), i});
       i = j;

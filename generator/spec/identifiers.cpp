@@ -4,11 +4,10 @@
 #include <iterator>
 #include <string>
 
+#include "spec/ascii.hpp"
+
 namespace idapbc {
 namespace {
-
-bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // C++20 keywords and alternative tokens, plus the C23 keywords C++ lacks
 // (those starting with an underscore cannot match a user name anyway).
@@ -63,9 +62,9 @@ bool contains(const std::string_view (&words)[N], std::string_view s) {
 }  // namespace
 
 bool is_cpp_identifier(std::string_view s) {
-  if (s.empty() || !(is_letter(s[0]) || s[0] == '_')) return false;
+  if (s.empty() || !(is_ascii_letter(s[0]) || s[0] == '_')) return false;
   return std::all_of(s.begin(), s.end(),
-                     [](char c) { return is_letter(c) || is_digit(c) || c == '_'; });
+                     [](char c) { return is_ascii_letter(c) || is_ascii_digit(c) || c == '_'; });
 }
 
 bool is_reserved_word(std::string_view s) {
@@ -84,7 +83,7 @@ std::vector<std::string_view> macro_names() {
 }
 
 std::string name_problem(std::string_view name, NameUse use) {
-  if (!is_cpp_identifier(name) || !is_letter(name[0]))
+  if (!is_cpp_identifier(name) || !is_ascii_letter(name[0]))
     return "a name must match [A-Za-z][A-Za-z0-9_]*";
   if (name.size() > kMaxNameLength)
     return "a name may have at most " + std::to_string(kMaxNameLength) + " characters, this one has " +
