@@ -177,10 +177,9 @@ inline AdaptiveJacobian adaptive_paper(const VecN& q,
   const double t53 = (1.4142135623730951*t5*t38 - t29)*q_dot[1] - q_ddot[1]*q_dot[0]*t7;
   const double t54 = t53*t32*prm.gamma[3]*q[0];
   const double t55 = 3.0*t54;
-  const double t56 = 2.8284271247461903*prm.gamma[3]*q[0]*t38*q_dot[1];
-  const double t57 = t56 - prm.gamma[3]*q[0]*t38*q_dot[0]*t8;
-  const double t58 = t9*t57;
-  const double t59 = 1.4142135623730951*(2.0*q_dot[1] + q_ddot[1])*prm.gamma[3]*t8;
+  const double t56 = (2.8284271247461903*t38 - t20)*q_dot[1] - q_ddot[1]*q_dot[0]*t8;
+  const double t57 = t56*t9*prm.gamma[3]*q[0];
+  const double t58 = 1.4142135623730951*(2.0*q_dot[1] + q_ddot[1])*prm.gamma[3]*t8;
   AdaptiveJacobian out;
   out.u_q(0, 0) = t10 + t11 + t13 - t19 - t9*t21*prm.kv*q[0] - t34 - t36;
   out.u_q(0, 1) = -(beta_hat[2] + prm.g)*q[0]*t1 - 0.7071067811865476*(2.0*t35 + prm.kp)*t7;
@@ -196,7 +195,7 @@ inline AdaptiveJacobian adaptive_paper(const VecN& q,
   out.b_q(1, 1) = 0.0;
   out.b_q(2, 0) = t46 - t51;
   out.b_q(2, 1) = -(t6*q[0]*q_dot[0]*t1 - t0*q_dot[1])*prm.gamma[2] - t52;
-  out.b_q(3, 0) = t55 - t58;
+  out.b_q(3, 0) = t55 - t57;
   out.b_q(3, 1) = 0.0;
   out.b_q_dot(0, 0) = -(2.8284271247461903*t20 - q_dot[1])*prm.gamma[0];
   out.b_q_dot(0, 1) = prm.gamma[0]*q_dot[0];
@@ -205,7 +204,7 @@ inline AdaptiveJacobian adaptive_paper(const VecN& q,
   out.b_q_dot(2, 0) = (t6*t0*q[0] - 1.4142135623730951*t1*t8)*prm.gamma[2];
   out.b_q_dot(2, 1) = -(1.4142135623730951*t0*q[0]*t8 - t1)*prm.gamma[2];
   out.b_q_dot(3, 0) = t6*prm.gamma[3]*t38;
-  out.b_q_dot(3, 1) = t6*prm.gamma[3]*q_dot[0] - t59;
+  out.b_q_dot(3, 1) = t6*prm.gamma[3]*q_dot[0] - t58;
   out.b_beta_hat(0, 0) = 0.0;
   out.b_beta_hat(0, 1) = 0.0;
   out.b_beta_hat(0, 2) = 0.0;
@@ -279,10 +278,9 @@ inline AdaptiveJacobian adaptive_matched(const VecN& q,
   const double t43 = (1.4142135623730951*t5*t37 - t28)*q_dot[1] - q_ddot[1]*q_dot[0]*t7;
   const double t44 = t43*t31*prm.gamma[3]*q[0];
   const double t45 = 3.0*t44;
-  const double t46 = 2.8284271247461903*prm.gamma[3]*q[0]*t37*q_dot[1];
-  const double t47 = t46 - prm.gamma[3]*q[0]*t37*q_dot[0]*t8;
-  const double t48 = t9*t47;
-  const double t49 = 1.4142135623730951*(2.0*q_dot[1] + q_ddot[1])*prm.gamma[3]*t8;
+  const double t46 = (2.8284271247461903*t37 - t20)*q_dot[1] - q_ddot[1]*q_dot[0]*t8;
+  const double t47 = t46*t9*prm.gamma[3]*q[0];
+  const double t48 = 1.4142135623730951*(2.0*q_dot[1] + q_ddot[1])*prm.gamma[3]*t8;
   AdaptiveJacobian out;
   out.u_q(0, 0) = t10 + t11 + t13 - t19 - t9*t21*prm.kv*q[0] - t33 - t35;
   out.u_q(0, 1) = -(beta_hat[2] + prm.g)*q[0]*t1 - 0.7071067811865476*(2.0*t34 + prm.kp)*t7;
@@ -298,7 +296,7 @@ inline AdaptiveJacobian adaptive_matched(const VecN& q,
   out.b_q(1, 1) = 0.0;
   out.b_q(2, 0) = t40 + 3.0*t31*t29*t0*prm.gamma[2]*t4;
   out.b_q(2, 1) = -(t41 - 1.4142135623730951*t42)*prm.gamma[2]*q[0]*t1;
-  out.b_q(3, 0) = t45 - t48;
+  out.b_q(3, 0) = t45 - t47;
   out.b_q(3, 1) = 0.0;
   out.b_q_dot(0, 0) = 0.0;
   out.b_q_dot(0, 1) = 0.0;
@@ -307,7 +305,7 @@ inline AdaptiveJacobian adaptive_matched(const VecN& q,
   out.b_q_dot(2, 0) = t6*t0*prm.gamma[2]*q[0];
   out.b_q_dot(2, 1) = -1.4142135623730951*t0*prm.gamma[2]*q[0]*t8;
   out.b_q_dot(3, 0) = t6*prm.gamma[3]*t37;
-  out.b_q_dot(3, 1) = t6*prm.gamma[3]*q_dot[0] - t49;
+  out.b_q_dot(3, 1) = t6*prm.gamma[3]*q_dot[0] - t48;
   out.b_beta_hat(0, 0) = 0.0;
   out.b_beta_hat(0, 1) = 0.0;
   out.b_beta_hat(0, 2) = 0.0;

@@ -117,8 +117,7 @@ class DenominatorFactoring {
     const auto found = memo_.find(e);
     if (found != memo_.end()) return found->second;
     ex r = e.map(mapper_);  // operands first
-    if (is_exactly_a<GiNaC::add>(r)) r = rewrite_sum(r);
-    else if (is_exactly_a<GiNaC::mul>(r) || is_exactly_a<GiNaC::power>(r)) r = rewrite_product(r);
+    if (is_exactly_a<GiNaC::mul>(r) || is_exactly_a<GiNaC::power>(r)) r = rewrite_product(r);
     return memo_.emplace(e, r).first->second;
   }
 
@@ -135,7 +134,41 @@ class DenominatorFactoring {
     return counter.total;
   }
 
-  /// `term` with each denominator sum B factored where it factors
+  /// The factor every term of the sum B has, with its least exponent (s in
+  /// s*L^2 + s*q1^2), or 1. No polynomial factorization: GiNaC's factor()
+  /// of a multivariate polynomial may change form from run to run.
+  static ex common_factor(const ex& B) {
+    std::map<ex, numeric, GiNaC::ex_is_less> least;
+    bool first = true;
+    for (const ex& term : B) {
+      std::map<ex, numeric, GiNaC::ex_is_less> here;
+      for (const ex& f : factors_of(term)) {
+        if (is_exactly_a<numeric>(f)) continue;
+        const bool power = is_exactly_a<GiNaC::power>(f) && is_exactly_a<numeric>(f.op(1));
+        here[power ? f.op(0) : f] += power ? ex_to<numeric>(f.op(1)) : numeric(1);
+      }
+      if (first) {
+        least = here;
+        first = false;
+        continue;
+      }
+      for (auto it = least.begin(); it != least.end();) {
+        const auto found = here.find(it->first);
+        if (found == here.end() || found->second.is_negative() != it->second.is_negative()) {
+          it = least.erase(it);
+          continue;
+        }
+        if (found->second.is_positive() ? found->second < it->second : found->second > it->second)
+          it->second = found->second;
+        ++it;
+      }
+    }
+    ex out = 1;
+    for (const auto& [base, exponent] : least) out *= GiNaC::pow(base, exponent);
+    return out;
+  }
+
+  /// `term` with the common factor of each denominator sum B taken out
   /// (sqrt(D)*L^2 + sqrt(D)*q1^2 is sqrt(D)*D, so B^-1 is D^(-3/2)).
   static ex with_factored_denominators(const ex& term) {
     ex out = 1;
@@ -145,9 +178,14 @@ class DenominatorFactoring {
         out *= f;
         continue;
       }
-      GiNaC::exmap repl;
-      const ex factored = GiNaC::factor(f.op(0).to_polynomial(repl));
-      out *= is_exactly_a<GiNaC::add>(factored) ? f : GiNaC::pow(factored.subs(repl), f.op(1));
+      const ex common = common_factor(f.op(0));
+      if (common.is_equal(1)) {
+        out *= f;
+        continue;
+      }
+      ex rest = 0;
+      for (const ex& t : f.op(0)) rest += t / common;
+      out *= GiNaC::pow(common * rest, f.op(1));
     }
     return out;
   }
@@ -166,13 +204,29 @@ class DenominatorFactoring {
         numerator = i;
       }
     if (numerator == factors.size()) return term;
-    for (std::size_t d = 0; d < factors.size(); ++d) {
+    // The denominator sums in the order of their printed text (GiNaC's
+    // order of factors changes from run to run).
+    std::vector<std::pair<std::string, std::size_t>> denominators;
+    for (std::size_t d = 0; d < factors.size(); ++d)
+      if (OperationCounter::is_negative_power(factors[d]) &&
+          is_exactly_a<GiNaC::add>(factors[d].op(0)))
+        denominators.emplace_back(keys_.code(factors[d]).text, d);
+    std::sort(denominators.begin(), denominators.end());
+    for (const auto& [key, d] : denominators) {
       const ex& f = factors[d];
-      if (!OperationCounter::is_negative_power(f) || !is_exactly_a<GiNaC::add>(f.op(0))) continue;
       ex rest = 1;
       for (std::size_t i = 0; i < factors.size(); ++i)
         if (i != d && i != numerator) rest *= factors[i];
-      const ex best = in_powers_of(factors[numerator], f.op(0), ex_to<numeric>(f.op(1)), rest);
+      // D or -D, whichever prints first: GiNaC hands over either, from run
+      // to run, and the digits of N are written in the one chosen.
+      const ex D = f.op(0);
+      const numeric e = ex_to<numeric>(f.op(1));
+      // Only a radical denominator (D^(k+1/2)), whose sign the mathematics
+      // fixes: under an integer power GiNaC hands over D or -D from run to
+      // run, and the digits of N, written in either, print differently (the
+      // pvtol Jacobian changed between runs).
+      if (e.is_integer()) continue;
+      const ex best = in_powers_of(factors[numerator], D, e, rest);
       if (cost(best) >= original) continue;
       // The rewritten terms may hold another denominator sum.
       GiNaC::exvector terms;
@@ -180,49 +234,6 @@ class DenominatorFactoring {
       return GiNaC::add(terms);
     }
     return term;
-  }
-
-  /// The exponent of the sum D in `term` when negative, else 0.
-  static numeric negative_exponent(const ex& term, const ex& D) {
-    for (const ex& f : factors_of(term))
-      if (OperationCounter::is_negative_power(f) && f.op(0).is_equal(D)) return ex_to<numeric>(f.op(1));
-    return 0;
-  }
-
-  /// A sum whose terms share a denominator sum D (an expanded fraction is
-  /// one term per monomial, each over D^e): those terms brought over their
-  /// lowest power of D, the numerator written in powers of D, when cheaper.
-  ex rewrite_sum(const ex& sum) {
-    std::vector<std::pair<std::string, ex>> bases;
-    std::set<ex, GiNaC::ex_is_less> seen;
-    for (const ex& term : sum)
-      for (const ex& f : factors_of(term))
-        if (OperationCounter::is_negative_power(f) && is_exactly_a<GiNaC::add>(f.op(0)) &&
-            seen.insert(f.op(0)).second)
-          bases.emplace_back(keys_.code(f.op(0)).text, f.op(0));
-    std::sort(bases.begin(), bases.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [key, D] : bases) {
-      numeric lowest = 0;
-      GiNaC::exvector with, without;
-      for (const ex& term : sum) {
-        const numeric e = negative_exponent(term, D);
-        if (e.is_zero()) {
-          without.push_back(term);
-          continue;
-        }
-        with.push_back(term);
-        if (e < lowest) lowest = e;
-      }
-      if (with.size() < 2) continue;
-      ex N = 0;
-      for (const ex& term : with) N += term * GiNaC::pow(D, -lowest);
-      const ex rewritten = in_powers_of(N, D, lowest, 1);
-      const ex candidate = GiNaC::add(without) + rewritten;
-      if (candidate.is_equal(sum) || cost(candidate) >= cost(sum)) continue;
-      return is_exactly_a<GiNaC::add>(candidate) ? rewrite_sum(candidate) : candidate;
-    }
-    return sum;
   }
 
   /// The cheapest rest * N * D^e with N written in powers of D, over the

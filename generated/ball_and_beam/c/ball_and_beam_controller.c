@@ -344,15 +344,14 @@ void ball_and_beam_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
   const double t13 = t7*p[1];
   const double t14 = 1.4142135623730951*p[0]*t10;
   const double t15 = 0.5*(t13 - t14)*p[0];
-  const double t16 = p[0]*t9;
-  const double t17 = t3*prm->kp;
-  const double t18 = t7*t7;
-  const double t19 = 0.5*(2.0*t18*p[0] - 4.242640687119285*t18*t10*p[1])*p[1]*q[0];
-  const double t20 = 0.5*t18*(1.4142135623730951*t16 - 2.0*p[1])*p[0]*q[0];
+  const double t16 = t3*prm->kp;
+  const double t17 = t7*t7;
+  const double t18 = 0.5*(2.0*t17*p[0] - 4.242640687119285*t17*t10*p[1])*p[1]*q[0];
+  const double t19 = 0.5*(1.4142135623730951*t11*p[0] - 2.0*t17*p[1])*p[0]*q[0];
   *H_d = 0.125*t3*t3*prm->kp - (t1 - 1.0)*prm->g - 0.5*(t8 - t12)*p[1] - t15;
-  y_d[0] = t11*(1.4142135623730951*p[1] - t16);
-  grad_q_Hd[0] = 0.3535533905932738*t17/(prm->L*sqrt(t5/t4 + 1.0)) + t19 - t20;
-  grad_q_Hd[1] = prm->g*t2 - 0.5*t17;
+  y_d[0] = t11*(1.4142135623730951*p[1] - p[0]*t9);
+  grad_q_Hd[0] = 0.3535533905932738*t16/(prm->L*sqrt(t5/t4 + 1.0)) + t18 - t19;
+  grad_q_Hd[1] = prm->g*t2 - 0.5*t16;
   Md_inv_p[0] = t14 - t13;
   Md_inv_p[1] = t12 - t8;
 }
