@@ -54,7 +54,8 @@ class ClosedLoop {
   /// (q0, q_dot0, beta_hat0).
   std::vector<double> initial_state() const;
 
-  /// Controller and plant at the same instant. Standard: u = u_es + u_di and
+  /// Controller and plant at the same instant (the last result again when
+  /// (t, x) is the last call's). Standard: u = u_es + u_di and
   /// M_true q_ddot = G u + f. Adaptive: u* = u0 + U1 q_ddot and
   /// beta_hat_dot = b0 + B1 q_ddot, with the loop (M_true - G U1) q_ddot = G u0 + f
   /// solved exactly. Throws SimulationFailure on a non-finite state or result,
@@ -74,6 +75,8 @@ class ClosedLoop {
  private:
   friend class LoopJacobian;  // reads the last evaluation's G, B1 and loop factorization
   void load_plant(const double* x);
+  /// The loop matrix M + A and the right-hand side f + G u for the input u.
+  void load_held_plant(const double* u);
   void solve_acceleration(double t, const double* x, const char* matrix_name);
   void check_finite(double t, const double* x) const;
 
@@ -86,6 +89,11 @@ class ClosedLoop {
   Eigen::VectorXd f_, u0_, b0_, rhs_, u_es_, u_di_;
   LoopSolver solver_;
   LoopEvaluation evaluation_;
+  // The (t, x) of the last complete evaluate(), which evaluation_ and the
+  // workspace still hold.
+  std::vector<double> last_x_;
+  double last_t_ = 0;
+  bool last_valid_ = false;
 };
 
 }  // namespace idapbc::runtime

@@ -56,10 +56,28 @@ void LoopJacobian::assemble(const double* x, bool controller) {
   // acceleration and input of the evaluation (docs/mathematics.md §13).
   sys.plant_jacobian(q, q_dot, e.q_ddot.data(), setup.beta_true.data(), prm, r_q_.data(),
                      r_q_dot_.data(), G_q_.data());
-  rhs_.setZero();
-  for (int i = 0; i < n_; ++i)
-    rhs_.col(i) = r_q_.col(i) + G_q_.middleCols(i * m_, m_).lazyProduct(e.action.u);
-  rhs_.middleCols(n_, n_) = r_q_dot_;
+  // Plain loops on the raw column-major arrays, summing in index order as
+  // Eigen's lazy products do: Eigen's dynamic-size blocks cost about 2,800
+  // instructions per Jacobian of the ball and beam (callgrind), a stiff
+  // method asks for one per step.
+  const int n = n_, m = m_, k = k_;
+  const double* u = e.action.u.data();
+  const double *G = loop_.G_.data(), *G_q = G_q_.data();
+  double* r = rhs_.data();  // n x size
+  // sum_l a[l * a_stride] b[l * b_stride], l < size.
+  const auto dot = [](const double* a, int a_stride, const double* b, int b_stride, int size) {
+    double sum = 0;
+    if (size > 0) sum = a[0] * b[0];
+    for (int l = 1; l < size; ++l) sum += a[l * a_stride] * b[l * b_stride];
+    return sum;
+  };
+  for (int i = 0; i < n; ++i)
+    for (int row = 0; row < n; ++row)
+      r[row + i * n] = r_q_(row, i) + dot(G_q + row + i * m * n, n, u, 1, m);
+  for (int i = 0; i < n; ++i)
+    for (int row = 0; row < n; ++row) r[row + (n + i) * n] = r_q_dot_(row, i);
+  for (int i = 0; i < k; ++i)
+    for (int row = 0; row < n; ++row) r[row + (2 * n + i) * n] = 0;
 
   // The controller's partials at the fixed acceleration, through G: the loop
   // (M + A - G U1) q_ddot_x = r_x + G u_x, solved with the loop's factorization.
@@ -71,23 +89,37 @@ void LoopJacobian::assemble(const double* x, bool controller) {
   } else if (controller) {
     sys.standard_jacobian(q, q_dot, prm, u_q_.data(), u_q_dot_.data());
   }
+  // r[:, first + j] += G u_x[:, j] for the m x columns partial u_x.
+  const auto add_through_G = [&](const Eigen::MatrixXd& u_x, int first) {
+    for (int j = 0; j < u_x.cols(); ++j)
+      for (int row = 0; row < n; ++row)
+        r[row + (first + j) * n] += dot(G + row, n, u_x.data() + j * m, 1, m);
+  };
   if (controller) {
-    rhs_.leftCols(n_).noalias() += loop_.G_.lazyProduct(u_q_);
-    rhs_.middleCols(n_, n_).noalias() += loop_.G_.lazyProduct(u_q_dot_);
-    if (adaptive) rhs_.rightCols(k_).noalias() += loop_.G_.lazyProduct(u_beta_hat_);
+    add_through_G(u_q_, 0);
+    add_through_G(u_q_dot_, n);
+    if (adaptive) add_through_G(u_beta_hat_, 2 * n);
   }
   loop_.solver_.solve(rhs_, a_x_);
 
   // d/dt (q, q_dot, beta_hat) = (q_dot, q_ddot, beta_hat_dot).
-  J_.setZero();
-  J_.block(0, n_, n_, n_).setIdentity();
-  J_.middleRows(n_, n_) = a_x_;
+  double* J = J_.data();  // size x size
+  const int size = size_;
+  const double* a = a_x_.data();  // n x size
+  for (int j = 0; j < size; ++j) {
+    double* column = J + j * size;
+    for (int row = 0; row < n; ++row) column[row] = j == n + row ? 1 : 0;
+    for (int row = 0; row < n; ++row) column[n + row] = a[row + j * n];
+    for (int i = 0; i < k; ++i) column[2 * n + i] = 0;
+  }
   if (adaptive) {
-    auto b = J_.bottomRows(k_);
-    b.leftCols(n_) = b_q_;
-    b.middleCols(n_, n_) = b_q_dot_;
-    b.rightCols(k_) = b_beta_hat_;
-    b.noalias() += loop_.B1_.lazyProduct(a_x_);
+    const double* B1 = loop_.B1_.data();  // k x n
+    for (int j = 0; j < size; ++j) {
+      const Eigen::MatrixXd& b_x = j < n ? b_q_ : j < 2 * n ? b_q_dot_ : b_beta_hat_;
+      const int c = j < n ? j : j < 2 * n ? j - n : j - 2 * n;
+      for (int i = 0; i < k; ++i)
+        J[2 * n + i + j * size] = b_x(i, c) + dot(B1 + i, k, a + j * n, 1, n);
+    }
   }
 }
 

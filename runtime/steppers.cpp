@@ -84,55 +84,6 @@ class Dopri5 final : public Stepper {
       stepper_;
 };
 
-// Rosenbrock 4(3) (Shampine's L-stable coefficients) with dense output: a
-// linearly implicit method, one Jacobian and one LU factorization per step.
-class Rosenbrock4 final : public Stepper {
- public:
-  using Vector = boost::numeric::ublas::vector<double>;
-  using Matrix = boost::numeric::ublas::matrix<double>;
-
-  Rosenbrock4(const StepperSettings& s, int size)
-      : settings_(s),
-        stepper_(odeint::make_dense_output(s.atol, s.rtol, odeint::rosenbrock4<double>())),
-        state_(size),
-        observed_(size) {}
-
-  std::size_t integrate(const RightHandSide& rhs, const JacobianFunction& jacobian,
-                        std::vector<double>& x, const Instants& instants, double dt0,
-                        const SegmentObserver& observe) override {
-    auto system = [&rhs](const Vector& state, Vector& dxdt, double t) {
-      rhs(&state[0], &dxdt[0], t);
-    };
-    auto system_jacobian = [&jacobian](const Vector& state, Matrix& J, double t, Vector& dfdt) {
-      const Eigen::MatrixXd& j = jacobian(&state[0], t);
-      for (Eigen::Index r = 0; r < j.rows(); ++r)
-        for (Eigen::Index c = 0; c < j.cols(); ++c) J(r, c) = j(r, c);
-      dfdt.clear();  // autonomous between restarts
-    };
-    auto observer = [&](const Vector& state, double t) {
-      std::copy(state.begin(), state.end(), observed_.begin());
-      observe(observed_, t);
-    };
-    std::copy(x.begin(), x.end(), state_.begin());
-    const std::size_t steps = guarded([&] {
-      return odeint::integrate_times(
-          std::ref(stepper_), std::make_pair(system, system_jacobian), state_,
-          InstantIterator(&instants, 0), InstantIterator(&instants, instants.size), dt0, observer,
-          odeint::max_step_checker(static_cast<int>(settings_.max_steps_between_outputs)));
-    });
-    std::copy(state_.begin(), state_.end(), x.begin());
-    return steps;
-  }
-  double current_time_step() const override { return stepper_.current_time_step(); }
-  bool uses_jacobian() const override { return true; }
-
- private:
-  StepperSettings settings_;
-  decltype(odeint::make_dense_output(1.0, 1.0, odeint::rosenbrock4<double>())) stepper_;
-  Vector state_;
-  std::vector<double> observed_;
-};
-
 }  // namespace
 
 const char* integrator_name(Integrator method) {
@@ -161,7 +112,7 @@ std::unique_ptr<Stepper> make_stepper(Integrator method, const StepperSettings& 
                                       int state_size) {
   switch (method) {
     case Integrator::Dopri5: return std::make_unique<Dopri5>(settings);
-    case Integrator::Rosenbrock4: return std::make_unique<Rosenbrock4>(settings, state_size);
+    case Integrator::Rosenbrock4: return make_rosenbrock4_stepper(settings, state_size);
     case Integrator::Cvode: return make_cvode_stepper(settings, state_size);
   }
   throw std::logic_error("unknown integrator");

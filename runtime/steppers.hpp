@@ -1,5 +1,6 @@
-// The integration methods behind integrate(): explicit dopri5 and the stiff
-// rosenbrock4 (Boost.Odeint) and CVODE BDF (SUNDIALS), each with dense output,
+// The integration methods behind integrate(): explicit dopri5 (Boost.Odeint),
+// the stiff rosenbrock4 (Odeint's method on Eigen) and CVODE BDF (SUNDIALS),
+// each with dense output,
 // behind one interface that integrates a segment of smooth right-hand side
 // through a list of output instants (docs/codegen.md, "Integrators").
 #pragma once
@@ -72,6 +73,9 @@ class Stepper {
 std::unique_ptr<Stepper> make_stepper(Integrator method, const StepperSettings& settings,
                                       int state_size);
 
+/// Odeint's rosenbrock4 on fixed-size Eigen storage (rosenbrock_stepper.cpp).
+std::unique_ptr<Stepper> make_rosenbrock4_stepper(const StepperSettings& settings,
+                                                  int state_size);
 /// CVODE BDF (cvode_stepper.cpp).
 std::unique_ptr<Stepper> make_cvode_stepper(const StepperSettings& settings, int state_size);
 
