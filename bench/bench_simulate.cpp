@@ -1,8 +1,8 @@
 // Speed of `idapbc simulate` on the shipped ball and beam (issue 4, "Speed"):
 // the paper's case 1 (100 s, both controllers, continuous control, the
 // default tolerances and 0.01 s output grid; target under 20 ms, issue 9: under
-// 5 ms) with each integration method, and the sampled-data mode in controller
-// samples per second.
+// 5 ms) with each integration method and with the settings that end where the
+// default ends, and the sampled-data mode in controller samples per second.
 #include <benchmark/benchmark.h>
 
 #include <fmt/format.h>
@@ -41,6 +41,37 @@ IntegrationOptions with_method(std::int64_t method) {
   options.method = kMethods[method];
   return options;
 }
+
+// The settings compared for speed at equal final states (docs/codegen.md,
+// "Integrators"): each ends every run of the paper's cases 1-3 within 1e-6 of
+// dopri5 at the default rtol 1e-9, atol 1e-12 (test_runtime_steppers).
+struct Setting {
+  const char* label;
+  Integrator method;
+  double rtol, atol;
+};
+constexpr Setting kSettings[] = {
+    {"dopri5 1e-9/1e-12 (default)", Integrator::Dopri5, 1e-9, 1e-12},
+    {"dopri5 1e-9/1e-10", Integrator::Dopri5, 1e-9, 1e-10},
+    {"rosenbrock4 1e-9/1e-12", Integrator::Rosenbrock4, 1e-9, 1e-12},
+    {"rosenbrock4 1e-8/3e-9 (fast)", Integrator::Rosenbrock4, 1e-8, 3e-9},
+    {"cvode 1e-11/1e-12", Integrator::Cvode, 1e-11, 1e-12},
+};
+
+IntegrationOptions with_setting(std::int64_t index) {
+  const Setting& s = kSettings[index];
+  IntegrationOptions options;
+  options.method = s.method;
+  options.rtol = s.rtol;
+  options.atol = s.atol;
+  return options;
+}
+
+// Rows folded into the metrics and dropped, as a sweep does.
+class DiscardRows : public RowSink {
+ public:
+  void add(const double*) override {}
+};
 
 // Steps, right-hand sides and Jacobians per run, as counters.
 void count(benchmark::State& state, const RunResult& run) {
@@ -84,6 +115,35 @@ void BM_Case1OneController(benchmark::State& state) {
 }
 BENCHMARK(BM_Case1OneController)
     ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
+
+// Case 1, both controllers, with each setting of kSettings (the argument),
+// the rows kept as `simulate` keeps them (second argument 0) or only folded
+// into the metrics as a sweep does (1). The ratios to the default setting in
+// one run are what docs/codegen.md reports.
+void BM_Case1Settings(benchmark::State& state) {
+  const idapbc_system& sys = ball_and_beam();
+  const RunSetup setup = case1();
+  const IntegrationOptions options = with_setting(state.range(0));
+  const bool streamed = state.range(1) == 1;
+  state.SetLabel(fmt::format("{}{}", kSettings[state.range(0)].label,
+                             streamed ? ", rows streamed" : ""));
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    steps = 0;
+    for (Controller c : {Controller::Adaptive, Controller::Standard}) {
+      DiscardRows discard;
+      const RunResult run = streamed ? simulate(sys, setup, c, options, discard)
+                                     : simulate(sys, setup, c, options);
+      require_ok(state, run);
+      steps += run.integration.steps;
+      benchmark::DoNotOptimize(run.metrics.final_error);
+    }
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_Case1Settings)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
 // Sampled-data adaptive control of case 1 at 1 kHz: items are controller

@@ -117,7 +117,9 @@ int run_sweep(const idapbc_system& system, const SweepOptions& options, std::ost
   prepare_sweep_dir(options.out_dir, meta_json);
 
   const Part shard = options.shard;
-  const Part mine{shard.index * ranks.size() + ranks.rank(), shard.count * ranks.size()};
+  // deal(i) % (N R) == K + N r implies deal(i) % N == K: the ranks split
+  // exactly the shard's runs.
+  const Part mine{shard.index + shard.count * ranks.rank(), shard.count * ranks.size()};
   std::map<std::size_t, std::string> known;
   if (options.resume) {
     known = read_journals(options.out_dir, meta.layout);

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,22 @@
 
 namespace idapbc::runtime {
 
-/// A process's share of the runs: those with index % count == index_.
+/// A process's share of the runs: those with deal(run) % count == index.
 struct Part {
   int index = 0;
   int count = 1;
   bool owns(std::size_t run) const {
-    return run % static_cast<std::size_t>(count) == static_cast<std::size_t>(index);
+    return deal(run) % static_cast<std::size_t>(count) == static_cast<std::size_t>(index);
+  }
+  /// splitmix64 of the run index. Not the index itself: the controllers are
+  /// the innermost axis, so with two controllers and two ranks index % 2 gave
+  /// one rank every adaptive run and the other every standard one (the
+  /// adaptive runs cost more; 2 ranks took 1.4x the time of 2 threads).
+  static std::size_t deal(std::size_t run) {
+    std::uint64_t x = static_cast<std::uint64_t>(run) + 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return static_cast<std::size_t>(x ^ (x >> 31));
   }
 };
 

@@ -3,8 +3,9 @@
 // system (the ball and beam's paper cases 1-3 among them), both adaptive laws
 // and the standard controller, with the scenario's beta_true and with
 // beta_true = 0, end within 1e-6 of dopri5 at rtol 1e-9 (CVODE at 1e-11, see
-// rtol_of); the sampled-data and firmware modes too, and a table without
-// derivatives (finite differences).
+// rtol_of), and so do the faster settings the docs recommend (rosenbrock4 at
+// rtol 1e-8, atol 3e-9; dopri5 at atol 1e-10); the sampled-data and firmware
+// modes too, and a table without derivatives (finite differences).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -43,29 +44,51 @@ std::vector<double> final_state(const Integration& run) {
   return x;
 }
 
-Integration run(const idapbc_system& sys, const RunSetup& setup, Controller c, Integrator method,
-                double rate_hz = 0) {
-  ClosedLoop loop(sys, setup, c);
+IntegrationOptions options_of(Integrator method, double rate_hz = 0) {
   IntegrationOptions options;
   options.method = method;
   options.rtol = rtol_of(method);
   options.rate_hz = rate_hz;
+  return options;
+}
+
+Integration run(const idapbc_system& sys, const RunSetup& setup, Controller c,
+                const IntegrationOptions& options) {
+  ClosedLoop loop(sys, setup, c);
   return integrate(loop, options);
 }
 
-/// Every stiff method ends where dopri5 ends (1e-6, relative above 1), or
-/// fails where dopri5 fails. Returns whether dopri5 reached t_end.
+Integration run(const idapbc_system& sys, const RunSetup& setup, Controller c, Integrator method,
+                double rate_hz = 0) {
+  return run(sys, setup, c, options_of(method, rate_hz));
+}
+
+/// The faster settings docs/codegen.md ("Integrators") and docs/sweeps.md
+/// recommend: looser tolerances that still end where the default ends.
+std::vector<IntegrationOptions> fast_settings() {
+  IntegrationOptions rosenbrock, dopri5;
+  rosenbrock.method = Integrator::Rosenbrock4;
+  rosenbrock.rtol = 1e-8;
+  rosenbrock.atol = 3e-9;
+  dopri5.atol = 1e-10;
+  return {rosenbrock, dopri5};
+}
+
+/// Every setting ends where dopri5 at rtol 1e-9 ends (1e-6, relative above
+/// 1), or fails where dopri5 fails. Returns whether dopri5 reached t_end.
 bool require_same_end(const idapbc_system& sys, const RunSetup& setup, Controller c,
-                      double rate_hz = 0) {
+                      const std::vector<IntegrationOptions>& settings, double rate_hz = 0) {
   const Integration reference = run(sys, setup, c, Integrator::Dopri5, rate_hz);
-  for (Integrator method : kStiff) {
-    INFO(integrator_name(method));
-    const Integration stiff = run(sys, setup, c, method, rate_hz);
+  for (IntegrationOptions options : settings) {
+    options.rate_hz = rate_hz;
+    const Integrator method = options.method;
+    INFO(integrator_name(method) << " at rtol " << options.rtol << ", atol " << options.atol);
+    const Integration stiff = run(sys, setup, c, options);
     INFO("dopri5: " << reference.failure << "; stiff: " << stiff.failure);
     REQUIRE(stiff.failed == reference.failed);
     if (reference.failed) continue;
     REQUIRE(stiff.rows == reference.rows);
-    CHECK(stiff.jacobian_evaluations > 0);
+    if (method != Integrator::Dopri5) CHECK(stiff.jacobian_evaluations > 0);
     const std::vector<double> want = final_state(reference), got = final_state(stiff);
     for (std::size_t i = 0; i < want.size(); ++i) {
       INFO("state " << i << ": dopri5 " << want[i] << ", " << integrator_name(method) << " "
@@ -74,6 +97,14 @@ bool require_same_end(const idapbc_system& sys, const RunSetup& setup, Controlle
     }
   }
   return !reference.failed;
+}
+
+/// The stiff methods at rtol_of.
+bool require_same_end(const idapbc_system& sys, const RunSetup& setup, Controller c,
+                      double rate_hz = 0) {
+  std::vector<IntegrationOptions> settings;
+  for (Integrator method : kStiff) settings.push_back(options_of(method));
+  return require_same_end(sys, setup, c, settings, rate_hz);
 }
 
 }  // namespace
@@ -100,6 +131,31 @@ TEST_CASE("stiff integrators end where dopri5 ends on every shipped scenario", "
     }
   }
   // Runs where the loop turns singular are compared by failing alike; most end.
+  CHECK(compared >= runs * 3 / 4);
+}
+
+TEST_CASE("the fast settings end where dopri5 at rtol 1e-9 ends on every shipped scenario",
+          "[steppers]") {
+  int compared = 0, runs = 0;
+  for (idapbc_system_fn entry : idapbc::builtin_systems()) {
+    const idapbc_system& sys = *entry();
+    for (int s = 0; s < sys.n_scenarios; ++s) {
+      for (bool zero_beta : {false, true}) {
+        RunSetup setup = scenario_setup(sys, s);
+        if (zero_beta) std::fill(setup.beta_true.begin(), setup.beta_true.end(), 0.0);
+        INFO(sys.name << " " << setup.scenario << (zero_beta ? ", beta_true = 0" : ""));
+        for (int law : {IDAPBC_LAW_PAPER, IDAPBC_LAW_MATCHED}) {
+          setup.law = law;
+          INFO("adaptive, law " << law_name(law));
+          compared += require_same_end(sys, setup, Controller::Adaptive, fast_settings());
+          ++runs;
+        }
+        INFO("standard");
+        compared += require_same_end(sys, setup, Controller::Standard, fast_settings());
+        ++runs;
+      }
+    }
+  }
   CHECK(compared >= runs * 3 / 4);
 }
 
