@@ -99,13 +99,13 @@ void BM_Case1BothControllers(benchmark::State& state) {
 BENCHMARK(BM_Case1BothControllers)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 // One controller of case 1 at a time, to see which one costs (arguments:
-// controller, method), with the counts of one run.
+// controller, setting of kSettings), with the counts of one run.
 void BM_Case1OneController(benchmark::State& state) {
   const idapbc_system& sys = ball_and_beam();
   const RunSetup setup = case1();
   const Controller c = state.range(0) == 0 ? Controller::Adaptive : Controller::Standard;
-  const IntegrationOptions options = with_method(state.range(1));
-  state.SetLabel(fmt::format("{} {}", controller_name(c), integrator_name(options.method)));
+  const IntegrationOptions options = with_setting(state.range(1));
+  state.SetLabel(fmt::format("{} {}", controller_name(c), kSettings[state.range(1)].label));
   for (auto _ : state) {
     const RunResult run = simulate(sys, setup, c, options);
     require_ok(state, run);
@@ -114,7 +114,7 @@ void BM_Case1OneController(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Case1OneController)
-    ->ArgsProduct({{0, 1}, {0, 1, 2}})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}})
     ->Unit(benchmark::kMillisecond);
 
 // Case 1, both controllers, with each setting of kSettings (the argument),

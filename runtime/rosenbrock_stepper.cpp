@@ -1,10 +1,10 @@
 // Integrator::Rosenbrock4: Odeint's rosenbrock4 method, step-size controller
-// and dense output (boost/numeric/odeint/stepper/rosenbrock4*.hpp, the same
-// coefficients and the same arithmetic) on Eigen vectors and matrices whose
-// storage is fixed at compile time for states up to kMaxInline numbers. Odeint
-// keeps its rosenbrock4 on ublas, whose dynamic vectors and LU cost about
-// 30,000 instructions per step on the ball and beam's 8 numbers: more than the
-// six right-hand sides of the step (docs/codegen.md, "Integrators").
+// and dense output (boost/numeric/odeint/stepper/rosenbrock4*.hpp: the same
+// coefficients and formulas, so the same steps) on Eigen vectors whose storage
+// is fixed at compile time for states up to kMaxInline numbers, with a small
+// LU of its own. Odeint's class is bound to ublas' dynamic matrices and
+// vectors: the ball and beam's adaptive case-1 run took 358 M instructions
+// with it, 311 M with this (docs/codegen.md, "Integrators").
 #include <Eigen/Dense>
 
 #include <fmt/format.h>
@@ -55,8 +55,8 @@ constexpr int kMaxRejections = 500;
 
 // LU with partial pivoting (LAPACK's dgetf2 order) of the step's matrix and
 // its solves, in plain loops: Eigen's dynamic-size PartialPivLU and
-// triangular solves cost about 2,900 and 900 instructions on 8 x 8, mostly
-// dispatch (callgrind); these loops a fifth of that.
+// triangular solves took about 2,900 and 900 instructions on 8 x 8
+// (callgrind), these loops about 2,700 and 770.
 template <int MaxSize>
 class SmallLU {
  public:
