@@ -1,6 +1,7 @@
 # `mpirun -n 2 idapbc sweep ...` writes the same files as one process, byte
 # for byte, whether that process runs on one thread or two: rank 0 gathers
-# the rows of both ranks and writes them in run-index order.
+# the rows of both ranks and writes them in run-index order; and so do two
+# shards of two ranks each, merged.
 #   cmake -DIDAPBC_EXECUTABLE=... -DMPIEXEC=... -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch> -P cli_sweep_mpi.cmake
 foreach(var IDAPBC_EXECUTABLE MPIEXEC SOURCE_DIR WORK_DIR)
   if(NOT DEFINED ${var})
@@ -53,4 +54,29 @@ list(LENGTH rows count)
 if(NOT count EQUAL 46)
   message(FATAL_ERROR "mpi2/runs.csv has ${count} lines, expected 1 + 45")
 endif()
-message(STATUS "mpirun -n 2, one thread and two threads: the same files")
+
+# Shards run by two ranks each: rank r of shard K of N takes the runs whose
+# hash modulo N R is K + N r, exactly its share of shard K's runs, so the
+# merged shards equal the one-process sweep (with K R + r, the old split,
+# the ranks of shard 0 of 2 computed runs of shard 1 and missed their own).
+foreach(k 0 1)
+  execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe ${IDAPBC_EXECUTABLE} sweep ${plan}
+                          --out ${WORK_DIR}/shards --shard ${k}/2 --threads 1
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "shard ${k}/2 on 2 ranks exited ${status}:\n${out}\n${err}")
+  endif()
+endforeach()
+execute_process(COMMAND ${IDAPBC_EXECUTABLE} sweep merge ${WORK_DIR}/shards --no-plot
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "merging the shards of 2 ranks exited ${status}:\n${out}\n${err}")
+endif()
+foreach(file runs.csv summary.json)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/threads1/${file}
+                          ${WORK_DIR}/shards/${file} RESULT_VARIABLE differ)
+  if(differ)
+    message(FATAL_ERROR "shards/${file} (2 shards of 2 ranks) differs from the one-thread sweep's")
+  endif()
+endforeach()
+message(STATUS "mpirun -n 2, one thread, two threads and shards of 2 ranks: the same files")
