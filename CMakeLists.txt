@@ -14,6 +14,9 @@ option(IDAPBC_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(IDAPBC_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
 option(IDAPBC_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang; implies IDAPBC_SANITIZE)" OFF)
 option(IDAPBC_UNITY_BUILD "Compile each library's sources in batches (the CI builds: scripts/test.sh)" OFF)
+# 0 puts all of a library in one batch: every pair of its files is then
+# checked for clashing file-local names, whichever files a batch of 8 joins.
+set(IDAPBC_UNITY_BATCH_SIZE 8 CACHE STRING "Files per unity batch (IDAPBC_UNITY_BUILD)")
 
 if(IDAPBC_FUZZ)
   # The harnesses live in the sanitizer build: one clang build serves the
@@ -70,7 +73,8 @@ include(cmake/IdapbcGenerate.cmake)
 # with internal linkage; shared helpers go in a header of their own.
 function(idapbc_unity target)
   if(IDAPBC_UNITY_BUILD)
-    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON
+                          UNITY_BUILD_BATCH_SIZE ${IDAPBC_UNITY_BATCH_SIZE})
   endif()
 endfunction()
 

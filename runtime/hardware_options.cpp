@@ -89,7 +89,8 @@ nlohmann::json by_name(const idapbc_named* names, const std::vector<double>& val
   return object;
 }
 
-std::string with_unit(double x, const char* unit) {
+// x to six significant digits ({:g}), then its unit if it has one.
+std::string with_short_unit(double x, const char* unit) {
   return *unit ? fmt::format("{:g} {}", x, unit) : fmt::format("{:g}", x);
 }
 
@@ -122,15 +123,15 @@ std::string hardware_text(const idapbc_system& system, const HardwareOptions& h)
     for (int i = 0; i < system.n; ++i)
       text += fmt::format("{} {} {:g} counts over {} ({})", i ? "," : "",
                           system.coordinates[i].name, (*h.encoder_counts)[i],
-                          with_unit((*h.encoder_range)[i], system.coordinates[i].unit),
-                          with_unit(h.resolution(i), system.coordinates[i].unit));
+                          with_short_unit((*h.encoder_range)[i], system.coordinates[i].unit),
+                          with_short_unit(h.resolution(i), system.coordinates[i].unit));
     parts.push_back(text);
   }
   if (h.noise) {
     std::string text = "noise";
     for (int i = 0; i < system.n; ++i)
       text += fmt::format("{} {} {}", i ? "," : "", system.coordinates[i].name,
-                          with_unit((*h.noise)[i], system.coordinates[i].unit));
+                          with_short_unit((*h.noise)[i], system.coordinates[i].unit));
     parts.push_back(fmt::format("{} (seed {})", text, h.seed()));
   }
   parts.push_back(h.filter_cutoff_hz ? fmt::format("derivative filter {:g} Hz", *h.filter_cutoff_hz)
@@ -140,10 +141,10 @@ std::string hardware_text(const idapbc_system& system, const HardwareOptions& h)
   for (int j = 0; j < system.m; ++j) {
     if (h.u_max)
       parts.push_back(fmt::format("|{}| <= {}", system.inputs[j].name,
-                                  with_unit((*h.u_max)[j], system.inputs[j].unit)));
+                                  with_short_unit((*h.u_max)[j], system.inputs[j].unit)));
     if (h.du_max)
       parts.push_back(fmt::format("|d{}/dt| <= {}{}", system.inputs[j].name,
-                                  with_unit((*h.du_max)[j], system.inputs[j].unit),
+                                  with_short_unit((*h.du_max)[j], system.inputs[j].unit),
                                   *system.inputs[j].unit ? "/s" : " /s"));
   }
   std::string text;

@@ -9,7 +9,6 @@ namespace idapbc::runtime {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Below this fraction of the peak deviation, the initial deviation is too
 // small to scale a band: the coordinate starts (nearly) at its target.
 constexpr double kMinInitialShareOfPeak = 0.1;

@@ -3,12 +3,16 @@
 // function's largest measured rate, and wall time.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "trajectory.hpp"
 
 namespace idapbc::runtime {
+
+/// What a metric is when it does not exist (no settling, no run).
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// What a settling band is a fraction of.
 enum class BandBasis {

@@ -6,12 +6,6 @@
 
 namespace idapbc::runtime {
 
-namespace {
-
-constexpr auto kRedraw = std::chrono::milliseconds(500);
-
-}  // namespace
-
 ProgressLine::ProgressLine(std::ostream& out, bool enabled, std::string label, double t_end)
     : out_(out), enabled_(enabled), label_(std::move(label)), t_end_(t_end), start_(Clock::now()),
       next_draw_(start_ + std::chrono::duration_cast<Clock::duration>(
@@ -25,7 +19,7 @@ void ProgressLine::update(double t) {
   if (!enabled_ || (++calls_ & 63u) != 0) return;
   const Clock::time_point now = Clock::now();
   if (now < next_draw_) return;
-  next_draw_ = now + kRedraw;
+  next_draw_ = now + kProgressRedraw;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double share = t_end_ > 0 ? t / t_end_ : 0;
   std::string left;

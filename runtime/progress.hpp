@@ -10,6 +10,9 @@
 
 namespace idapbc::runtime {
 
+/// How often a progress line is redrawn on a terminal.
+inline constexpr auto kProgressRedraw = std::chrono::milliseconds(500);
+
 class ProgressLine {
  public:
   /// Seconds of wall time before the line first appears.

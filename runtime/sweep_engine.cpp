@@ -4,14 +4,13 @@
 #include <exception>
 #include <limits>
 
+#include "metrics.hpp"
 #include "simulate.hpp"
 #include "user_error.hpp"
 
 namespace idapbc::runtime {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Rows are only folded into the metrics.
 class DiscardRows : public RowSink {

@@ -9,10 +9,6 @@ namespace idapbc::runtime {
 
 namespace {
 
-constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled,    Outcome::Unsettled,
-                                 Outcome::Diverged,  Outcome::LeftDomain, Outcome::Singular,
-                                 Outcome::Invalid,   Outcome::Error};
-
 bool contains(const std::string& text, const char* part) {
   return text.find(part) != std::string::npos;
 }

@@ -21,6 +21,11 @@ enum class Outcome {
   Error        ///< anything else went wrong in the run; the reason says what
 };
 
+/// Every outcome, in the order of the enum (and of summaries and tables).
+inline constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled,    Outcome::Unsettled,
+                                        Outcome::Diverged,  Outcome::LeftDomain, Outcome::Singular,
+                                        Outcome::Invalid,   Outcome::Error};
+
 /// "converged", "settled", "unsettled", "diverged", "left_domain", "singular", "invalid", "error".
 const char* outcome_name(Outcome outcome);
 /// The inverse; nothing for another text.

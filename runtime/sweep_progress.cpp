@@ -4,11 +4,12 @@
 
 #include <string>
 
+#include "progress.hpp"
+
 namespace idapbc::runtime {
 
 namespace {
 
-constexpr auto kRedraw = std::chrono::milliseconds(500);
 constexpr int kBarWidth = 30;
 
 }  // namespace
@@ -29,7 +30,7 @@ void SweepProgress::tick() {
   if (!enabled_) return;
   const Clock::time_point now = Clock::now();
   if (now < next_draw_ && done_ != total_) return;
-  next_draw_ = now + kRedraw;
+  next_draw_ = now + kProgressRedraw;
   const double seconds = std::chrono::duration<double>(now - start_).count();
   const double rate = seconds > 0 ? static_cast<double>(done_) / seconds : 0;
   const double share = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 1;

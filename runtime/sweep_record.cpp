@@ -7,11 +7,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "metrics.hpp"
+
 namespace idapbc::runtime {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void put(std::string& line, double x) {
   if (!line.empty()) line += ',';

@@ -10,10 +10,6 @@ namespace idapbc::runtime {
 
 namespace {
 
-constexpr Outcome kOutcomes[] = {Outcome::Converged, Outcome::Settled,    Outcome::Unsettled,
-                                 Outcome::Diverged,  Outcome::LeftDomain, Outcome::Singular,
-                                 Outcome::Invalid,   Outcome::Error};
-
 // min, median, mean, max of the finite values; null without any.
 nlohmann::json statistics(std::vector<double> values) {
   values.erase(
