@@ -1,21 +1,24 @@
 #!/usr/bin/env bash
 # The sweep target of issue 9 ("Speed"): an N x N grid of initial (q1, q2) of
 # the ball and beam's case 1 (systems/sweeps/ball_and_beam_case1_basin.toml's
-# box, both controllers of that plan: 2 N^2 runs of 100 s), with 2 threads in
-# one process and with 2 MPI ranks of 1 thread, for each integrator setting
-# given. Prints wall and CPU time (GNU time) and runs per second per line and
-# checks that the two ways write the same files byte for byte. Usage, after
-# building idapbc:
+# box; both controllers of that plan by default, 2 N^2 runs of 100 s), with 2
+# threads in one process and with 2 MPI ranks of 1 thread, for each
+# integrator setting given. Prints wall and CPU time (GNU time) and runs per
+# second per line and checks that the two ways write the same files byte for
+# byte. Usage, after building idapbc:
 #   bench/sweep_grid.sh [build-dir] [N] [SETTING...]
 # N defaults to 101 (the issue's grid); a SETTING is "integrator:rtol:atol",
 # default "rosenbrock4:1e-8:3e-9" (docs/sweeps.md, "Speed"); "default" is
 # the plan without integrator keys (dopri5, rtol 1e-9, atol 1e-12).
+# CONTROLLERS (default "paper standard") picks the controllers of the plan;
+# CONTROLLERS=paper gives the N^2 runs of the issue's count.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 n=${2:-101}
 shift $(( $# > 2 ? 2 : $# ))
 settings=("$@")
+read -r -a controllers <<< "${CONTROLLERS:-paper standard}"
 [ ${#settings[@]} -gt 0 ] || settings=("rosenbrock4:1e-8:3e-9")
 idapbc=$build/idapbc
 work=$(mktemp -d)
@@ -28,7 +31,7 @@ for setting in "${settings[@]}"; do
   plan=$work/plan.toml
   {
     echo 'scenario = "case1"'
-    echo 'controllers = ["paper", "standard"]'
+    printf 'controllers = [%s]\n' "$(printf '"%s", ' "${controllers[@]}" | sed 's/, $//')"
     echo 'tolerance = 0.01'
     if [ "$setting" != default ]; then
       IFS=: read -r method rtol atol <<< "$setting"
@@ -43,7 +46,7 @@ for setting in "${settings[@]}"; do
     echo 'name = "q0[2]"'
     echo "grid = [-1.6, 1.6, $n]"
   } > "$plan"
-  runs=$(( 2 * n * n ))
+  runs=$(( ${#controllers[@]} * n * n ))
   for way in threads2 mpi2; do
     out=$work/$way
     rm -rf "$out"
