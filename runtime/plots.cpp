@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -95,6 +96,17 @@ std::string plot_command(const std::vector<std::string>& curves) {
   std::string text = "plot ";
   for (std::size_t i = 0; i < curves.size(); ++i) text += (i ? ", \\\n     " : "") + curves[i];
   return text + "\n";
+}
+
+// H_d at the equilibrium (q*, p = 0), its minimum: the energy figure draws
+// H_d less this, so that a V_d whose minimum is not 0 (a hanging chain's
+// -m g l) still has a log scale.
+double energy_at_equilibrium(const idapbc_system& system, const std::vector<double>& prm) {
+  const std::size_t n = static_cast<std::size_t>(system.n);
+  std::vector<double> p(n, 0.0), y_d(static_cast<std::size_t>(system.m)), grad(n), w(n);
+  double H_d = 0;
+  system.energy(system.q_star, p.data(), prm.data(), &H_d, y_d.data(), grad.data(), w.data());
+  return H_d;
 }
 
 std::string constant_line(double value, const std::string& color, const std::string& title) {
@@ -243,17 +255,30 @@ std::vector<Figure> scenario_figures(const idapbc_system& system, const Scenario
     figures.push_back(f);
   }
 
-  Figure energy = writer.begin("energy", "closed-loop energy H_d (log scale)", time_axis,
-                               "H_d, H_d*");
+  // Above the minimum H_d(q*, 0) when that is not 0; a log scale of H_d
+  // itself would have no point to draw when the minimum is negative.
+  const double minimum = energy_at_equilibrium(system, runs.setup.prm);
+  const bool shifted = minimum != 0 && std::isfinite(minimum);
+  const std::string H_d = shifted ? "H_d - H_d(q*)" : "H_d";
+  const std::string H_d_star = shifted ? "H_d* - H_d(q*)" : "H_d*";
+  const auto energy_column = [&](int index) {
+    return shifted ? fmt::format("(${} - ({}))", index + 1, minimum) : column(index, false);
+  };
+  Figure energy = writer.begin(
+      "energy",
+      shifted ? fmt::format("closed-loop energy above its minimum H_d(q*) = {:.6g} (log scale)",
+                            minimum)
+              : std::string("closed-loop energy H_d (log scale)"),
+      time_axis, H_d + ", " + H_d_star);
   energy.script += "set logscale y\nset format y \"%.0e\"\n";
   std::vector<std::string> curves;
   for (const RunResult* run : plotted) {
-    curves.push_back(writer.curve(*run, "1:" + column(layout.H_d(), false), "lw 2",
-                                  run_color(run->controller), "H_d, " + run_title(runs, *run)));
+    curves.push_back(writer.curve(*run, "1:" + energy_column(layout.H_d()), "lw 2",
+                                  run_color(run->controller), H_d + ", " + run_title(runs, *run)));
     if (run->controller == Controller::Adaptive)
-      curves.push_back(writer.curve(*run, "1:" + column(layout.H_d_star(), false), "lw 2 dt 2",
+      curves.push_back(writer.curve(*run, "1:" + energy_column(layout.H_d_star()), "lw 2 dt 2",
                                     run_color(run->controller),
-                                    "H_d* = H_d + parameter error, adaptive"));
+                                    H_d_star + " = " + H_d + " + parameter error, adaptive"));
   }
   energy.script += plot_command(curves);
   figures.push_back(energy);

@@ -23,7 +23,7 @@ struct Figure {
 /// each input ("input_<u>"), the estimates against the true values
 /// ("estimates", when an adaptive run has rows), each phase portrait
 /// ("phase_<q>", q against q_dot) and H_d on a log scale with H_d* of the
-/// adaptive loop ("energy"). Runs with fewer than 2 rows are left out; with
+/// adaptive loop ("energy"; both less H_d(q*, 0) when that is not 0). Runs with fewer than 2 rows are left out; with
 /// none left there are no figures. With the firmware loop, the coordinates
 /// and inputs of the exact-loop runs are drawn beside them, thin and dashed.
 /// pngcairo, 900 x 540.

@@ -2,6 +2,7 @@
 // quantity, angles in degrees, axes labelled from the table's names and
 // units, adaptive and standard overlaid; and gnuplot's string quoting.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "plots.hpp"
 #include "process.hpp"
 #include "simulate_command.hpp"
+#include "trajectory.hpp"
 
 namespace {
 
@@ -173,4 +175,44 @@ TEST_CASE("every scenario figure is drawn from hostile names, labels and titles 
   INFO(warnings.str());
   CHECK(pngs.size() == scenario_figures(hostile, runs).size());
   CHECK_FALSE(owned(dir));
+}
+
+namespace {
+
+// The ball and beam with V_d less 5: its minimum H_d(q*, 0) is -5, as a
+// hanging chain's V_d = -m g l cos(theta) has a negative minimum.
+constexpr double kEnergyShift = -5;
+
+void shifted_energy(const double* q, const double* p, const double* prm, double* H_d,
+                    double* y_d, double* grad_q_Hd, double* Md_inv_p) {
+  sys().energy(q, p, prm, H_d, y_d, grad_q_Hd, Md_inv_p);
+  *H_d += kEnergyShift;
+}
+
+}  // namespace
+
+TEST_CASE("a negative minimum of H_d: the energy figure draws H_d - H_d(q*) and gnuplot draws it") {
+  REQUIRE(find_program("gnuplot"));
+  idapbc_system shifted = sys();
+  shifted.energy = shifted_energy;
+  SimulateOptions o;
+  o.set = {"t_end=1"};
+  const ScenarioRuns runs = simulate_scenario(shifted, 0, o);
+  const std::string& energy = figure(scenario_figures(shifted, runs), "energy").script;
+  const RowLayout layout(shifted);
+  CHECK_THAT(energy, Catch::Contains(fmt::format("using 1:(${} - (-5))", layout.H_d() + 1)) &&
+                         Catch::Contains(fmt::format("using 1:(${} - (-5))", layout.H_d_star() + 1)) &&
+                         Catch::Contains("above its minimum H_d(q*) = -5 (log scale)") &&
+                         Catch::Contains("title \"H_d - H_d(q*), standard\""));
+  // The unshifted table keeps the plain column.
+  CHECK_THAT(figure(scenario_figures(sys(), short_case1()), "energy").script,
+             Catch::Contains(fmt::format("using 1:{} ", layout.H_d() + 1)));
+
+  const std::filesystem::path dir = scratch_dir("shifted_energy");
+  for (const RunResult& run : runs.runs) write_run_csv(dir, shifted, run);
+  std::ostringstream warnings;
+  const auto pngs = plot_scenario(shifted, runs, dir, warnings);
+  INFO(warnings.str());
+  CHECK(warnings.str().empty());
+  CHECK(std::filesystem::exists(dir / "energy.png"));
 }
