@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 
@@ -124,6 +125,22 @@ std::string contour_commands(const std::string& name, double c) {
       gnuplot_number(c), gnuplot_string(name + "_contour.dat"));
 }
 
+// Where the level H_d = c lies on the map: kCrossed when the map has values
+// on both sides (there is a contour to draw), kBelow when every value is
+// below c (the whole window is inside the certified set), kAbove when none
+// is. gnuplot would draw an empty contour, with a warning, for the last two.
+enum class LevelSide { kCrossed, kBelow, kAbove };
+
+LevelSide level_side(const nlohmann::json& map, double c) {
+  bool below = false, above = false;
+  for (const nlohmann::json& value : map.at("H_d")) {
+    const double h = std::strtod(value.get<std::string>().c_str(), nullptr);
+    if (h < c) below = true;
+    if (h > c) above = true;
+  }
+  return below && above ? LevelSide::kCrossed : below ? LevelSide::kBelow : LevelSide::kAbove;
+}
+
 std::string certificate_map_data(const nlohmann::json& map) {
   const int n = map.at("points").get<int>();
   const double x0 = number(map.at("x")[0]), x1 = number(map.at("x")[1]);
@@ -191,10 +208,20 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
                                             "settling time where it converged{}",
                                             c, note),
                                 xlabel, ylabel, 700);
-    script += "set cblabel \"settling time [s]\"\nset cbrange [0:*]\nset palette rgb 33,13,10\n";
+    // A colour range of one value (no run converged, or each at t = 0)
+    // is widened by gnuplot with a warning; [0:1] says the same silently.
+    double latest = 0;
+    for (const auto& [xy, r] : by_controller[c])
+      if (r->outcome == Outcome::Converged && std::isfinite(r->t_outcome))
+        latest = std::max(latest, r->t_outcome);
+    script += fmt::format("set cblabel \"settling time [s]\"\nset cbrange [0:{}]\n"
+                          "set palette rgb 33,13,10\n",
+                          latest > 0 ? "*" : "1");
     script += "unset grid\n" + range;
-    if (basin && cert.at("available").get<bool>())
-      script += contour_commands(name, number(cert.at("c")));
+    const bool certified = basin && cert.at("available").get<bool>();
+    const double level = certified ? number(cert.at("c")) : NAN;
+    const LevelSide side = certified ? level_side(map, level) : LevelSide::kCrossed;
+    if (certified && side == LevelSide::kCrossed) script += contour_commands(name, level);
     std::vector<std::string> layers;
     const std::string file = gnuplot_string(name + ".dat");
     layers.push_back(
@@ -208,11 +235,19 @@ void add_maps(const SweepMeta& meta, const std::vector<RunRecord>& records, Swee
                                    gnuplot_string(outcome_color(outcome)),
                                    gnuplot_string(outcome_name(outcome))));
     }
-    if (basin && cert.at("available").get<bool>())
-      layers.push_back(fmt::format(
-          "{} with lines lw 2.5 lc rgb \"#000000\" title {}", gnuplot_string(name + "_contour.dat"),
-          gnuplot_string(fmt::format("certified: H_d < {:.4g} (standard, nominal plant)",
-                                     number(cert.at("c"))))));
+    if (certified) {
+      const std::string title = fmt::format(
+          "certified: H_d < {:.4g} (standard, nominal plant){}", level,
+          side == LevelSide::kBelow   ? ", all of this window"
+          : side == LevelSide::kAbove ? ", none of this window"
+                                      : "");
+      // Without a contour the legend still says what the estimate is.
+      layers.push_back(fmt::format("{} with lines lw 2.5 lc rgb \"#000000\" title {}",
+                                   side == LevelSide::kCrossed
+                                       ? gnuplot_string(name + "_contour.dat")
+                                       : std::string("keyentry"),
+                                   gnuplot_string(title)));
+    }
     std::string plot = "plot ";
     for (std::size_t i = 0; i < layers.size(); ++i) plot += (i ? ", \\\n     " : "") + layers[i];
     script += plot + "\n";

@@ -2,7 +2,8 @@
 // ball and beam (small grids, short t_end): the files do not depend on the
 // thread count, shards merged equal the whole sweep, a sweep killed partway
 // resumes to the same files, a plan file gives the same sweep as the command
-// line, and bad input exits 2 with one line and nothing written.
+// line, bad input exits 2 with one line and nothing written, and the basin
+// figures draw without a gnuplot warning.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -206,4 +207,35 @@ TEST_CASE("bad input exits 2 with one line and writes nothing", "[sweep]") {
   CHECK(foreign.exit_code == 2);
   CHECK(dir.files() == std::vector<std::string>{"mine/notes.txt", "taken/runs.csv",
                                                 "taken/summary.json", "taken/sweep.json"});
+}
+
+TEST_CASE("basin figures draw without a gnuplot warning, with or without a contour", "[sweep]") {
+  const ScratchDir dir;
+  const auto sweep = [&](const std::string& name, const std::string& q1, const std::string& q2,
+                         const std::string& t_end, const std::string& tolerance) {
+    const Run r = run_idapbc({"sweep", reference_spec_path(), "--scenario", "case1", "--set",
+                              "t_end=" + t_end, "--tolerance", tolerance, "--axis",
+                              "q0[1]=grid:" + q1, "--axis", "q0[2]=grid:" + q2, "--out",
+                              (dir / name).string()});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("warning") == std::string::npos);
+    CHECK(fs::exists(dir / name / "basin_standard.png"));
+    CHECK(fs::exists(dir / name / "basin_paper.png"));
+    return read_file(dir / name / "basin_standard.gp");
+  };
+  // A window of 1 cm and 0.01 rad around q*, inside the certified set, and
+  // runs of 1 s, too short to settle: no contour to draw and no settling
+  // time to colour, both of which gnuplot used to warn about.
+  const std::string small = sweep("small", "-0.01:0.01:2", "-0.01:0.01:2", "1", "1e-3");
+  CHECK_THAT(small, Catch::Contains("set cbrange [0:1]") &&
+                        Catch::Contains("keyentry with lines") &&
+                        Catch::Contains("(standard, nominal plant), all of this window"));
+  CHECK(small.find("set contour") == std::string::npos);
+  // The window of the other tests crosses the certified set's boundary, and
+  // within 0.5 of q* after 100 s most runs count as converged.
+  const std::string wide = sweep("wide", "-1:1:3", "-1.6:1.6:4", "100", "0.5");
+  CHECK_THAT(wide, Catch::Contains("set contour") && Catch::Contains("basin_standard_contour.dat") &&
+                       Catch::Contains("set cbrange [0:*]"));
+  CHECK(wide.find("keyentry") == std::string::npos);
 }
