@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string_view>
 
@@ -112,6 +113,20 @@ double energy_at_equilibrium(const idapbc_system& system, const std::vector<doub
 std::string constant_line(double value, const std::string& color, const std::string& title) {
   return fmt::format("{} with lines dt 2 lw 1.5 lc rgb \"{}\" title {}", value, color,
                      gnuplot_string(title));
+}
+
+// gnuplot's output less its notes that an axis had a single value and was
+// widened ("Warning: empty y range [0:0], adjusting to [-1:1]"): a signal
+// that stays constant (an input that is never used, a coordinate at rest)
+// draws correctly, and the note would read as a fault.
+std::string without_range_adjustments(const std::string& output) {
+  static const std::regex adjusted(
+      R"(^Warning: empty \w+ range \[[^\]]*\], adjusting to \[[^\]]*\]$)");
+  std::string kept;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);)
+    if (!std::regex_match(line, adjusted)) kept += line + "\n";
+  return kept.find_first_not_of(" \n") == std::string::npos ? std::string() : kept;
 }
 
 }  // namespace
@@ -288,19 +303,22 @@ std::vector<Figure> scenario_figures(const idapbc_system& system, const Scenario
 std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
                                                  const ScenarioRuns& runs,
                                                  const std::filesystem::path& dir,
-                                                 std::ostream& warn, const std::string& gnuplot) {
+                                                 std::ostream& warn, const std::string& gnuplot,
+                                                 const std::filesystem::path& shown_dir) {
   const std::vector<Figure> figures = scenario_figures(system, runs);
   if (figures.empty()) {
     warn << fmt::format("warning: {} {}: no run has 2 rows to plot; no figures\n", system.name,
                         runs.setup.scenario);
     return {};
   }
-  return run_figures(figures, dir, warn, gnuplot);
+  return run_figures(figures, dir, warn, gnuplot, shown_dir);
 }
 
 std::vector<std::filesystem::path> run_figures(const std::vector<Figure>& figures,
                                                const std::filesystem::path& dir,
-                                               std::ostream& warn, const std::string& gnuplot) {
+                                               std::ostream& warn, const std::string& gnuplot,
+                                               const std::filesystem::path& shown_dir) {
+  const std::filesystem::path& shown = shown_dir.empty() ? dir : shown_dir;
   if (!find_program(gnuplot)) {
     warn << fmt::format("warning: {} not found on PATH; figures skipped (--no-plot silences this)\n",
                         gnuplot);
@@ -320,15 +338,17 @@ std::vector<std::filesystem::path> run_figures(const std::vector<Figure>& figure
     output << std::ifstream(log).rdbuf();
     std::error_code ignored;
     std::filesystem::remove(log, ignored);
+    const std::string shown_script = (shown / script.filename()).string();
     if (!run.ok()) {
-      warn << fmt::format("warning: gnuplot failed on {} ({}):\n{}", script.string(),
+      warn << fmt::format("warning: gnuplot failed on {} ({}):\n{}", shown_script,
                           run.failure.empty() ? fmt::format("exit status {}", run.status)
                                               : run.failure,
                           output.str());
       continue;
     }
-    if (!output.str().empty())  // gnuplot's own warnings, e.g. about empty data
-      warn << fmt::format("warning: gnuplot on {}:\n{}", script.string(), output.str());
+    const std::string remarks = without_range_adjustments(output.str());
+    if (!remarks.empty())  // gnuplot's own warnings, e.g. about empty data
+      warn << fmt::format("warning: gnuplot on {}:\n{}", shown_script, remarks);
     pngs.push_back(dir / (figure.name + ".png"));
   }
   return pngs;

@@ -23,21 +23,24 @@ struct Figure {
 /// each input ("input_<u>"), the estimates against the true values
 /// ("estimates", when an adaptive run has rows), each phase portrait
 /// ("phase_<q>", q against q_dot) and H_d on a log scale with H_d* of the
-/// adaptive loop ("energy"; both less H_d(q*, 0) when that is not 0). Runs with fewer than 2 rows are left out; with
-/// none left there are no figures. With the firmware loop, the coordinates
-/// and inputs of the exact-loop runs are drawn beside them, thin and dashed.
-/// pngcairo, 900 x 540.
+/// adaptive loop ("energy"; both less H_d(q*, 0) when that is not 0). Runs
+/// with fewer than 2 rows are left out; with none left there are no figures.
+/// With the firmware loop, the coordinates and inputs of the exact-loop runs
+/// are drawn beside them, thin and dashed. pngcairo, 900 x 540.
 std::vector<Figure> scenario_figures(const idapbc_system& system, const ScenarioRuns& runs);
 
 /// Writes the figures' scripts into `dir` and runs `gnuplot script.gp` there
-/// for each. A missing gnuplot, a script that fails (its output is quoted) or a
-/// scenario with nothing to plot is a warning on `warn`, not an error. Returns
-/// the PNG files produced.
+/// for each. A missing gnuplot, a script that fails (its output is quoted),
+/// gnuplot's own warnings (but its notes that it widened an axis of one value)
+/// or a scenario with nothing to plot is a warning on `warn`, not an error;
+/// the warnings name the scripts in `shown_dir` (default `dir`: a staging
+/// folder passes the folder it becomes). Returns the PNG files produced.
 std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
                                                  const ScenarioRuns& runs,
                                                  const std::filesystem::path& dir,
                                                  std::ostream& warn,
-                                                 const std::string& gnuplot = "gnuplot");
+                                                 const std::string& gnuplot = "gnuplot",
+                                                 const std::filesystem::path& shown_dir = {});
 
 /// Writes each figure's script into `dir` and runs `gnuplot script.gp` there
 /// (plot_scenario's second half): a missing gnuplot or a failing script is a
@@ -45,7 +48,8 @@ std::vector<std::filesystem::path> plot_scenario(const idapbc_system& system,
 std::vector<std::filesystem::path> run_figures(const std::vector<Figure>& figures,
                                                const std::filesystem::path& dir,
                                                std::ostream& warn,
-                                               const std::string& gnuplot = "gnuplot");
+                                               const std::string& gnuplot = "gnuplot",
+                                               const std::filesystem::path& shown_dir = {});
 
 /// `text` as a gnuplot double-quoted string in which nothing is substituted:
 /// letters, digits, space and . , : + - * / = ( ) [ ] < > _ # and UTF-8 bytes

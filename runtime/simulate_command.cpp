@@ -155,7 +155,8 @@ int run_simulate(const idapbc_system& system, const SimulateOptions& options, st
       if (firmware) runs.exact_runs.push_back(run_one(exact_loop_setup(runs.setup), controller, true));
     }
     write_text(result.staging() / "summary.json", summary_json(system, runs).dump(2) + "\n");
-    if (options.plot) plot_scenario(system, runs, result.staging(), err);
+    if (options.plot)
+      plot_scenario(system, runs, result.staging(), err, "gnuplot", result.destination());
     result.commit();
     all_runs.push_back(std::move(runs));
   }

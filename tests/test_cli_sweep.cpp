@@ -235,7 +235,8 @@ TEST_CASE("basin figures draw without a gnuplot warning, with or without a conto
   // The window of the other tests crosses the certified set's boundary, and
   // within 0.5 of q* after 100 s most runs count as converged.
   const std::string wide = sweep("wide", "-1:1:3", "-1.6:1.6:4", "100", "0.5");
-  CHECK_THAT(wide, Catch::Contains("set contour") && Catch::Contains("basin_standard_contour.dat") &&
+  CHECK_THAT(wide, Catch::Contains("set contour") &&
+                       Catch::Contains("basin_standard_contour.dat") &&
                        Catch::Contains("set cbrange [0:*]"));
   CHECK(wide.find("keyentry") == std::string::npos);
 }

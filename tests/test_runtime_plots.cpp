@@ -200,8 +200,11 @@ TEST_CASE("a negative minimum of H_d: the energy figure draws H_d - H_d(q*) and 
   const ScenarioRuns runs = simulate_scenario(shifted, 0, o);
   const std::string& energy = figure(scenario_figures(shifted, runs), "energy").script;
   const RowLayout layout(shifted);
-  CHECK_THAT(energy, Catch::Contains(fmt::format("using 1:(${} - (-5))", layout.H_d() + 1)) &&
-                         Catch::Contains(fmt::format("using 1:(${} - (-5))", layout.H_d_star() + 1)) &&
+  const auto shifted_column = [](int index) {
+    return fmt::format("using 1:(${} - (-5))", index + 1);
+  };
+  CHECK_THAT(energy, Catch::Contains(shifted_column(layout.H_d())) &&
+                         Catch::Contains(shifted_column(layout.H_d_star())) &&
                          Catch::Contains("above its minimum H_d(q*) = -5 (log scale)") &&
                          Catch::Contains("title \"H_d - H_d(q*), standard\""));
   // The unshifted table keeps the plain column.
@@ -215,4 +218,29 @@ TEST_CASE("a negative minimum of H_d: the energy figure draws H_d - H_d(q*) and 
   INFO(warnings.str());
   CHECK(warnings.str().empty());
   CHECK(std::filesystem::exists(dir / "energy.png"));
+}
+
+TEST_CASE("gnuplot's note that it widened an axis of one value is not a warning; others are") {
+  REQUIRE(find_program("gnuplot"));
+  const std::filesystem::path dir = scratch_dir("one_value");
+  std::ofstream(dir / "flat.csv") << "t,y\n0,0\n1,0\n2,0\n";
+  const std::string head =
+      "set terminal pngcairo\nset datafile separator \",\"\nset output \"{}.png\"\n";
+  // An input that is never used: a flat line at 0.
+  const Figure flat{"flat",
+                    fmt::format(head, "flat") + "plot \"flat.csv\" skip 1 using 1:2 with lines\n"};
+  std::ostringstream quiet;
+  CHECK(run_figures({flat}, dir, quiet, "gnuplot", "results") ==
+        std::vector<std::filesystem::path>{dir / "flat.png"});
+  CHECK(quiet.str().empty());
+  // A missing file is reported, named in the folder shown, and the note
+  // about the widened axis beside it is left out.
+  const Figure missing{"missing", fmt::format(head, "missing") +
+                                      "plot \"flat.csv\" skip 1 using 1:2 with lines, "
+                                      "\"nothere.csv\" using 1:2 with lines\n"};
+  std::ostringstream loud;
+  run_figures({missing}, dir, loud, "gnuplot", "results");
+  CHECK_THAT(loud.str(), Catch::StartsWith("warning: gnuplot on results/missing.gp:\n") &&
+                             Catch::Contains("Cannot find or open file \"nothere.csv\""));
+  CHECK(loud.str().find("adjusting") == std::string::npos);
 }
