@@ -198,7 +198,7 @@ TEST_CASE("a negative minimum of H_d: the energy figure draws H_d - H_d(q*) and 
   SimulateOptions o;
   o.set = {"t_end=1"};
   const ScenarioRuns runs = simulate_scenario(shifted, 0, o);
-  const std::string& energy = figure(scenario_figures(shifted, runs), "energy").script;
+  const std::string energy = figure(scenario_figures(shifted, runs), "energy").script;
   const RowLayout layout(shifted);
   const auto shifted_column = [](int index) {
     return fmt::format("using 1:(${} - (-5))", index + 1);
