@@ -5,7 +5,13 @@
 # rounding noise of a numeric certificate) even before it is committed.
 # SPEC overrides the spec (a file that is not shipped). Each run gets an
 # environment of a different size, which moves the stack and the heap as
-# address randomization does, so output that depends on addresses shows.
+# address randomization does, so output that depends on addresses shows, and
+# a different IDAPBC_TEST_SYMBOL_SHIFT (generator/cli/main.cpp), which
+# changes GiNaC's order of terms as other load addresses of the libraries
+# do: output that follows that order shows in a few runs instead of
+# hundreds. Shifts 0, 18, 36, ...: at 18 the cart-pole Jacobian of the first
+# shared-reciprocal pass printed differently (as it did in about one run of
+# ten, by address randomization, in golden_cart_pole_repeatable).
 #   cmake -DIDAPBC_EXECUTABLE=... -DSOURCE_DIR=<repo> -DSYSTEM=<s> -DWORK_DIR=<scratch>
 #         [-DSPEC=<file>] [-DRUNS=2] [-DTARGETS=cpp;c] -P golden_repeatable.cmake
 foreach(var IDAPBC_EXECUTABLE SOURCE_DIR SYSTEM WORK_DIR)
@@ -31,7 +37,9 @@ foreach(target IN LISTS TARGETS)
   foreach(run RANGE 1 ${RUNS})
     set(dir ${WORK_DIR}/${system}_${target}_${run})
     string(REPEAT "x" ${run}${run}${run} padding)
+    math(EXPR shift "(${run} - 1) * 18")
     execute_process(COMMAND ${CMAKE_COMMAND} -E env IDAPBC_TEST_PADDING=${padding}
+                            IDAPBC_TEST_SYMBOL_SHIFT=${shift}
                             ${IDAPBC_EXECUTABLE} generate ${spec} -o ${dir} --target ${target}
                     RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)

@@ -76,24 +76,20 @@ inline VecN momentum(const VecN& q, const VecN& q_dot, const Params& prm) {
 /// Implements u_es = (G^T G)^-1 G^T (grad_q H - M_d M^-1 grad_q H_d + J2 M_d^-1 p)
 ///   (docs/mathematics.md §7).
 inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
-  const double t0 = std::asinh(q[0]/prm.L);
-  const double t1 = std::cos(q[1]);
-  const double t2 = std::sin(q[1]);
-  const double t3 = prm.L*prm.L;
-  const double t4 = q[0]*q[0];
-  const double t5 = t3 + t4;
-  const double t6 = std::sqrt(t5);
-  const double t7 = 2.0*prm.g*t2 + prm.kp*q[1];
-  const double t8 = p[0]*p[0];
-  const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t3);
-  const double t10 = (2.0*t3 + t4)*t0*prm.kp + 2.0*t1*prm.g*q[0]*t6 - t9;
-  const double t11 = t10*q[0];
-  const double t12 = 1.4142135623730951*(t8*t3 - p[1]*p[1]);
-  const double t13 = t11 + 2.0*(t1*t3*prm.g + p[0]*p[1])*t6 - t12;
-  const double t14 = t13*q[0];
-  const double t15 = t14 - (1.4142135623730951*t7 - t0*prm.kp)*t3*t3;
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::sin(q[1]);
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = prm.L*prm.L + q[0]*q[0];
+  const double t4 = 1.0/t3;
+  const double t5 = std::sqrt(t3);
+  const double t6 = t5*t4;
+  const double t7 = 1.4142135623730951*(t4*t6*p[1]*p[1] - p[0]*p[0]*t6);
+  const double t8 = t7 + 2.0*t4*p[0]*p[1] + 2.0*t0*prm.g;
+  const double t9 = t8*q[0];
+  const double t10 = 0.5*t9;
+  const double t11 = 0.5*(1.4142135623730951*(2.0*prm.g*t1 + prm.kp*q[1]) - t2*prm.kp)*t5;
   VecM out;
-  out[0] = 0.5*t15/(t5*t6);
+  out[0] = t10 - t11;
   return out;
 }
 
@@ -101,8 +97,9 @@ inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
 /// Implements u_di = -Kv G^T M_d^-1 p (docs/mathematics.md §7).
 inline VecM u_di(const VecN& q, const VecN& p, const Params& prm) {
   const double t0 = prm.L*prm.L + q[0]*q[0];
+  const double t1 = 1.0/t0;
   VecM out;
-  out[0] = -(1.4142135623730951*p[1]/(t0*std::sqrt(t0)) - p[0]/t0)*prm.kv;
+  out[0] = (t1*p[0] - 1.4142135623730951*t1*std::sqrt(t0)*t1*p[1])*prm.kv;
   return out;
 }
 
@@ -153,18 +150,18 @@ inline VecK beta_hat_dot_paper(const VecN& q,
                                const VecN& q_ddot,
                                const VecN& p,
                                const Params& prm) {
-  const double t0 = std::sin(q[1]);
-  const double t1 = std::cos(q[1]);
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::sin(q[1]);
   const double t2 = prm.L*prm.L + q[0]*q[0];
-  const double t3 = std::sqrt(t2);
-  const double t4 = 1.0/t2;
-  const double t5 = 1.4142135623730951*p[0]/t3 - p[1]*t4;
-  const double t6 = 1.4142135623730951*p[1]/(t2*t3) - p[0]*t4;
+  const double t3 = 1.0/t2;
+  const double t4 = std::sqrt(t2)*t3;
+  const double t5 = t3*p[1] - 1.4142135623730951*p[0]*t4;
+  const double t6 = t3*p[0] - 1.4142135623730951*t3*t4*p[1];
   VecK out;
-  out[0] = -t5*prm.gamma[0]*q_dot[0];
-  out[1] = -t6*prm.gamma[1]*q_dot[1];
-  out[2] = -(t5*t0 + t6*t1*q[0])*prm.gamma[2];
-  out[3] = -t6*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
+  out[0] = t5*prm.gamma[0]*q_dot[0];
+  out[1] = t6*prm.gamma[1]*q_dot[1];
+  out[2] = (t6*t0*q[0] + t5*t1)*prm.gamma[2];
+  out[3] = t6*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
 
@@ -178,12 +175,13 @@ inline VecK beta_hat_dot_matched(const VecN& q,
                                  const Params& prm) {
   const double t0 = std::cos(q[1]);
   const double t1 = prm.L*prm.L + q[0]*q[0];
-  const double t2 = 1.4142135623730951*p[1]/(t1*std::sqrt(t1)) - p[0]/t1;
+  const double t2 = 1.0/t1;
+  const double t3 = t2*p[0] - 1.4142135623730951*t2*std::sqrt(t1)*t2*p[1];
   VecK out;
   out[0] = 0.0;
-  out[1] = -t2*prm.gamma[1]*q_dot[1];
-  out[2] = -t2*t0*prm.gamma[2]*q[0];
-  out[3] = -t2*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
+  out[1] = t3*prm.gamma[1]*q_dot[1];
+  out[2] = t3*t0*prm.gamma[2]*q[0];
+  out[3] = t3*prm.gamma[3]*(q_ddot[1] + q_dot[1]);
   return out;
 }
 
@@ -194,36 +192,29 @@ inline AdaptiveStep adaptive_paper(const VecN& q,
                                    const VecN& p,
                                    const VecK& beta_hat,
                                    const Params& prm) {
-  const double t0 = std::asinh(q[0]/prm.L);
-  const double t1 = std::cos(q[1]);
-  const double t2 = std::sin(q[1]);
-  const double t3 = (beta_hat[1] + beta_hat[3])*q_dot[1];
-  const double t4 = prm.L*prm.L;
-  const double t5 = q[0]*q[0];
-  const double t6 = t4 + t5;
-  const double t7 = std::sqrt(t6);
-  const double t8 = 2.0*prm.g*t2 + prm.kp*q[1];
-  const double t9 = p[0]*p[0];
-  const double t10 = 1.4142135623730951*((t8*q[0] + t9)*q[0] + 2.0*t8*t4);
-  const double t11 = (2.0*t4 + t5)*t0*prm.kp + 2.0*t1*prm.g*q[0]*t7 - t10;
-  const double t12 = t11*q[0];
-  const double t13 = 1.4142135623730951*(t9*t4 - p[1]*p[1]);
-  const double t14 = t12 + 2.0*(t1*t4*prm.g + p[0]*p[1])*t7 - t13;
-  const double t15 = t14*q[0];
-  const double t16 = t15 - (1.4142135623730951*t8 - t0*prm.kp)*t4*t4;
-  const double t17 = 1.0/(t6*t7);
-  const double t18 = 0.5*t16*t17;
-  const double t19 = 1.0/t6;
-  const double t20 = 1.4142135623730951*p[1]*t17 - p[0]*t19;
-  const double t21 = 1.4142135623730951*p[0]/t7 - p[1]*t19;
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::sin(q[1]);
+  const double t2 = std::asinh(q[0]/prm.L);
+  const double t3 = prm.L*prm.L + q[0]*q[0];
+  const double t4 = 1.0/t3;
+  const double t5 = std::sqrt(t3);
+  const double t6 = t5*t4;
+  const double t7 = t4*t6;
+  const double t8 = t4*p[0] - 1.4142135623730951*t7*p[1];
+  const double t9 = 1.4142135623730951*(t7*p[1]*p[1] - p[0]*p[0]*t6);
+  const double t10 = t9 + 2.0*(beta_hat[2] + prm.g)*t0 + 2.0*t4*p[0]*p[1];
+  const double t11 = t10*q[0];
+  const double t12 = 0.5*t11;
+  const double t13 = 0.5*(1.4142135623730951*(2.0*prm.g*t1 + prm.kp*q[1]) - t2*prm.kp)*t5;
+  const double t14 = t4*p[1] - 1.4142135623730951*p[0]*t6;
   AdaptiveStep out;
-  out.u0[0] = t3 + t18 + beta_hat[2]*t1*q[0] - t20*prm.kv;
+  out.u0[0] = t8*prm.kv + (beta_hat[1] + beta_hat[3])*q_dot[1] + t12 - t13;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
-  out.b0[0] = -t21*prm.gamma[0]*q_dot[0];
-  out.b0[1] = -t20*prm.gamma[1]*q_dot[1];
-  out.b0[2] = -(t21*t2 + t20*t1*q[0])*prm.gamma[2];
-  out.b0[3] = -t20*prm.gamma[3]*q_dot[1];
+  out.b0[0] = t14*prm.gamma[0]*q_dot[0];
+  out.b0[1] = t8*prm.gamma[1]*q_dot[1];
+  out.b0[2] = (t8*t0*q[0] + t14*t1)*prm.gamma[2];
+  out.b0[3] = t8*prm.gamma[3]*q_dot[1];
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -231,7 +222,7 @@ inline AdaptiveStep adaptive_paper(const VecN& q,
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t20*prm.gamma[3];
+  out.B1(3, 1) = t8*prm.gamma[3];
   return out;
 }
 
@@ -245,15 +236,16 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
   const AdaptiveStep paper = adaptive_paper(q, q_dot, p, beta_hat, prm);
   const double t0 = std::cos(q[1]);
   const double t1 = prm.L*prm.L + q[0]*q[0];
-  const double t2 = 1.4142135623730951*p[1]/(t1*std::sqrt(t1)) - p[0]/t1;
+  const double t2 = 1.0/t1;
+  const double t3 = t2*p[0] - 1.4142135623730951*t2*std::sqrt(t1)*t2*p[1];
   AdaptiveStep out;
   out.u0[0] = paper.u0[0];
   out.U1(0, 0) = paper.U1(0, 0);
   out.U1(0, 1) = paper.U1(0, 1);
   out.b0[0] = 0.0;
-  out.b0[1] = -t2*prm.gamma[1]*q_dot[1];
-  out.b0[2] = -t2*t0*prm.gamma[2]*q[0];
-  out.b0[3] = -t2*prm.gamma[3]*q_dot[1];
+  out.b0[1] = t3*prm.gamma[1]*q_dot[1];
+  out.b0[2] = t3*t0*prm.gamma[2]*q[0];
+  out.b0[3] = t3*prm.gamma[3]*q_dot[1];
   out.B1(0, 0) = 0.0;
   out.B1(0, 1) = 0.0;
   out.B1(1, 0) = 0.0;
@@ -261,7 +253,7 @@ inline AdaptiveStep adaptive_matched(const VecN& q,
   out.B1(2, 0) = 0.0;
   out.B1(2, 1) = 0.0;
   out.B1(3, 0) = 0.0;
-  out.B1(3, 1) = -t2*prm.gamma[3];
+  out.B1(3, 1) = t3*prm.gamma[3];
   return out;
 }
 
@@ -346,23 +338,26 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t4 = prm.L*prm.L;
   const double t5 = q[0]*q[0];
   const double t6 = t4 + t5;
-  const double t7 = std::sqrt(t6);
-  const double t8 = 1.0/t6;
-  const double t9 = 1.4142135623730951*p[0]/t7 - p[1]*t8;
-  const double t10 = 1.0/(t6*t7);
-  const double t11 = 1.4142135623730951*p[1]*t10 - p[0]*t8;
-  const double t12 = t3*prm.kp;
-  const double t13 = t6*t6;
-  const double t14 = 1.0/t13;
-  const double t15 = 0.5*(2.0*p[0]*t14 - 4.242640687119285*p[1]/(t13*t7))*p[1]*q[0];
-  const double t16 = 0.5*(1.4142135623730951*p[0]*t10 - 2.0*p[1]*t14)*p[0]*q[0];
+  const double t7 = 1.0/t6;
+  const double t8 = t7*p[0];
+  const double t9 = std::sqrt(t6);
+  const double t10 = t9*t7;
+  const double t11 = t7*t10;
+  const double t12 = 1.4142135623730951*t11*p[1];
+  const double t13 = t7*p[1];
+  const double t14 = 1.4142135623730951*p[0]*t10;
+  const double t15 = 0.5*(t13 - t14)*p[0];
+  const double t16 = t3*prm.kp;
+  const double t17 = t7*t7;
+  const double t18 = 0.5*(2.0*t17*p[0] - 4.242640687119285*t17*t10*p[1])*p[1]*q[0];
+  const double t19 = 0.5*(1.4142135623730951*t11*p[0] - 2.0*t17*p[1])*p[0]*q[0];
   Energy out;
-  out.H_d = 0.125*t3*t3*prm.kp + 0.5*t9*p[0] + 0.5*t11*p[1] - (t1 - 1.0)*prm.g;
-  out.y_d[0] = (1.4142135623730951*p[1] - p[0]*t7)*t10;
-  out.grad_q_Hd[0] = 0.3535533905932738*t12/(prm.L*std::sqrt(t5/t4 + 1.0)) + t15 - t16;
-  out.grad_q_Hd[1] = prm.g*t2 - 0.5*t12;
-  out.Md_inv_p[0] = t9;
-  out.Md_inv_p[1] = t11;
+  out.H_d = 0.125*t3*t3*prm.kp - (t1 - 1.0)*prm.g - 0.5*(t8 - t12)*p[1] - t15;
+  out.y_d[0] = t11*(1.4142135623730951*p[1] - p[0]*t9);
+  out.grad_q_Hd[0] = 0.3535533905932738*t16/(prm.L*std::sqrt(t5/t4 + 1.0)) + t18 - t19;
+  out.grad_q_Hd[1] = prm.g*t2 - 0.5*t16;
+  out.Md_inv_p[0] = t14 - t13;
+  out.Md_inv_p[1] = t12 - t8;
   return out;
 }
 

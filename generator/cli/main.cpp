@@ -62,10 +62,24 @@ void test_hook_internal_error() {
     throw GiNaC::pole_error("IDAPBC_TEST_INTERNAL_ERROR=1 (test hook)", 1);
 }
 
+// Test hook, for tests/golden_repeatable.cmake only: IDAPBC_TEST_SYMBOL_SHIFT=k
+// creates k GiNaC symbols before any other, which shifts every symbol's serial
+// number and so GiNaC's order of terms and factors (it follows hash values of
+// the serials). Address randomization changes that order between runs too,
+// but rarely enough that a repeatability test would need hundreds of runs
+// to see output that depends on it; with the hook, a few runs do.
+void test_hook_symbol_shift() {
+  const char* hook = std::getenv("IDAPBC_TEST_SYMBOL_SHIFT");
+  if (hook == nullptr) return;
+  const long shift = std::strtol(hook, nullptr, 10);
+  for (long i = 0; i < shift && i < 1000; ++i) GiNaC::symbol unused;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace idapbc::cli;
+  test_hook_symbol_shift();
   CLI::App app{"idapbc: verified, generated, adaptive IDA-PBC controllers from a system spec"};
   app.require_subcommand(1);
   app.set_version_flag("--version", IDAPBC_VERSION);

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "emit/factored_denominators.hpp"
 #include "emit/horner.hpp"
+#include "emit/shared_reciprocals.hpp"
 #include "emit/line_wrap.hpp"
 
 #include <algorithm>
@@ -319,8 +321,13 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   const Language lang = language_of(target, precision);
   NameTable names = name_table(s, target);
   for (const Call& c : f.calls) add_call_names(names, c, target);
-  const StraightLine code = straight_line(horner_form(values, lang, names), lang, names,
-                                          CseOptions{cse, "t", kMaxExpressionLength});
+  // Denominators kept factored (a law's one expanded fraction written in
+  // powers of its denominator), nested, every negative power of a base from
+  // one reciprocal, then shared.
+  const StraightLine code = straight_line(
+      share_reciprocals(horner_form(factor_denominators(values, lang, names), lang, names), lang,
+                        names),
+      lang, names, CseOptions{cse, "t", kMaxExpressionLength});
 
   if (target == Target::C)
     for (const std::string& u : unused) r.statements.push_back(fmt::format("(void){};", u));

@@ -26,6 +26,13 @@ using GiNaC::numeric;
 DECLARE_FUNCTION_2P(idapbc_printed_power)
 REGISTER_FUNCTION(idapbc_printed_power, dummy())
 
+// reciprocal_power(D, m) is D^-m for m = 1, 2, ... or 1/2, 3/2, ..., printed
+// from one reciprocal 1.0/D (see share_reciprocals): D^-2 = r*r,
+// D^(-1/2) = sqrt(D)*r, D^(-3/2) = D^(-1/2)*r. GiNaC would fold a power of
+// a power back into D^-m, so the node is a function of its own.
+DECLARE_FUNCTION_2P(idapbc_reciprocal_power)
+REGISTER_FUNCTION(idapbc_reciprocal_power, dummy())
+
 bool is_printed_power(const ex& e) {
   return is_a<GiNaC::function>(e) &&
          ex_to<GiNaC::function>(e).get_serial() == idapbc_printed_power_SERIAL::serial;
@@ -402,7 +409,31 @@ Code CodePrinter::integer_power(const ex& base, long n) {
   return call("pow", {operand(base), Code{std::to_string(n), Binding::Atom}});
 }
 
+Code CodePrinter::reciprocal(const ex& base, const numeric& m) {
+  if (language_ == Language::Math) {
+    std::ostringstream exponent;
+    exponent << -m;
+    return {wrap(operand(base), Binding::Atom) + "^(" + exponent.str() + ")", Binding::Product};
+  }
+  if (m == 1)
+    return {literal(1.0, language_).text + "/" + wrap(operand(base), Binding::Atom), Binding::Product};
+  Code a, b;
+  if (m.is_integer()) {
+    const long n = m.to_long();
+    a = operand(reciprocal_power(base, n % 2 == 0 ? numeric(n / 2) : numeric(n - 1)));
+    b = operand(reciprocal_power(base, n % 2 == 0 ? numeric(n / 2) : numeric(1)));
+  } else if (m == numeric(1, 2)) {
+    a = operand(GiNaC::pow(base, numeric(1, 2)));
+    b = operand(reciprocal_power(base, 1));
+  } else {
+    a = operand(reciprocal_power(base, m - numeric(1, 2)));
+    b = operand(reciprocal_power(base, numeric(1, 2)));
+  }
+  return {wrap(a, Binding::Product) + "*" + wrap(b, Binding::Product), Binding::Product};
+}
+
 Code CodePrinter::render_call(const ex& e) {
+  if (is_reciprocal_power(e)) return reciprocal(e.op(0), ex_to<numeric>(e.op(1)));
   const std::string name = ex_to<GiNaC::function>(e).get_name();
   // The spec's sign(x) (GiNaC's csgn, allowed in Phi only): -1, 0 or 1, as
   // the difference of two comparisons in C and C++, which have no sign().
@@ -439,8 +470,17 @@ GiNaC::exvector CodePrinter::in_canonical_order(const GiNaC::exvector& operands)
   return ordered;
 }
 
+ex reciprocal_power(const ex& base, const numeric& m) { return idapbc_reciprocal_power(base, m); }
+
+bool is_reciprocal_power(const ex& e) {
+  return is_a<GiNaC::function>(e) &&
+         ex_to<GiNaC::function>(e).get_serial() == idapbc_reciprocal_power_SERIAL::serial;
+}
+
 bool is_library_call(const ex& e) {
-  if (!is_a<GiNaC::function>(e) || is_a<GiNaC::fderivative>(e) || is_printed_power(e)) return false;
+  if (!is_a<GiNaC::function>(e) || is_a<GiNaC::fderivative>(e) || is_printed_power(e) ||
+      is_reciprocal_power(e))
+    return false;
   const std::string name = ex_to<GiNaC::function>(e).get_name();
   return name != "abs" && find_math_function(name) != nullptr;
 }

@@ -97,6 +97,8 @@ class CodePrinter {
   /// base^n for an integer n >= 1.
   Code integer_power(const GiNaC::ex& base, long n);
   Code render_call(const GiNaC::ex& e);
+  /// base^-m (m = 1, 2, ..., 1/2, 3/2, ...) from the reciprocal 1/base.
+  Code reciprocal(const GiNaC::ex& base, const GiNaC::numeric& m);
   /// `name(arguments...)`, with std:: in C++ for the math library.
   Code call(const std::string& math_function, const std::vector<Code>& arguments) const;
   /// Operands joined by '*' (each printed via operand(), in canonical order).
@@ -106,6 +108,13 @@ class CodePrinter {
   Language language_;
   const NameTable& names_;
 };
+
+/// base^-m as a node printed from one reciprocal 1.0/base (m a positive
+/// integer or half-integer): D^-2 prints as r*r, D^(-3/2) as
+/// (sqrt(D)*r)*r, each piece through operand(), so the CSE computes 1/D
+/// once for every negative power of D (see share_reciprocals()).
+GiNaC::ex reciprocal_power(const GiNaC::ex& base, const GiNaC::numeric& m);
+bool is_reciprocal_power(const GiNaC::ex& e);
 
 /// True for a call of the math library that costs a function call (sin,
 /// asinh, ...), not for sqrt, fabs or the printer's own power nodes.
@@ -122,6 +131,7 @@ class PlainPrinter final : public CodePrinter {
   /// The plain code of `e` (memoized).
   const Code& code(const GiNaC::ex& e);
   const std::string& order_key(const GiNaC::ex& e) override;
+  using CodePrinter::canonical_sum;
 
  protected:
   Code operand(const GiNaC::ex& e) override { return code(e); }

@@ -39,23 +39,19 @@ void ball_and_beam_u_es(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                         const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                         const ball_and_beam_params* prm,
                         double u_es[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
-  const double t0 = asinh(q[0]/prm->L);
-  const double t1 = cos(q[1]);
-  const double t2 = sin(q[1]);
-  const double t3 = prm->L*prm->L;
-  const double t4 = q[0]*q[0];
-  const double t5 = t3 + t4;
-  const double t6 = sqrt(t5);
-  const double t7 = 2.0*prm->g*t2 + prm->kp*q[1];
-  const double t8 = p[0]*p[0];
-  const double t9 = 1.4142135623730951*((t7*q[0] + t8)*q[0] + 2.0*t7*t3);
-  const double t10 = (2.0*t3 + t4)*t0*prm->kp + 2.0*t1*prm->g*q[0]*t6 - t9;
-  const double t11 = t10*q[0];
-  const double t12 = 1.4142135623730951*(t8*t3 - p[1]*p[1]);
-  const double t13 = t11 + 2.0*(t1*t3*prm->g + p[0]*p[1])*t6 - t12;
-  const double t14 = t13*q[0];
-  const double t15 = t14 - (1.4142135623730951*t7 - t0*prm->kp)*t3*t3;
-  u_es[0] = 0.5*t15/(t5*t6);
+  const double t0 = cos(q[1]);
+  const double t1 = sin(q[1]);
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = prm->L*prm->L + q[0]*q[0];
+  const double t4 = 1.0/t3;
+  const double t5 = sqrt(t3);
+  const double t6 = t5*t4;
+  const double t7 = 1.4142135623730951*(t4*t6*p[1]*p[1] - p[0]*p[0]*t6);
+  const double t8 = t7 + 2.0*t4*p[0]*p[1] + 2.0*t0*prm->g;
+  const double t9 = t8*q[0];
+  const double t10 = 0.5*t9;
+  const double t11 = 0.5*(1.4142135623730951*(2.0*prm->g*t1 + prm->kp*q[1]) - t2*prm->kp)*t5;
+  u_es[0] = t10 - t11;
 }
 
 /* Damping injection of standard IDA-PBC.
@@ -65,7 +61,8 @@ void ball_and_beam_u_di(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                         const ball_and_beam_params* prm,
                         double u_di[IDAPBC_RESTRICT IDAPBC_LENGTH(1)]) {
   const double t0 = prm->L*prm->L + q[0]*q[0];
-  u_di[0] = -(1.4142135623730951*p[1]/(t0*sqrt(t0)) - p[0]/t0)*prm->kv;
+  const double t1 = 1.0/t0;
+  u_di[0] = (t1*p[0] - 1.4142135623730951*t1*sqrt(t0)*t1*p[1])*prm->kv;
 }
 
 /* Standard IDA-PBC control (Ortega et al. 2002).
@@ -121,17 +118,17 @@ void ball_and_beam_beta_hat_dot_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENG
                                       const double p[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                       const ball_and_beam_params* prm,
                                       double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)]) {
-  const double t0 = sin(q[1]);
-  const double t1 = cos(q[1]);
+  const double t0 = cos(q[1]);
+  const double t1 = sin(q[1]);
   const double t2 = prm->L*prm->L + q[0]*q[0];
-  const double t3 = sqrt(t2);
-  const double t4 = 1.0/t2;
-  const double t5 = 1.4142135623730951*p[0]/t3 - p[1]*t4;
-  const double t6 = 1.4142135623730951*p[1]/(t2*t3) - p[0]*t4;
-  beta_hat_dot[0] = -t5*prm->gamma[0]*q_dot[0];
-  beta_hat_dot[1] = -t6*prm->gamma[1]*q_dot[1];
-  beta_hat_dot[2] = -(t5*t0 + t6*t1*q[0])*prm->gamma[2];
-  beta_hat_dot[3] = -t6*prm->gamma[3]*(q_ddot[1] + q_dot[1]);
+  const double t3 = 1.0/t2;
+  const double t4 = sqrt(t2)*t3;
+  const double t5 = t3*p[1] - 1.4142135623730951*p[0]*t4;
+  const double t6 = t3*p[0] - 1.4142135623730951*t3*t4*p[1];
+  beta_hat_dot[0] = t5*prm->gamma[0]*q_dot[0];
+  beta_hat_dot[1] = t6*prm->gamma[1]*q_dot[1];
+  beta_hat_dot[2] = (t6*t0*q[0] + t5*t1)*prm->gamma[2];
+  beta_hat_dot[3] = t6*prm->gamma[3]*(q_ddot[1] + q_dot[1]);
 }
 
 /* Adaptive law "matched".
@@ -145,11 +142,12 @@ void ball_and_beam_beta_hat_dot_matched(const double q[IDAPBC_RESTRICT IDAPBC_LE
                                         double beta_hat_dot[IDAPBC_RESTRICT IDAPBC_LENGTH(4)]) {
   const double t0 = cos(q[1]);
   const double t1 = prm->L*prm->L + q[0]*q[0];
-  const double t2 = 1.4142135623730951*p[1]/(t1*sqrt(t1)) - p[0]/t1;
+  const double t2 = 1.0/t1;
+  const double t3 = t2*p[0] - 1.4142135623730951*t2*sqrt(t1)*t2*p[1];
   beta_hat_dot[0] = 0.0;
-  beta_hat_dot[1] = -t2*prm->gamma[1]*q_dot[1];
-  beta_hat_dot[2] = -t2*t0*prm->gamma[2]*q[0];
-  beta_hat_dot[3] = -t2*prm->gamma[3]*(q_ddot[1] + q_dot[1]);
+  beta_hat_dot[1] = t3*prm->gamma[1]*q_dot[1];
+  beta_hat_dot[2] = t3*t0*prm->gamma[2]*q[0];
+  beta_hat_dot[3] = t3*prm->gamma[3]*(q_ddot[1] + q_dot[1]);
 }
 
 /* u* and the "paper" law, split affinely in the acceleration.
@@ -163,35 +161,28 @@ void ball_and_beam_adaptive_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2
                                   double U1[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
                                   double b0[IDAPBC_RESTRICT IDAPBC_LENGTH(4)],
                                   double B1[IDAPBC_RESTRICT IDAPBC_LENGTH(8)]) {
-  const double t0 = asinh(q[0]/prm->L);
-  const double t1 = cos(q[1]);
-  const double t2 = sin(q[1]);
-  const double t3 = (beta_hat[1] + beta_hat[3])*q_dot[1];
-  const double t4 = prm->L*prm->L;
-  const double t5 = q[0]*q[0];
-  const double t6 = t4 + t5;
-  const double t7 = sqrt(t6);
-  const double t8 = 2.0*prm->g*t2 + prm->kp*q[1];
-  const double t9 = p[0]*p[0];
-  const double t10 = 1.4142135623730951*((t8*q[0] + t9)*q[0] + 2.0*t8*t4);
-  const double t11 = (2.0*t4 + t5)*t0*prm->kp + 2.0*t1*prm->g*q[0]*t7 - t10;
-  const double t12 = t11*q[0];
-  const double t13 = 1.4142135623730951*(t9*t4 - p[1]*p[1]);
-  const double t14 = t12 + 2.0*(t1*t4*prm->g + p[0]*p[1])*t7 - t13;
-  const double t15 = t14*q[0];
-  const double t16 = t15 - (1.4142135623730951*t8 - t0*prm->kp)*t4*t4;
-  const double t17 = 1.0/(t6*t7);
-  const double t18 = 0.5*t16*t17;
-  const double t19 = 1.0/t6;
-  const double t20 = 1.4142135623730951*p[1]*t17 - p[0]*t19;
-  const double t21 = 1.4142135623730951*p[0]/t7 - p[1]*t19;
-  u0[0] = t3 + t18 + beta_hat[2]*t1*q[0] - t20*prm->kv;
+  const double t0 = cos(q[1]);
+  const double t1 = sin(q[1]);
+  const double t2 = asinh(q[0]/prm->L);
+  const double t3 = prm->L*prm->L + q[0]*q[0];
+  const double t4 = 1.0/t3;
+  const double t5 = sqrt(t3);
+  const double t6 = t5*t4;
+  const double t7 = t4*t6;
+  const double t8 = t4*p[0] - 1.4142135623730951*t7*p[1];
+  const double t9 = 1.4142135623730951*(t7*p[1]*p[1] - p[0]*p[0]*t6);
+  const double t10 = t9 + 2.0*(beta_hat[2] + prm->g)*t0 + 2.0*t4*p[0]*p[1];
+  const double t11 = t10*q[0];
+  const double t12 = 0.5*t11;
+  const double t13 = 0.5*(1.4142135623730951*(2.0*prm->g*t1 + prm->kp*q[1]) - t2*prm->kp)*t5;
+  const double t14 = t4*p[1] - 1.4142135623730951*p[0]*t6;
+  u0[0] = t8*prm->kv + (beta_hat[1] + beta_hat[3])*q_dot[1] + t12 - t13;
   U1[0] = 0.0;
   U1[1] = beta_hat[3];
-  b0[0] = -t21*prm->gamma[0]*q_dot[0];
-  b0[1] = -t20*prm->gamma[1]*q_dot[1];
-  b0[2] = -(t21*t2 + t20*t1*q[0])*prm->gamma[2];
-  b0[3] = -t20*prm->gamma[3]*q_dot[1];
+  b0[0] = t14*prm->gamma[0]*q_dot[0];
+  b0[1] = t8*prm->gamma[1]*q_dot[1];
+  b0[2] = (t8*t0*q[0] + t14*t1)*prm->gamma[2];
+  b0[3] = t8*prm->gamma[3]*q_dot[1];
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -199,7 +190,7 @@ void ball_and_beam_adaptive_paper(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -t20*prm->gamma[3];
+  B1[7] = t8*prm->gamma[3];
 }
 
 /* u* and the "matched" law, split affinely in the acceleration.
@@ -220,14 +211,15 @@ void ball_and_beam_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH
   ball_and_beam_adaptive_paper(q, q_dot, p, beta_hat, prm, paper_u0, paper_U1, paper_b0, paper_B1);
   const double t0 = cos(q[1]);
   const double t1 = prm->L*prm->L + q[0]*q[0];
-  const double t2 = 1.4142135623730951*p[1]/(t1*sqrt(t1)) - p[0]/t1;
+  const double t2 = 1.0/t1;
+  const double t3 = t2*p[0] - 1.4142135623730951*t2*sqrt(t1)*t2*p[1];
   u0[0] = paper_u0[0];
   U1[0] = paper_U1[0];
   U1[1] = paper_U1[1];
   b0[0] = 0.0;
-  b0[1] = -t2*prm->gamma[1]*q_dot[1];
-  b0[2] = -t2*t0*prm->gamma[2]*q[0];
-  b0[3] = -t2*prm->gamma[3]*q_dot[1];
+  b0[1] = t3*prm->gamma[1]*q_dot[1];
+  b0[2] = t3*t0*prm->gamma[2]*q[0];
+  b0[3] = t3*prm->gamma[3]*q_dot[1];
   B1[0] = 0.0;
   B1[4] = 0.0;
   B1[1] = 0.0;
@@ -235,7 +227,7 @@ void ball_and_beam_adaptive_matched(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH
   B1[2] = 0.0;
   B1[6] = 0.0;
   B1[3] = 0.0;
-  B1[7] = -t2*prm->gamma[3];
+  B1[7] = t3*prm->gamma[3];
 }
 
 /* One control step of standard IDA-PBC from the measured state.
@@ -343,22 +335,25 @@ void ball_and_beam_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(2)],
   const double t4 = prm->L*prm->L;
   const double t5 = q[0]*q[0];
   const double t6 = t4 + t5;
-  const double t7 = sqrt(t6);
-  const double t8 = 1.0/t6;
-  const double t9 = 1.4142135623730951*p[0]/t7 - p[1]*t8;
-  const double t10 = 1.0/(t6*t7);
-  const double t11 = 1.4142135623730951*p[1]*t10 - p[0]*t8;
-  const double t12 = t3*prm->kp;
-  const double t13 = t6*t6;
-  const double t14 = 1.0/t13;
-  const double t15 = 0.5*(2.0*p[0]*t14 - 4.242640687119285*p[1]/(t13*t7))*p[1]*q[0];
-  const double t16 = 0.5*(1.4142135623730951*p[0]*t10 - 2.0*p[1]*t14)*p[0]*q[0];
-  *H_d = 0.125*t3*t3*prm->kp + 0.5*t9*p[0] + 0.5*t11*p[1] - (t1 - 1.0)*prm->g;
-  y_d[0] = (1.4142135623730951*p[1] - p[0]*t7)*t10;
-  grad_q_Hd[0] = 0.3535533905932738*t12/(prm->L*sqrt(t5/t4 + 1.0)) + t15 - t16;
-  grad_q_Hd[1] = prm->g*t2 - 0.5*t12;
-  Md_inv_p[0] = t9;
-  Md_inv_p[1] = t11;
+  const double t7 = 1.0/t6;
+  const double t8 = t7*p[0];
+  const double t9 = sqrt(t6);
+  const double t10 = t9*t7;
+  const double t11 = t7*t10;
+  const double t12 = 1.4142135623730951*t11*p[1];
+  const double t13 = t7*p[1];
+  const double t14 = 1.4142135623730951*p[0]*t10;
+  const double t15 = 0.5*(t13 - t14)*p[0];
+  const double t16 = t3*prm->kp;
+  const double t17 = t7*t7;
+  const double t18 = 0.5*(2.0*t17*p[0] - 4.242640687119285*t17*t10*p[1])*p[1]*q[0];
+  const double t19 = 0.5*(1.4142135623730951*t11*p[0] - 2.0*t17*p[1])*p[0]*q[0];
+  *H_d = 0.125*t3*t3*prm->kp - (t1 - 1.0)*prm->g - 0.5*(t8 - t12)*p[1] - t15;
+  y_d[0] = t11*(1.4142135623730951*p[1] - p[0]*t9);
+  grad_q_Hd[0] = 0.3535533905932738*t16/(prm->L*sqrt(t5/t4 + 1.0)) + t18 - t19;
+  grad_q_Hd[1] = prm->g*t2 - 0.5*t16;
+  Md_inv_p[0] = t14 - t13;
+  Md_inv_p[1] = t12 - t8;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".

@@ -1,0 +1,178 @@
+// Denominators kept factored (emit/factored_denominators.hpp) and negative
+// powers from one reciprocal (emit/shared_reciprocals.hpp): the rewritten
+// expressions and the printed code compute the same values as the input
+// (read back with GiNaC's parser), need fewer operations or divisions, and
+// print the same whatever order GiNaC keeps terms in.
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "emit/expression_printer.hpp"
+#include "emit/factored_denominators.hpp"
+#include "emit/horner.hpp"
+#include "emit/shared_reciprocals.hpp"
+#include "emit/straight_line.hpp"
+
+using namespace idapbc;
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+const GiNaC::symbol a("a"), b("b"), c("c"), x("x"), y("y");
+
+const NameTable& names() {
+  static const NameTable table = {{a, "a"}, {b, "b"}, {c, "c"}, {x, "x"}, {y, "y"}};
+  return table;
+}
+
+std::vector<ex> factored(const std::vector<ex>& e) {
+  return factor_denominators(e, Language::Cpp, names());
+}
+
+long operations(const std::vector<ex>& e) {
+  return count_operations(horner_form(e, Language::Cpp, names()));
+}
+
+/// What straight-line C++ computes, read back with GiNaC's parser.
+std::vector<ex> read_back(const StraightLine& code) {
+  GiNaC::symtab table = {{"a", a}, {"b", b}, {"c", c}, {"x", x}, {"y", y}};
+  const auto parse = [&](std::string text) {
+    text = std::regex_replace(text, std::regex("std::"), "");
+    GiNaC::parser reader(table, true);
+    return reader(text);
+  };
+  for (const auto& [name, value] : code.temps) table[name] = parse(value);
+  std::vector<ex> values;
+  for (const std::string& o : code.outputs) values.push_back(parse(o));
+  return values;
+}
+
+bool same_values(const std::vector<ex>& got, const std::vector<ex>& want) {
+  if (got.size() != want.size()) return false;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.5, 2.0);
+  for (int n = 0; n < 20; ++n) {
+    GiNaC::exmap point;
+    for (const GiNaC::symbol& s : {a, b, c, x, y}) point[s] = u(rng);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const double g = GiNaC::ex_to<numeric>(got[i].subs(point).evalf()).to_double();
+      const double w = GiNaC::ex_to<numeric>(want[i].subs(point).evalf()).to_double();
+      if (std::abs(g - w) > 1e-12 * std::max(1.0, std::abs(w))) return false;
+    }
+  }
+  return true;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+std::string all_text(const StraightLine& code) {
+  std::string text;
+  for (const auto& [name, value] : code.temps) text += name + " = " + value + ";\n";
+  for (const std::string& o : code.outputs) text += o + ";\n";
+  return text;
+}
+
+// D = x^2 + y^2 and s = sqrt(D), as the ball and beam's u_es has them:
+// (A*D^2 + B*D*s + C)/D^(3/2), handed over expanded in x and y.
+const ex D = x * x + y * y;
+const ex s = sqrt(D);
+const ex A = a * sin(b) + c, B = a * x, C = b * c * y;
+const ex expanded_fraction = (A * pow(D, 2) + B * D * s + C).expand() * pow(D, numeric(-3, 2));
+
+}  // namespace
+
+TEST_CASE("an expanded fraction is written in powers of its denominator", "[factored]") {
+  const std::vector<ex> in = {expanded_fraction};
+  const std::vector<ex> out = factored(in);
+  INFO(out[0]);
+  CHECK(same_values(out, in));
+  // A*s + B + C/D^(3/2): each coefficient alone, no power of D expanded.
+  CHECK(operations(out) < operations(in));
+  CHECK(operations(out) <= operations({A * s + B + C * pow(D, numeric(-3, 2))}));
+}
+
+TEST_CASE("an expanded denominator is factored first", "[factored]") {
+  // s*x^2 + s*y^2 is s*D: the fraction is over D^(3/2), as above.
+  const ex numerator = (A * pow(D, 2) + B * D * s + C).expand();
+  const std::vector<ex> in = {numerator / (s * x * x + s * y * y) + a};
+  const std::vector<ex> out = factored(in);
+  INFO(out[0]);
+  CHECK(same_values(out, in));
+  CHECK(operations(out) < operations(in));
+}
+
+TEST_CASE("nothing is rewritten where it does not save operations", "[factored]") {
+  const std::vector<ex> in = {a / (x + y), (a + b) / (x + y), a * b + c, sin(x) / (x * x + y)};
+  const std::vector<ex> out = factored(in);
+  for (std::size_t i = 0; i < in.size(); ++i) CHECK(out[i].is_equal(in[i]));
+}
+
+TEST_CASE("the rewriting is deterministic", "[factored]") {
+  const std::string first = print_expression(factored({expanded_fraction})[0], Language::Cpp, names());
+  for (int i = 0; i < 3; ++i)
+    CHECK(print_expression(factored({expanded_fraction})[0], Language::Cpp, names()) == first);
+}
+
+TEST_CASE("every negative power of a sum comes from one reciprocal", "[factored]") {
+  const std::vector<ex> in = {a / D, b * pow(D, -2), c * pow(D, numeric(-1, 2)),
+                              x * pow(D, numeric(-3, 2)), y * s};
+  const StraightLine code = straight_line(share_reciprocals(in, Language::Cpp, names()), Language::Cpp, names());
+  const std::string text = all_text(code);
+  INFO(text);
+  CHECK(count(text, "/") == 1);
+  CHECK(count(text, "std::sqrt(") == 1);
+  CHECK(same_values(read_back(code), in));
+  // Without sharing: one division per exponent.
+  CHECK(count(all_text(straight_line(in, Language::Cpp, names())), "/") >= 4);
+  // In C, float: the literal is 1.0f.
+  const StraightLine f = straight_line(share_reciprocals(in, Language::CFloat, names()), Language::CFloat, names());
+  CHECK(count(all_text(f), "1.0f/") == 1);
+}
+
+TEST_CASE("a sum under one negative exponent, and symbols, keep their divisions", "[factored]") {
+  const std::vector<ex> in = {a / D, b / D, c / (x * y), c * pow(x, -2)};
+  const std::vector<ex> out = share_reciprocals(in, Language::Cpp, names());
+  for (std::size_t i = 0; i < in.size(); ++i) CHECK(out[i].is_equal(in[i]));
+}
+
+namespace {
+
+/// The code render_function() prints for fractions over x - y (an integer
+/// power, so GiNaC keeps x - y or -(y - x) by its order of terms) and over
+/// sqrt(x^2 + y), with symbols created after `shift` others: a symbol's hash
+/// follows its serial number, and GiNaC orders terms by hash, as it does by
+/// the addresses at which the libraries load in a run.
+std::string printed_after(int shift) {
+  for (int i = 0; i < shift; ++i) GiNaC::symbol unused;
+  const GiNaC::symbol p("a"), q("b"), u("x"), v("y");
+  const NameTable table = {{p, "a"}, {q, "b"}, {u, "x"}, {v, "y"}};
+  const ex d = u - v, r = sqrt(u * u + v);
+  const ex n = (p * u - q) * (u * u + v);
+  const std::vector<ex> in = {p / d + q * pow(d, -2) + u * pow(d, -3), (n * n).expand() / (r * d),
+                              pow(r, -3) * (n * r + p).expand() + q / r};
+  const std::vector<ex> rewritten = share_reciprocals(
+      horner_form(factor_denominators(in, Language::Cpp, table), Language::Cpp, table),
+      Language::Cpp, table);
+  return all_text(straight_line(rewritten, Language::Cpp, table));
+}
+
+}  // namespace
+
+TEST_CASE("the passes print the same code whatever order GiNaC keeps terms in", "[factored]") {
+  const std::string first = printed_after(0);
+  INFO(first);
+  // One reciprocal of x - y for its three powers, one of x^2 + y.
+  CHECK(count(first, "1.0/") == 2);
+  for (int shift = 1; shift <= 40; ++shift) {
+    INFO("symbols created after " << shift << " others");
+    CHECK(printed_after(shift) == first);
+  }
+}
