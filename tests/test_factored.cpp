@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "emit/common_numbers.hpp"
 #include "emit/expression_printer.hpp"
 #include "emit/factored_denominators.hpp"
 #include "emit/horner.hpp"
@@ -157,9 +158,17 @@ std::string printed_after(int shift) {
   const ex d = u - v, r = sqrt(u * u + v);
   const ex n = (p * u - q) * (u * u + v);
   const std::vector<ex> in = {p / d + q * pow(d, -2) + u * pow(d, -3), (n * n).expand() / (r * d),
-                              pow(r, -3) * (n * r + p).expand() + q / r};
-  const std::vector<ex> rewritten = share_reciprocals(
-      horner_form(factor_denominators(in, Language::Cpp, table), Language::Cpp, table),
+                              pow(r, -3) * (n * r + p).expand() + q / r,
+                              numeric(1, 2) * p * u - numeric(1, 2) * q * v + 3 * u * v - 3 * p,
+                              // GiNaC gives u - v and p - v the sign of their first term, and
+                              // the 1/2 of each product the rest.
+                              numeric(1, 2) * p * (u - v) - numeric(1, 2) * q * (p - v) * u + v,
+                              // A sum that is a factor: GiNaC hands over it or its negative.
+                              u * (2 * p * q - 2 * v * u + sin(v))};
+  const std::vector<ex> rewritten = take_out_numbers(
+      share_reciprocals(
+          horner_form(factor_denominators(in, Language::Cpp, table), Language::Cpp, table),
+          Language::Cpp, table),
       Language::Cpp, table);
   return all_text(straight_line(rewritten, Language::Cpp, table));
 }
@@ -171,8 +180,27 @@ TEST_CASE("the passes print the same code whatever order GiNaC keeps terms in", 
   INFO(first);
   // One reciprocal of x - y for its three powers, one of x^2 + y.
   CHECK(count(first, "1.0/") == 2);
+  CHECK(count(first, "0.5*(") == 2);
+  CHECK(count(first, "2.0*(") == 1);
   for (int shift = 1; shift <= 40; ++shift) {
     INFO("symbols created after " << shift << " others");
     CHECK(printed_after(shift) == first);
   }
+}
+
+TEST_CASE("a number that terms of a sum share is multiplied once", "[factored][numbers]") {
+  const std::vector<ex> in = {numeric(1, 2) * a * b - numeric(1, 2) * c * x + y,
+                              2 * a + 2 * b * sin(x) - 2 + 3 * c, 2 * a + 3 * b, a * b + c,
+                              x * (numeric(1, 2) * a - numeric(1, 2) * b)};
+  const std::vector<ex> out = take_out_numbers(in, Language::Cpp, names());
+  CHECK(same_values(out, in));
+  const StraightLine code = straight_line(out, Language::Cpp, names());
+  INFO(all_text(code));
+  CHECK(print_expression(out[0], Language::Cpp, names()) == "0.5*(a*b - c*x) + y");
+  CHECK(print_expression(out[1], Language::Cpp, names()) == "2.0*(a + b*std::sin(x) - 1.0) + 3.0*c");
+  CHECK(same_values(read_back(code), in));
+  // No number shared: as it was. In a product, GiNaC has taken it out already.
+  for (std::size_t i = 2; i < in.size(); ++i) CHECK(out[i].is_equal(in[i]));
+  // Float C: the number is a float literal.
+  CHECK(print_expression(out[0], Language::CFloat, names()) == "0.5f*(a*b - c*x) + y");
 }

@@ -84,12 +84,11 @@ inline VecM u_es(const VecN& q, const VecN& p, const Params& prm) {
   const double t5 = std::sqrt(t3);
   const double t6 = t5*t4;
   const double t7 = 1.4142135623730951*(t4*t6*p[1]*p[1] - p[0]*p[0]*t6);
-  const double t8 = t7 + 2.0*t4*p[0]*p[1] + 2.0*t0*prm.g;
+  const double t8 = t7 + 2.0*(t4*p[0]*p[1] + t0*prm.g);
   const double t9 = t8*q[0];
-  const double t10 = 0.5*t9;
-  const double t11 = 0.5*(1.4142135623730951*(2.0*prm.g*t1 + prm.kp*q[1]) - t2*prm.kp)*t5;
+  const double t10 = t9 - (1.4142135623730951*(2.0*prm.g*t1 + prm.kp*q[1]) - t2*prm.kp)*t5;
   VecM out;
-  out[0] = t10 - t11;
+  out[0] = 0.5*t10;
   return out;
 }
 
@@ -202,13 +201,13 @@ inline AdaptiveStep adaptive_paper(const VecN& q,
   const double t7 = t4*t6;
   const double t8 = t4*p[0] - 1.4142135623730951*t7*p[1];
   const double t9 = 1.4142135623730951*(t7*p[1]*p[1] - p[0]*p[0]*t6);
-  const double t10 = t9 + 2.0*(beta_hat[2] + prm.g)*t0 + 2.0*t4*p[0]*p[1];
+  const double t10 = t9 + 2.0*((beta_hat[2] + prm.g)*t0 + t4*p[0]*p[1]);
   const double t11 = t10*q[0];
-  const double t12 = 0.5*t11;
-  const double t13 = 0.5*(1.4142135623730951*(2.0*prm.g*t1 + prm.kp*q[1]) - t2*prm.kp)*t5;
+  const double t12 = t11 - (1.4142135623730951*(2.0*prm.g*t1 + prm.kp*q[1]) - t2*prm.kp)*t5;
+  const double t13 = 0.5*t12;
   const double t14 = t4*p[1] - 1.4142135623730951*p[0]*t6;
   AdaptiveStep out;
-  out.u0[0] = t8*prm.kv + (beta_hat[1] + beta_hat[3])*q_dot[1] + t12 - t13;
+  out.u0[0] = t8*prm.kv + (beta_hat[1] + beta_hat[3])*q_dot[1] + t13;
   out.U1(0, 0) = 0.0;
   out.U1(0, 1) = beta_hat[3];
   out.b0[0] = t14*prm.gamma[0]*q_dot[0];
@@ -346,15 +345,16 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t12 = 1.4142135623730951*t11*p[1];
   const double t13 = t7*p[1];
   const double t14 = 1.4142135623730951*p[0]*t10;
-  const double t15 = 0.5*(t13 - t14)*p[0];
+  const double t15 = 0.5*((t8 - t12)*p[1] + (t13 - t14)*p[0]);
   const double t16 = t3*prm.kp;
   const double t17 = t7*t7;
-  const double t18 = 0.5*(2.0*t17*p[0] - 4.242640687119285*t17*t10*p[1])*p[1]*q[0];
-  const double t19 = 0.5*(1.4142135623730951*t11*p[0] - 2.0*t17*p[1])*p[0]*q[0];
+  const double t18 = (2.0*t17*p[0] - 4.242640687119285*t17*t10*p[1])*p[1]*q[0];
+  const double t19 = (1.4142135623730951*t11*p[0] - 2.0*t17*p[1])*p[0]*q[0] - t18;
+  const double t20 = 0.5*t19;
   Energy out;
-  out.H_d = 0.125*t3*t3*prm.kp - (t1 - 1.0)*prm.g - 0.5*(t8 - t12)*p[1] - t15;
+  out.H_d = 0.125*t3*t3*prm.kp - (t1 - 1.0)*prm.g - t15;
   out.y_d[0] = t11*(1.4142135623730951*p[1] - p[0]*t9);
-  out.grad_q_Hd[0] = 0.3535533905932738*t16/(prm.L*std::sqrt(t5/t4 + 1.0)) + t18 - t19;
+  out.grad_q_Hd[0] = 0.3535533905932738*t16/(prm.L*std::sqrt(t5/t4 + 1.0)) - t20;
   out.grad_q_Hd[1] = prm.g*t2 - 0.5*t16;
   out.Md_inv_p[0] = t14 - t13;
   out.Md_inv_p[1] = t12 - t8;

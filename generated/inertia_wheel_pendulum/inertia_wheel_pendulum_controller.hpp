@@ -308,20 +308,19 @@ inline Energy energy(const VecN& q, const VecN& p, const Params& prm) {
   const double t2 = prm.I1 - prm.I2;
   const double t3 = prm.a1 - prm.a2;
   const double t4 = 1.0/t3;
-  const double t5 = (t0 - 1.0)*t2*prm.m3*t4;
-  const double t6 = prm.I1*prm.a2 - prm.I2*prm.a1;
-  const double t7 = t6*q[0]/(prm.I2*t3) - q[1];
-  const double t8 = p[0]*prm.a3 - p[1]*prm.a2;
-  const double t9 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
-  const double t10 = p[0]*prm.a2 - p[1]*prm.a1;
-  const double t11 = t10*t9;
+  const double t5 = prm.I1*prm.a2 - prm.I2*prm.a1;
+  const double t6 = t5*q[0]/(prm.I2*t3) - q[1];
+  const double t7 = p[0]*prm.a3 - p[1]*prm.a2;
+  const double t8 = 1.0/(prm.a1*prm.a3 - prm.a2*prm.a2);
+  const double t9 = p[0]*prm.a2 - p[1]*prm.a1;
+  const double t10 = t9*t8;
   Energy out;
-  out.H_d = t5 + 0.5*t7*t7*prm.kp + 0.5*p[0]*t8*t9 - 0.5*t10*p[1]*t9;
-  out.y_d[0] = -t11;
-  out.grad_q_Hd[0] = (t7*t6*prm.kp/prm.I2 - t2*prm.m3*t1)*t4;
-  out.grad_q_Hd[1] = -t7*prm.kp;
-  out.Md_inv_p[0] = t8*t9;
-  out.Md_inv_p[1] = -t11;
+  out.H_d = (t0 - 1.0)*t2*prm.m3*t4 + 0.5*(t6*t6*prm.kp + p[0]*t7*t8 - t9*p[1]*t8);
+  out.y_d[0] = -t10;
+  out.grad_q_Hd[0] = (t6*t5*prm.kp/prm.I2 - t2*prm.m3*t1)*t4;
+  out.grad_q_Hd[1] = -t6*prm.kp;
+  out.Md_inv_p[0] = t7*t8;
+  out.Md_inv_p[1] = -t10;
   return out;
 }
 

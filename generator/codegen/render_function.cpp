@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "emit/common_numbers.hpp"
 #include "emit/factored_denominators.hpp"
 #include "emit/horner.hpp"
 #include "emit/shared_reciprocals.hpp"
@@ -323,10 +324,12 @@ RenderedFunction render_function(const FunctionSpec& f, const SymbolicModel& s,
   for (const Call& c : f.calls) add_call_names(names, c, target);
   // Denominators kept factored (a law's one expanded fraction written in
   // powers of its denominator), nested, every negative power of a base from
-  // one reciprocal, then shared.
+  // one reciprocal, numbers shared by terms multiplied once, then shared.
   const StraightLine code = straight_line(
-      share_reciprocals(horner_form(factor_denominators(values, lang, names), lang, names), lang,
-                        names),
+      take_out_numbers(share_reciprocals(horner_form(factor_denominators(values, lang, names),
+                                                     lang, names),
+                                         lang, names),
+                       lang, names),
       lang, names, CseOptions{cse, "t", kMaxExpressionLength});
 
   if (target == Target::C)

@@ -33,6 +33,13 @@ REGISTER_FUNCTION(idapbc_printed_power, dummy())
 DECLARE_FUNCTION_2P(idapbc_reciprocal_power)
 REGISTER_FUNCTION(idapbc_reciprocal_power, dummy())
 
+// scaled_sum(c, S) is c*S for a positive number c and a sum S, printed as
+// c*(S): GiNaC would distribute c over S again (see take_out_numbers).
+// Numerically it is c*S (evalf only: an eval would distribute).
+DECLARE_FUNCTION_2P(idapbc_scaled_sum)
+ex scaled_sum_evalf(const ex& c, const ex& sum) { return (c * sum).evalf(); }
+REGISTER_FUNCTION(idapbc_scaled_sum, evalf_func(scaled_sum_evalf))
+
 bool is_printed_power(const ex& e) {
   return is_a<GiNaC::function>(e) &&
          ex_to<GiNaC::function>(e).get_serial() == idapbc_printed_power_SERIAL::serial;
@@ -434,6 +441,12 @@ Code CodePrinter::reciprocal(const ex& base, const numeric& m) {
 
 Code CodePrinter::render_call(const ex& e) {
   if (is_reciprocal_power(e)) return reciprocal(e.op(0), ex_to<numeric>(e.op(1)));
+  if (is_scaled_sum(e)) {
+    const Code c = language_ == Language::Math ? exact_text(e.op(0))
+                                               : literal(fold_constant(e.op(0)), language_);
+    return {wrap(c, Binding::Product) + "*" + wrap(operand(e.op(1)), Binding::Atom),
+            Binding::Product};
+  }
   const std::string name = ex_to<GiNaC::function>(e).get_name();
   // The spec's sign(x) (GiNaC's csgn, allowed in Phi only): -1, 0 or 1, as
   // the difference of two comparisons in C and C++, which have no sign().
@@ -477,9 +490,16 @@ bool is_reciprocal_power(const ex& e) {
          ex_to<GiNaC::function>(e).get_serial() == idapbc_reciprocal_power_SERIAL::serial;
 }
 
+ex scaled_sum(const numeric& c, const ex& sum) { return idapbc_scaled_sum(c, sum); }
+
+bool is_scaled_sum(const ex& e) {
+  return is_a<GiNaC::function>(e) &&
+         ex_to<GiNaC::function>(e).get_serial() == idapbc_scaled_sum_SERIAL::serial;
+}
+
 bool is_library_call(const ex& e) {
   if (!is_a<GiNaC::function>(e) || is_a<GiNaC::fderivative>(e) || is_printed_power(e) ||
-      is_reciprocal_power(e))
+      is_reciprocal_power(e) || is_scaled_sum(e))
     return false;
   const std::string name = ex_to<GiNaC::function>(e).get_name();
   return name != "abs" && find_math_function(name) != nullptr;

@@ -116,6 +116,11 @@ class CodePrinter {
 GiNaC::ex reciprocal_power(const GiNaC::ex& base, const GiNaC::numeric& m);
 bool is_reciprocal_power(const GiNaC::ex& e);
 
+/// c*S (c a positive number, S a sum) as a node printed c*(S), which GiNaC
+/// does not distribute (see take_out_numbers()).
+GiNaC::ex scaled_sum(const GiNaC::numeric& c, const GiNaC::ex& sum);
+bool is_scaled_sum(const GiNaC::ex& e);
+
 /// True for a call of the math library that costs a function call (sin,
 /// asinh, ...), not for sqrt, fabs or the printer's own power nodes.
 bool is_library_call(const GiNaC::ex& e);

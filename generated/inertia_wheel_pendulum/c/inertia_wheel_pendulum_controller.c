@@ -320,19 +320,18 @@ void inertia_wheel_pendulum_energy(const double q[IDAPBC_RESTRICT IDAPBC_LENGTH(
   const double t2 = prm->I1 - prm->I2;
   const double t3 = prm->a1 - prm->a2;
   const double t4 = 1.0/t3;
-  const double t5 = (t0 - 1.0)*t2*prm->m3*t4;
-  const double t6 = prm->I1*prm->a2 - prm->I2*prm->a1;
-  const double t7 = t6*q[0]/(prm->I2*t3) - q[1];
-  const double t8 = p[0]*prm->a3 - p[1]*prm->a2;
-  const double t9 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
-  const double t10 = p[0]*prm->a2 - p[1]*prm->a1;
-  const double t11 = t10*t9;
-  *H_d = t5 + 0.5*t7*t7*prm->kp + 0.5*p[0]*t8*t9 - 0.5*t10*p[1]*t9;
-  y_d[0] = -t11;
-  grad_q_Hd[0] = (t7*t6*prm->kp/prm->I2 - t2*prm->m3*t1)*t4;
-  grad_q_Hd[1] = -t7*prm->kp;
-  Md_inv_p[0] = t8*t9;
-  Md_inv_p[1] = -t11;
+  const double t5 = prm->I1*prm->a2 - prm->I2*prm->a1;
+  const double t6 = t5*q[0]/(prm->I2*t3) - q[1];
+  const double t7 = p[0]*prm->a3 - p[1]*prm->a2;
+  const double t8 = 1.0/(prm->a1*prm->a3 - prm->a2*prm->a2);
+  const double t9 = p[0]*prm->a2 - p[1]*prm->a1;
+  const double t10 = t9*t8;
+  *H_d = (t0 - 1.0)*t2*prm->m3*t4 + 0.5*(t6*t6*prm->kp + p[0]*t7*t8 - t9*p[1]*t8);
+  y_d[0] = -t10;
+  grad_q_Hd[0] = (t6*t5*prm->kp/prm->I2 - t2*prm->m3*t1)*t4;
+  grad_q_Hd[1] = -t6*prm->kp;
+  Md_inv_p[0] = t7*t8;
+  Md_inv_p[1] = -t10;
 }
 
 /* Predicted d/dt H_d* of the adaptive loop with law "paper".
