@@ -94,11 +94,11 @@ class OperationCounter {
   std::set<ex, GiNaC::ex_is_less> seen_;
 };
 
-GiNaC::exvector factors_of(const ex& e) {
+GiNaC::exvector product_factors(const ex& e) {
   return is_exactly_a<GiNaC::mul>(e) ? GiNaC::exvector(e.begin(), e.end()) : GiNaC::exvector{e};
 }
 
-GiNaC::exvector terms_of(const ex& e) {
+GiNaC::exvector sum_terms(const ex& e) {
   return is_exactly_a<GiNaC::add>(e) ? GiNaC::exvector(e.begin(), e.end()) : GiNaC::exvector{e};
 }
 
@@ -142,7 +142,7 @@ class DenominatorFactoring {
     bool first = true;
     for (const ex& term : B) {
       std::map<ex, numeric, GiNaC::ex_is_less> here;
-      for (const ex& f : factors_of(term)) {
+      for (const ex& f : product_factors(term)) {
         if (is_exactly_a<numeric>(f)) continue;
         const bool power = is_exactly_a<GiNaC::power>(f) && is_exactly_a<numeric>(f.op(1));
         here[power ? f.op(0) : f] += power ? ex_to<numeric>(f.op(1)) : numeric(1);
@@ -172,7 +172,7 @@ class DenominatorFactoring {
   /// (sqrt(D)*L^2 + sqrt(D)*q1^2 is sqrt(D)*D, so B^-1 is D^(-3/2)).
   static ex with_factored_denominators(const ex& term) {
     ex out = 1;
-    for (const ex& f : factors_of(term)) {
+    for (const ex& f : product_factors(term)) {
       if (!OperationCounter::is_negative_power(f) || !is_exactly_a<GiNaC::add>(f.op(0)) ||
           f.op(0).nops() > kMaxDenominatorTerms) {
         out *= f;
@@ -195,7 +195,7 @@ class DenominatorFactoring {
   ex rewrite_product(const ex& term) {
     const long original = cost(term);
     const ex factored = with_factored_denominators(term);
-    const GiNaC::exvector factors = factors_of(factored);
+    const GiNaC::exvector factors = product_factors(factored);
     // The one sum in the numerator.
     std::size_t numerator = factors.size();
     for (std::size_t i = 0; i < factors.size(); ++i)
@@ -230,7 +230,7 @@ class DenominatorFactoring {
       if (cost(best) >= original) continue;
       // The rewritten terms may hold another denominator sum.
       GiNaC::exvector terms;
-      for (const ex& t : terms_of(best)) terms.push_back(rewrite(t));
+      for (const ex& t : sum_terms(best)) terms.push_back(rewrite(t));
       return GiNaC::add(terms);
     }
     return term;
@@ -242,7 +242,7 @@ class DenominatorFactoring {
     const ex original = rest * N * GiNaC::pow(D, e);
     GiNaC::exmap repl;
     const ex expanded = N.expand();
-    if (terms_of(expanded).size() > kMaxTerms) return original;
+    if (sum_terms(expanded).size() > kMaxTerms) return original;
     const ex Np = expanded.to_polynomial(repl);
     const ex Dp = D.to_polynomial(repl);
     std::set<ex, GiNaC::ex_is_less> symbols;
@@ -273,10 +273,10 @@ class DenominatorFactoring {
       // Powers of D inside the digits (sqrt(D), say) join the exponent.
       std::map<numeric, GiNaC::exvector, std::less<>> by_exponent;
       for (std::size_t i = 0; i < digits.size(); ++i)
-        for (const ex& t : terms_of(digits[i].subs(repl))) {
+        for (const ex& t : sum_terms(digits[i].subs(repl))) {
           numeric exponent = e + static_cast<long>(i);
           ex stripped = 1;
-          for (const ex& factor : factors_of(t)) {
+          for (const ex& factor : product_factors(t)) {
             if (factor.is_equal(D)) {
               exponent += 1;
             } else if (is_exactly_a<GiNaC::power>(factor) && factor.op(0).is_equal(D) &&
