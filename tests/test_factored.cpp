@@ -204,3 +204,54 @@ TEST_CASE("a number that terms of a sum share is multiplied once", "[factored][n
   // Float C: the number is a float literal.
   CHECK(print_expression(out[0], Language::CFloat, names()) == "0.5f*(a*b - c*x) + y");
 }
+
+namespace {
+
+/// A random sum of products over a, b, c, x, y: numbers that terms may
+/// share, sums as factors, integer and half-integer powers of sums as
+/// denominators, and calls, as the symbolic core hands laws over.
+ex random_expression(std::mt19937_64& rng) {
+  const std::vector<ex> numbers = {1, -1, numeric(1, 2), numeric(-1, 2), 2, -2, 3, numeric(3, 4)};
+  const std::vector<ex> atoms = {a, b, c, x, y, sin(x), sqrt(x * x + y)};
+  const std::vector<ex> denominators = {x - y, x * x + y, y - x + a, pow(x * x + y, numeric(1, 2)),
+                                        pow(x * x + y, numeric(3, 2))};
+  const auto pick = [&rng](const std::vector<ex>& from) {
+    return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(rng)];
+  };
+  const auto count = [&rng](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  ex sum = 0;
+  for (int t = count(1, 6); t > 0; --t) {
+    ex term = pick(numbers);
+    for (int f = count(0, 3); f > 0; --f) term *= pick(atoms);
+    if (count(0, 2) == 0) term *= pick(atoms) - pick(atoms) + pick(numbers);  // a sum factor
+    if (count(0, 1) == 0) term *= pow(pick(denominators), -count(1, 3));
+    sum += term;
+  }
+  return count(0, 1) == 0 ? sum.expand() : sum;
+}
+
+}  // namespace
+
+TEST_CASE("the passes keep the value of random expressions", "[factored]") {
+  std::mt19937_64 rng(2026);
+  std::vector<ex> in;
+  for (int i = 0; i < 300; ++i) in.push_back(random_expression(rng));
+  const std::vector<ex> rewritten = take_out_numbers(
+      share_reciprocals(
+          horner_form(factor_denominators(in, Language::Cpp, names()), Language::Cpp, names()),
+          Language::Cpp, names()),
+      Language::Cpp, names());
+  const std::vector<ex> back = read_back(straight_line(rewritten, Language::Cpp, names()));
+  REQUIRE(back.size() == in.size());
+  // x in [0.5, 1] and y in [1.5, 2]: every denominator is away from zero.
+  std::uniform_real_distribution<double> u(0.5, 1.0);
+  for (int n = 0; n < 5; ++n) {
+    const GiNaC::exmap point = {{a, u(rng)}, {b, u(rng)}, {c, u(rng)}, {x, u(rng)}, {y, 1 + u(rng)}};
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const double want = GiNaC::ex_to<numeric>(in[i].subs(point).evalf()).to_double();
+      const double got = GiNaC::ex_to<numeric>(back[i].subs(point).evalf()).to_double();
+      INFO(in[i] << "\nrewritten: " << rewritten[i]);
+      CHECK(got == Approx(want).epsilon(1e-9).margin(1e-9));
+    }
+  }
+}
