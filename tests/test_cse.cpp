@@ -13,73 +13,23 @@
 #include "emit/codegen_error.hpp"
 #include "emit/expression_printer.hpp"
 #include "emit/straight_line.hpp"
+#include "straight_line_reading.hpp"
 
 using namespace idapbc;
+using namespace emit_test;
 using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
 
-const GiNaC::symbol a("a"), b("b"), c("c"), x("x"), y("y");
-
-const NameTable& names() {
-  static const NameTable table = {{a, "a"}, {b, "b"}, {c, "c"}, {x, "x"}, {y, "y"}};
-  return table;
-}
-
 StraightLine cse(const std::vector<ex>& outputs, Language lang = Language::Cpp) {
   return straight_line(outputs, lang, names(), {});
 }
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
-/// All code of a straight line, temps and outputs.
-std::string all_text(const StraightLine& code) {
-  std::string text;
-  for (const auto& [name, value] : code.temps) text += name + " = " + value + ";\n";
-  for (const std::string& o : code.outputs) text += o + ";\n";
-  return text;
-}
-
-/// Reads the printed C++ back as GiNaC expressions, temps first: what the
-/// code computes, as a function of the symbols. Throws if a temp is read
-/// before it is defined (the parser does not know it yet).
-std::vector<ex> read_back(const StraightLine& code) {
-  GiNaC::symtab table = {{"a", a}, {"b", b}, {"c", c}, {"x", x}, {"y", y}};
-  const auto parse = [&](std::string text) {
-    text = std::regex_replace(text, std::regex("std::"), "");
-    GiNaC::parser reader(table, true);  // strict: an unknown name is an error
-    return reader(text);
-  };
-  for (const auto& [name, value] : code.temps) table[name] = parse(value);
-  std::vector<ex> values;
-  for (const std::string& o : code.outputs) values.push_back(parse(o));
-  return values;
-}
-
-/// True when `got` and `want` agree to 1e-13 relative at 20 seeded points with
-/// a, b, c, x, y in [0.5, 2] (inside every domain used below).
+/// The code computes what `want` says, to 1e-13 (seed 3).
 bool same_values(const std::vector<ex>& got, const std::vector<ex>& want) {
-  if (got.size() != want.size()) return false;
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0.5, 2.0);
-  for (int n = 0; n < 20; ++n) {
-    GiNaC::exmap point;
-    for (const GiNaC::symbol& s : {a, b, c, x, y}) point[s] = u(rng);
-    for (std::size_t i = 0; i < got.size(); ++i) {
-      const double g = GiNaC::ex_to<numeric>(got[i].subs(point).evalf()).to_double();
-      const double w = GiNaC::ex_to<numeric>(want[i].subs(point).evalf()).to_double();
-      if (std::abs(g - w) > 1e-13 * std::max(1.0, std::abs(w))) {
-        UNSCOPED_INFO("output " << i << ": got " << g << ", want " << w << " from " << want[i]);
-        return false;
-      }
-    }
-  }
-  return true;
+  return emit_test::same_values(got, want, 1e-13, 3);
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 
 #include <random>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -16,19 +15,14 @@
 #include "emit/horner.hpp"
 #include "emit/shared_reciprocals.hpp"
 #include "emit/straight_line.hpp"
+#include "straight_line_reading.hpp"
 
 using namespace idapbc;
+using namespace emit_test;
 using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
-
-const GiNaC::symbol a("a"), b("b"), c("c"), x("x"), y("y");
-
-const NameTable& names() {
-  static const NameTable table = {{a, "a"}, {b, "b"}, {c, "c"}, {x, "x"}, {y, "y"}};
-  return table;
-}
 
 std::vector<ex> factored(const std::vector<ex>& e) {
   return factor_denominators(e, Language::Cpp, names());
@@ -38,47 +32,9 @@ long operations(const std::vector<ex>& e) {
   return count_operations(horner_form(e, Language::Cpp, names()));
 }
 
-/// What straight-line C++ computes, read back with GiNaC's parser.
-std::vector<ex> read_back(const StraightLine& code) {
-  GiNaC::symtab table = {{"a", a}, {"b", b}, {"c", c}, {"x", x}, {"y", y}};
-  const auto parse = [&](std::string text) {
-    text = std::regex_replace(text, std::regex("std::"), "");
-    GiNaC::parser reader(table, true);
-    return reader(text);
-  };
-  for (const auto& [name, value] : code.temps) table[name] = parse(value);
-  std::vector<ex> values;
-  for (const std::string& o : code.outputs) values.push_back(parse(o));
-  return values;
-}
-
+/// The code computes what `want` says, to 1e-12 (seed 11).
 bool same_values(const std::vector<ex>& got, const std::vector<ex>& want) {
-  if (got.size() != want.size()) return false;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(0.5, 2.0);
-  for (int n = 0; n < 20; ++n) {
-    GiNaC::exmap point;
-    for (const GiNaC::symbol& s : {a, b, c, x, y}) point[s] = u(rng);
-    for (std::size_t i = 0; i < got.size(); ++i) {
-      const double g = GiNaC::ex_to<numeric>(got[i].subs(point).evalf()).to_double();
-      const double w = GiNaC::ex_to<numeric>(want[i].subs(point).evalf()).to_double();
-      if (std::abs(g - w) > 1e-12 * std::max(1.0, std::abs(w))) return false;
-    }
-  }
-  return true;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
-std::string all_text(const StraightLine& code) {
-  std::string text;
-  for (const auto& [name, value] : code.temps) text += name + " = " + value + ";\n";
-  for (const std::string& o : code.outputs) text += o + ";\n";
-  return text;
+  return emit_test::same_values(got, want, 1e-12, 11);
 }
 
 // D = x^2 + y^2 and s = sqrt(D), as the ball and beam's u_es has them:

@@ -10,19 +10,14 @@
 
 #include "emit/expression_printer.hpp"
 #include "emit/horner.hpp"
+#include "straight_line_reading.hpp"
 
 using namespace idapbc;
+using namespace emit_test;
 using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
-
-const GiNaC::symbol a("a"), b("b"), c("c"), x("x"), y("y");
-
-const NameTable& names() {
-  static const NameTable table = {{a, "a"}, {b, "b"}, {c, "c"}, {x, "x"}, {y, "y"}};
-  return table;
-}
 
 ex nested(const ex& e) { return horner_form({e}, Language::Cpp, names()).front(); }
 std::string cpp(const ex& e) { return print_expression(e, Language::Cpp, names()); }
