@@ -9,12 +9,20 @@
 # OUT/findings/ and makes this script exit 1.
 #   scripts/mutate-check.sh [IDAPBC]      (default build/idapbc)
 #   COUNT=2000 TIMEOUT=60 JOBS=1 OUT=build/mutate-check scripts/mutate-check.sh
+# COMMAND=generate runs `idapbc generate SPEC -o DIR` (C++, then C) instead,
+# which also puts every spec that verifies through the code generator's
+# passes; the written files are removed.
 # docs/hardening.md has the last run's numbers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 idapbc=$(realpath "${1:-build/idapbc}")
 count=${COUNT:-2000}
 limit=${TIMEOUT:-60}
+command=${COMMAND:-check}
+case $command in
+  check|generate) ;;
+  *) echo "mutate-check: COMMAND must be check or generate, not '$command'" >&2; exit 2 ;;
+esac
 out=${OUT:-build/mutate-check}
 specs=(systems/*.toml)
 rm -rf "$out"
@@ -27,8 +35,16 @@ check_one() {
   local spec=$out/specs/m$seed.toml
   awk -v seed="$seed" -f scripts/mutate-spec.awk "$base" > "$spec"
   local rc=0
-  (ulimit -t "$limit"; exec timeout -k 5 $((10 * limit)) "$idapbc" check "$spec") \
-    > "$out/specs/m$seed.out" 2>&1 || rc=$?
+  if [ "$command" = generate ]; then
+    (ulimit -t "$limit"
+     timeout -k 5 $((10 * limit)) "$idapbc" generate "$spec" -o "$out/specs/m$seed.gen" &&
+       exec timeout -k 5 $((10 * limit)) "$idapbc" generate "$spec" -o "$out/specs/m$seed.gen/c" \
+         --target c) > "$out/specs/m$seed.out" 2>&1 || rc=$?
+    rm -rf "$out/specs/m$seed.gen"
+  else
+    (ulimit -t "$limit"; exec timeout -k 5 $((10 * limit)) "$idapbc" check "$spec") \
+      > "$out/specs/m$seed.out" 2>&1 || rc=$?
+  fi
   local outcome
   case $rc in
     0) outcome=pass ;;
@@ -45,7 +61,7 @@ check_one() {
   echo "$seed $outcome $rc $(basename "$base")"
 }
 export -f check_one
-export out limit idapbc
+export out limit idapbc command
 export specs_list="${specs[*]}"
 
 start=$(date +%s)
@@ -53,7 +69,8 @@ seq 1 "$count" | xargs -P "${JOBS:-1}" -I{} bash -c 'specs=($specs_list); check_
   > "$out/outcomes.txt"
 elapsed=$(( $(date +%s) - start ))
 
-echo "mutate-check: $count mutated specs of ${specs[*]} in ${elapsed} s (limit ${limit} s of CPU each)"
+echo "mutate-check: idapbc $command on $count mutated specs of ${specs[*]} in ${elapsed} s" \
+  "(limit ${limit} s of CPU each)"
 awk '{ n[$2]++ } END { for (k in n) printf "  %-15s %d\n", k, n[k] }' "$out/outcomes.txt" | sort
 findings=$(awk '$2 != "pass" && $2 != "failed" && $2 != "bad-input"' "$out/outcomes.txt" | wc -l)
 if [ "$findings" -gt 0 ]; then

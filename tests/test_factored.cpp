@@ -73,7 +73,8 @@ TEST_CASE("nothing is rewritten where it does not save operations", "[factored]"
 }
 
 TEST_CASE("the rewriting is deterministic", "[factored]") {
-  const std::string first = print_expression(factored({expanded_fraction})[0], Language::Cpp, names());
+  const std::string first =
+      print_expression(factored({expanded_fraction})[0], Language::Cpp, names());
   for (int i = 0; i < 3; ++i)
     CHECK(print_expression(factored({expanded_fraction})[0], Language::Cpp, names()) == first);
 }
@@ -81,7 +82,8 @@ TEST_CASE("the rewriting is deterministic", "[factored]") {
 TEST_CASE("every negative power of a sum comes from one reciprocal", "[factored]") {
   const std::vector<ex> in = {a / D, b * pow(D, -2), c * pow(D, numeric(-1, 2)),
                               x * pow(D, numeric(-3, 2)), y * s};
-  const StraightLine code = straight_line(share_reciprocals(in, Language::Cpp, names()), Language::Cpp, names());
+  const StraightLine code =
+      straight_line(share_reciprocals(in, Language::Cpp, names()), Language::Cpp, names());
   const std::string text = all_text(code);
   INFO(text);
   CHECK(count(text, "/") == 1);
@@ -90,7 +92,8 @@ TEST_CASE("every negative power of a sum comes from one reciprocal", "[factored]
   // Without sharing: one division per exponent.
   CHECK(count(all_text(straight_line(in, Language::Cpp, names())), "/") >= 4);
   // In C, float: the literal is 1.0f.
-  const StraightLine f = straight_line(share_reciprocals(in, Language::CFloat, names()), Language::CFloat, names());
+  const StraightLine f =
+      straight_line(share_reciprocals(in, Language::CFloat, names()), Language::CFloat, names());
   CHECK(count(all_text(f), "1.0f/") == 1);
 }
 
@@ -153,7 +156,8 @@ TEST_CASE("a number that terms of a sum share is multiplied once", "[factored][n
   const StraightLine code = straight_line(out, Language::Cpp, names());
   INFO(all_text(code));
   CHECK(print_expression(out[0], Language::Cpp, names()) == "0.5*(a*b - c*x) + y");
-  CHECK(print_expression(out[1], Language::Cpp, names()) == "2.0*(a + b*std::sin(x) - 1.0) + 3.0*c");
+  CHECK(print_expression(out[1], Language::Cpp, names()) ==
+        "2.0*(a + b*std::sin(x) - 1.0) + 3.0*c");
   CHECK(same_values(read_back(code), in));
   // No number shared: as it was. In a product, GiNaC has taken it out already.
   for (std::size_t i = 2; i < in.size(); ++i) CHECK(out[i].is_equal(in[i]));
@@ -174,16 +178,18 @@ ex random_expression(std::mt19937_64& rng) {
   const auto pick = [&rng](const std::vector<ex>& from) {
     return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(rng)];
   };
-  const auto count = [&rng](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  const auto between = [&rng](int lo, int hi) {
+    return std::uniform_int_distribution<int>(lo, hi)(rng);
+  };
   ex sum = 0;
-  for (int t = count(1, 6); t > 0; --t) {
+  for (int t = between(1, 6); t > 0; --t) {
     ex term = pick(numbers);
-    for (int f = count(0, 3); f > 0; --f) term *= pick(atoms);
-    if (count(0, 2) == 0) term *= pick(atoms) - pick(atoms) + pick(numbers);  // a sum factor
-    if (count(0, 1) == 0) term *= pow(pick(denominators), -count(1, 3));
+    for (int f = between(0, 3); f > 0; --f) term *= pick(atoms);
+    if (between(0, 2) == 0) term *= pick(atoms) - pick(atoms) + pick(numbers);  // a sum factor
+    if (between(0, 1) == 0) term *= pow(pick(denominators), -between(1, 3));
     sum += term;
   }
-  return count(0, 1) == 0 ? sum.expand() : sum;
+  return between(0, 1) == 0 ? sum.expand() : sum;
 }
 
 }  // namespace
@@ -202,7 +208,8 @@ TEST_CASE("the passes keep the value of random expressions", "[factored]") {
   // x in [0.5, 1] and y in [1.5, 2]: every denominator is away from zero.
   std::uniform_real_distribution<double> u(0.5, 1.0);
   for (int n = 0; n < 5; ++n) {
-    const GiNaC::exmap point = {{a, u(rng)}, {b, u(rng)}, {c, u(rng)}, {x, u(rng)}, {y, 1 + u(rng)}};
+    const GiNaC::exmap point = {
+        {a, u(rng)}, {b, u(rng)}, {c, u(rng)}, {x, u(rng)}, {y, 1 + u(rng)}};
     for (std::size_t i = 0; i < in.size(); ++i) {
       const double want = GiNaC::ex_to<numeric>(in[i].subs(point).evalf()).to_double();
       const double got = GiNaC::ex_to<numeric>(back[i].subs(point).evalf()).to_double();

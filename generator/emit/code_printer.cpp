@@ -423,7 +423,8 @@ Code CodePrinter::reciprocal(const ex& base, const numeric& m) {
     return {wrap(operand(base), Binding::Atom) + "^(" + exponent.str() + ")", Binding::Product};
   }
   if (m == 1)
-    return {literal(1.0, language_).text + "/" + wrap(operand(base), Binding::Atom), Binding::Product};
+    return {literal(1.0, language_).text + "/" + wrap(operand(base), Binding::Atom),
+            Binding::Product};
   Code a, b;
   if (m.is_integer()) {
     const long n = m.to_long();
